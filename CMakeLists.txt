@@ -1,0 +1,75 @@
+cmake_minimum_required(VERSION 3.25)
+project(globalswarm VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Steering robot swarms with one global input (Shahrokhi & Becker, CASE 2016)")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+option(GS_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(GS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(box2d 2.4 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(Threads REQUIRED)
+
+enable_testing()
+include(GoogleTest)
+
+# gs_add_test(NAME SOURCES... [LIBS ...] [LABELS ...])
+# One gtest binary per test file group; tests are discovered so each case is a ctest.
+function(gs_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  set(labels cpu)
+  if(T_LABELS)
+    set(labels ${T_LABELS})
+  endif()
+  gtest_discover_tests(${name}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    PROPERTIES LABELS "${labels}" SKIP_RETURN_CODE 77
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+set(GS_SOURCE_DIR ${PROJECT_SOURCE_DIR})
+add_subdirectory(core)
+add_subdirectory(render)
+add_subdirectory(fit)
+add_subdirectory(hardware)
+add_subdirectory(reports)
+add_subdirectory(tests)
+
+# The one command-line binary. Each module contributes its commands through an OBJECT
+# library (gs_<module>_cli) whose static registrars add them to core's registry.
+add_executable(globalswarm core/cli/main.cpp)
+target_link_libraries(globalswarm PRIVATE gs_core_cli gs_core)
+foreach(mod render fit hardware reports)
+  if(TARGET gs_${mod}_cli)
+    target_link_libraries(globalswarm PRIVATE gs_${mod}_cli)
+  endif()
+endforeach()
+set_target_properties(globalswarm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# Benchmarks (Google Benchmark); each module adds its sources to GS_BENCH_SOURCES.
+get_property(bench_sources GLOBAL PROPERTY GS_BENCH_SOURCES)
+get_property(bench_libs GLOBAL PROPERTY GS_BENCH_LIBS)
+if(bench_sources)
+  add_executable(globalswarm-bench ${bench_sources})
+  target_link_libraries(globalswarm-bench PRIVATE ${bench_libs} benchmark::benchmark benchmark::benchmark_main)
+  set_target_properties(globalswarm-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endif()

@@ -1,0 +1,1 @@
+# fit: filled in by its issue.
