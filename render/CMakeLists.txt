@@ -1,1 +1,3 @@
-# render: filled in by its issue.
+# render: off-screen frames (OSMesa / EGL), videos, contact sheets.
+# render/image/ is the PNG and image-comparison library (its own CMakeLists.txt).
+add_subdirectory(image)
