@@ -27,7 +27,11 @@ struct Image {
 Image read_png(const std::string& path);
 
 /// Writes an 8-bit RGB/RGBA PNG atomically (temporary file + rename).
-/// zlib_level: 0 (none) .. 9 (smallest); 1 is the project default for frames (fast, see BENCHMARKS.md).
+/// zlib_level: 0 (none) .. 9 (smallest). The default 1 is deliberate: frames are written in bulk
+/// and level 1 encodes several times faster than 6 for a file only modestly larger (measured by
+/// compare_bench.cpp, see BENCHMARKS.md); golden baselines, which live in git, use 9.
+/// No tIME/text chunks are written, so equal pixels give equal bytes for a given libpng/zlib.
+/// Throws gs::Error naming the file on an inconsistent image, a bad level or an I/O failure.
 void write_png(const std::string& path, const Image& image, int zlib_level = 1);
 
 /// Lowercase hex SHA-256 of the decoded pixels (RGB, alpha dropped), prefixed by "WxH:" in the
