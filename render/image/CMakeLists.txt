@@ -5,9 +5,26 @@ find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 add_library(gs_image STATIC
   png.cpp
   pixel_hash.cpp
+  compare.cpp
 )
 target_link_libraries(gs_image PUBLIC gs_core PRIVATE PNG::PNG OpenSSL::Crypto)
+
+# `globalswarm compare-images`
+add_library(gs_image_cli OBJECT compare_images_command.cpp)
+target_link_libraries(gs_image_cli PRIVATE gs_image)
+# The object library's users (the globalswarm binary) must also link gs_image.
+target_link_libraries(gs_image_cli INTERFACE gs_image)
 
 gs_add_test(image_png_test
   SOURCES png_test.cpp
   LIBS gs_image PNG::PNG)
+gs_add_test(image_compare_test
+  SOURCES compare_test.cpp
+  LIBS gs_image)
+
+# The CLI test runs the real binary on PNGs it writes itself.
+gs_add_test(image_cli_test
+  SOURCES compare_images_command_test.cpp
+  LIBS gs_image)
+target_compile_definitions(image_cli_test PRIVATE GS_GLOBALSWARM_EXE="$<TARGET_FILE:globalswarm>")
+add_dependencies(image_cli_test globalswarm)
