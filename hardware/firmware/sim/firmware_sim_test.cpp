@@ -1,0 +1,175 @@
+// SPDX-License-Identifier: MIT
+// Firmware-in-the-loop: the built ELF in simavr. Exits 77 (skipped) when the firmware was not
+// built (no AVR toolchain). All times are simulated, so the results are deterministic.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "hardware/firmware/sim/avr_sim.h"
+
+#ifndef GS_FIRMWARE_ELF
+#error "GS_FIRMWARE_ELF must name the built firmware"
+#endif
+
+namespace gs::hardware::sim {
+namespace {
+
+const char* kElf = GS_FIRMWARE_ELF;
+
+// Sends a line and returns the reply (the next output line), or "<none>".
+std::string ask(AvrSim& sim, const std::string& line, double timeout_s = 0.05) {
+  sim.send(line + "\n");
+  SimLine out;
+  if (!sim.run_until_line(out, timeout_s)) return "<none>";
+  return out.text;
+}
+
+struct Booted : ::testing::Test {
+  AvrSim sim{kElf};
+  void SetUp() override {
+    SimLine l;
+    ASSERT_TRUE(sim.run_until_line(l, 0.1));
+    ASSERT_EQ(l.text, "READY globalswarm-lights 1.0.0");
+  }
+};
+
+TEST(FirmwareBoot, ReadyWithEveryRelayOffAndNoGlitch) {
+  AvrSim sim(kElf);
+  SimLine l;
+  ASSERT_TRUE(sim.run_until_line(l, 0.1));
+  EXPECT_EQ(l.text, "READY globalswarm-lights 1.0.0");
+  EXPECT_LT(l.t_s, 0.01);  // measured 2-3 ms
+  EXPECT_TRUE(sim.all_relays_driven_off());
+  EXPECT_EQ(sim.light_mask(), 0);
+  // The off level is set before the pins become outputs: no relay pin ever went LOW.
+  ASSERT_FALSE(sim.pin_events().empty());
+  for (const auto& e : sim.pin_events()) EXPECT_EQ(e.level, 1) << "pin " << e.uno_pin << " at " << e.t_s;
+  std::printf("[ figure ] READY after %.2f ms simulated\n", l.t_s * 1e3);
+}
+
+TEST_F(Booted, EachLightDrivesItsReferencePin) {
+  // Relay 1..8 = W, NW, N, NE, E, SE, S, SW on Uno pins 9, 8, 5, 2, 7, 3, 6, 4.
+  const int expected_pin[8] = {5, 2, 7, 3, 6, 4, 9, 8};
+  for (int k = 0; k < 8; ++k) {
+    const int mask = 1 << k;
+    EXPECT_EQ(ask(sim, "L " + std::to_string(mask) + " " + std::to_string(100 + k)),
+              "OK " + std::to_string(mask) + " " + std::to_string(100 + k));
+    EXPECT_EQ(sim.light_mask(), mask);
+    for (int pin : kReferencePins) EXPECT_EQ(sim.pin_level(pin), pin == expected_pin[k] ? 0 : 1) << k;
+  }
+}
+
+TEST_F(Booted, CommandsAndReplies) {
+  EXPECT_EQ(ask(sim, "P 2"), "PONG 2");
+  EXPECT_EQ(ask(sim, "L 0x05 1"), "OK 5 1");  // N + E
+  EXPECT_EQ(sim.light_mask(), 0x05);
+  EXPECT_EQ(sim.pin_level(5), 0);  // N
+  EXPECT_EQ(sim.pin_level(7), 0);  // E
+  EXPECT_EQ(sim.pin_level(2), 1);  // NE
+  EXPECT_EQ(ask(sim, "Q"), "STATE 5");
+  EXPECT_EQ(ask(sim, "L 255 4294967295\r"), "OK 255 4294967295");
+  EXPECT_EQ(sim.light_mask(), 0xff);
+  EXPECT_EQ(ask(sim, "Q"), "STATE 255");
+  EXPECT_EQ(ask(sim, "L 0 3"), "OK 0 3");
+  EXPECT_TRUE(sim.all_relays_driven_off());
+}
+
+TEST_F(Booted, MalformedLinesAreRejectedAndChangeNothing) {
+  ASSERT_EQ(ask(sim, "L 0x81 1"), "OK 129 1");
+  const std::pair<const char*, const char*> cases[] = {
+      {"L 256 2", "ERR bad mask"},      {"L 5", "ERR missing seq"},   {"L", "ERR missing mask"},
+      {"L 0x1ff 2", "ERR bad mask"},    {"L -1 2", "ERR bad mask"},   {"L 5 x", "ERR bad seq"},
+      {"L 5 4294967296", "ERR bad seq"}, {"L 5 1 9", "ERR trailing characters"},
+      {"X", "ERR unknown command"},     {"l 5 1", "ERR unknown command"}, {"", "ERR empty line"},
+      {"Q 1", "ERR trailing characters"}, {"P", "ERR missing seq"},
+  };
+  for (const auto& [line, reply] : cases) {
+    EXPECT_EQ(ask(sim, line), reply) << line;
+    EXPECT_EQ(sim.light_mask(), 0x81) << line;
+  }
+  EXPECT_EQ(ask(sim, std::string(100, 'L')), "ERR line too long");
+  EXPECT_EQ(ask(sim, std::string("L 1\x01 2")), "ERR bad character");
+  EXPECT_EQ(sim.light_mask(), 0x81);
+  EXPECT_EQ(ask(sim, "P 9"), "PONG 9");  // still in sync after all of that
+}
+
+TEST_F(Booted, SilenceSwitchesOffAfterOneSecondAndSaysTimeoutOnce) {
+  ASSERT_EQ(ask(sim, "L 0x03 1"), "OK 3 1");
+  // Keep-alives every 0.5 s hold the lights for 2 s.
+  for (int i = 0; i < 4; ++i) {
+    sim.run_for(0.5);
+    ASSERT_EQ(ask(sim, "P " + std::to_string(10 + i)), "PONG " + std::to_string(10 + i));
+    ASSERT_EQ(sim.light_mask(), 0x03) << i;
+  }
+  const double last = sim.time_s();
+  SimLine l;
+  ASSERT_TRUE(sim.run_until_line(l, 1.5));
+  EXPECT_EQ(l.text, "TIMEOUT");
+  EXPECT_NEAR(l.t_s - last, 1.0, 0.005);
+  EXPECT_EQ(sim.light_mask(), 0);
+  EXPECT_TRUE(sim.all_relays_driven_off());
+  std::printf("[ figure ] last command -> TIMEOUT %.4f s simulated\n", l.t_s - last);
+  // Once: 1.5 more silent seconds say nothing.
+  sim.run_for(1.5);
+  EXPECT_TRUE(sim.take_lines().empty());
+}
+
+TEST_F(Booted, InvalidLinesDoNotKeepTheLightsOn) {
+  ASSERT_EQ(ask(sim, "L 0x10 1"), "OK 16 1");
+  const double t0 = sim.time_s();
+  for (int i = 0; i < 5; ++i) {
+    sim.run_for(0.3);
+    sim.send("garbage\n");
+  }
+  sim.run_for(0.05);
+  // 1.5 s of garbage: the timeout fired at ~1 s.
+  bool saw_timeout = false;
+  for (const auto& l : sim.take_lines())
+    if (l.text == "TIMEOUT") {
+      saw_timeout = true;
+      EXPECT_NEAR(l.t_s - t0, 1.0, 0.01);
+    }
+  EXPECT_TRUE(saw_timeout);
+  EXPECT_EQ(sim.light_mask(), 0);
+}
+
+TEST_F(Booted, WatchdogResetsAHungFirmware) {
+  ASSERT_EQ(ask(sim, "L 0xff 1"), "OK 255 1");
+  sim.hang();
+  const double t0 = sim.time_s();
+  SimLine l;
+  ASSERT_TRUE(sim.run_until_line(l, 1.0));
+  EXPECT_EQ(l.text, "READY globalswarm-lights 1.0.0");
+  EXPECT_GT(l.t_s - t0, 0.4);   // WDTO_500MS, nominal 0.512 s
+  EXPECT_LT(l.t_s - t0, 0.65);
+  EXPECT_EQ(sim.ready_count(), 2);
+  EXPECT_TRUE(sim.all_relays_driven_off());
+  std::printf("[ figure ] hang -> READY after watchdog reset %.3f s simulated\n", l.t_s - t0);
+  sim.run_for(0.01);
+  EXPECT_EQ(ask(sim, "L 0x40 2"), "OK 64 2");
+  EXPECT_EQ(sim.light_mask(), 0x40);
+  EXPECT_EQ(sim.pin_level(9), 0);  // W
+}
+
+TEST_F(Booted, BurstOfRequestResponseCommands) {
+  int answered = 0;
+  for (int i = 0; i < 200; ++i)
+    if (ask(sim, "L " + std::to_string(i % 256) + " " + std::to_string(i)) ==
+        "OK " + std::to_string(i % 256) + " " + std::to_string(i))
+      ++answered;
+  EXPECT_EQ(answered, 200);
+}
+
+}  // namespace
+}  // namespace gs::hardware::sim
+
+int main(int argc, char** argv) {
+  if (!std::filesystem::exists(gs::hardware::sim::kElf)) {
+    std::printf("firmware ELF %s not built (no AVR toolchain): skipped\n", gs::hardware::sim::kElf);
+    return 77;
+  }
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
