@@ -6,7 +6,13 @@ add_library(gs_image STATIC
   png.cpp
   pixel_hash.cpp
   compare.cpp
+  golden.cpp
+  golden_manifest.cpp
+  golden_report.cpp
 )
+# Default locations for check_golden(): baselines in the source tree, failure outputs in the build tree.
+set_source_files_properties(golden.cpp PROPERTIES COMPILE_DEFINITIONS
+  "GS_GOLDEN_DIR=\"${PROJECT_SOURCE_DIR}/tests/golden\";GS_GOLDEN_OUT_DEFAULT=\"${PROJECT_BINARY_DIR}/golden-out\"")
 target_link_libraries(gs_image PUBLIC gs_core PRIVATE PNG::PNG OpenSSL::Crypto)
 
 # `globalswarm compare-images`
@@ -21,6 +27,9 @@ gs_add_test(image_png_test
 gs_add_test(image_compare_test
   SOURCES compare_test.cpp
   LIBS gs_image)
+gs_add_test(image_golden_test
+  SOURCES golden_test.cpp
+  LIBS gs_image)
 
 # The CLI test runs the real binary on PNGs it writes itself.
 gs_add_test(image_cli_test
@@ -28,3 +37,7 @@ gs_add_test(image_cli_test
   LIBS gs_image)
 target_compile_definitions(image_cli_test PRIVATE GS_GLOBALSWARM_EXE="$<TARGET_FILE:globalswarm>")
 add_dependencies(image_cli_test globalswarm)
+gs_add_test(image_diff_golden_test
+  SOURCES diff_image_golden_test.cpp
+  LIBS gs_image
+  LABELS golden)  # one label: gs_add_test passes LABELS unquoted, so a list would break
