@@ -41,3 +41,6 @@ gs_add_test(image_diff_golden_test
   SOURCES diff_image_golden_test.cpp
   LIBS gs_image
   LABELS golden)  # one label: gs_add_test passes LABELS unquoted, so a list would break
+
+set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/compare_bench.cpp)
+set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_image)
