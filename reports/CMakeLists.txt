@@ -1,1 +1,2 @@
-# reports: filled in by its issue.
+# reports: the plotting module (plot/), figure definitions and the HTML figure report.
+add_subdirectory(plot)

@@ -1,0 +1,19 @@
+# gs_plot: line plots on cairo (PNG, SVG, PDF, raster), with the CSV of what they show.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GS_CAIRO REQUIRED IMPORTED_TARGET cairo cairo-ft cairo-pdf cairo-svg cairo-png freetype2)
+
+add_library(gs_plot STATIC
+  figure.cpp
+  ticks.cpp
+  utf8.cpp
+  render.cpp
+  csv_export.cpp
+)
+target_link_libraries(gs_plot PUBLIC gs_core PRIVATE PkgConfig::GS_CAIRO)
+
+gs_add_test(plot_test
+  SOURCES ticks_test.cpp figure_test.cpp render_test.cpp csv_export_test.cpp
+  LIBS gs_plot gs_core)
+
+set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plot_bench.cpp)
+set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_plot)
