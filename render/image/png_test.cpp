@@ -153,3 +153,29 @@ TEST(PixelSha256, KnownTinyImage) {
   const Image tall{1, 2, 3, {255, 0, 0, 0, 0, 255}};
   EXPECT_NE(gs::render::pixel_sha256(tall), gs::render::pixel_sha256(rgb));
 }
+
+TEST(Png, MutatedFilesNeverCrash) {
+  // 300 copies of a valid PNG with 1-8 random bytes overwritten (fixed seed): each must either
+  // decode to an image of the header's size or throw gs::Error; anything else is a bug.
+  const auto dir = temp_dir();
+  const std::string good = (dir / "good.png").string();
+  gs::render::write_png(good, pattern(40, 30, 4), 6);
+  const std::string bytes = gs::read_file(good);
+  std::mt19937 rng(2016);
+  int errors = 0;
+  for (int i = 0; i < 300; ++i) {
+    std::string m = bytes;
+    const int n = 1 + static_cast<int>(rng() % 8);
+    for (int k = 0; k < n; ++k) m[rng() % m.size()] = static_cast<char>(rng() & 255);
+    const std::string path = (dir / "m.png").string();
+    gs::write_file_atomic(path, m);
+    try {
+      const Image img = gs::render::read_png(path);
+      EXPECT_EQ(img.pixels.size(), static_cast<std::size_t>(img.width) * img.height * img.channels);
+    } catch (const gs::Error&) {
+      ++errors;
+    }
+  }
+  EXPECT_GT(errors, 200);  // CRCs catch almost every mutation
+  fs::remove_all(dir);
+}
