@@ -1,20 +1,39 @@
 # core: the swarm simulator, statistics, controllers, scenarios, runs, and shared utilities.
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/version.h @ONLY)
 
+# The built-in scenarios (core/scenarios/*.toml) are embedded as text.
+file(GLOB GS_SCENARIO_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/*.toml)
+list(SORT GS_SCENARIO_FILES)
+set(GS_BUILTIN_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_scenarios.cpp)
+add_custom_command(OUTPUT ${GS_BUILTIN_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${GS_BUILTIN_CPP} -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/scenarios
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_scenarios.cmake
+  DEPENDS ${GS_SCENARIO_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_scenarios.cmake
+  COMMENT "Embedding built-in scenarios")
+
 add_library(gs_core STATIC
   error.cpp
   atomic_file.cpp
   csv.cpp
   progress.cpp
   cli/registry.cpp
+  scenario_io.cpp
+  ${GS_BUILTIN_CPP}
+  physics.cpp
+  stats.cpp
+  controllers/line.cpp
+  controllers/task.cpp
+  world.cpp
+  outcome.cpp
+  run.cpp
 )
 target_include_directories(gs_core PUBLIC ${GS_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(gs_core
   PUBLIC fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads
   PRIVATE box2d::box2d)
 
-# Core's own commands (run, scenarios).
-add_library(gs_core_cli OBJECT cli/version_command.cpp)
+# Core's own commands (run, scenarios, version).
+add_library(gs_core_cli OBJECT cli/run_command.cpp cli/version_command.cpp)
 target_link_libraries(gs_core_cli PRIVATE gs_core)
 
 gs_add_test(core_test

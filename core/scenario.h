@@ -1,0 +1,194 @@
+// SPDX-License-Identifier: MIT
+// gs::Scenario: the constant description of one simulation (MuJoCo's mjModel, for a swarm).
+//
+// A Scenario says what is simulated: the workspace, the robots and their start layout, the
+// object, the physics options, the controller and its parameters, the duration, the seed and the
+// noise. It never changes while a World steps. Every field has a default (the settings of the
+// original simulations, reference §3) and states its unit in its name or comment.
+//
+// World frame (everywhere in globalswarm): x right, y up, angles counter-clockwise from +x, SI
+// units. The original simulations used a y-down screen frame; reference §1.3 maps it. An object's
+// angle is the angle of its MAJOR axis from the world x-axis (the paper's O_theta).
+//
+// Scenarios are TOML files (see load_scenario_file). Built-in ones, one per task of the paper,
+// are listed by builtin_scenarios().
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace gs {
+
+struct WorkspaceDef {
+  double width_m = 37.333333333333336;   ///< inner free width plus the 0.2 m wall overlap (1120 px / 30)
+  double height_m = 21.0;                ///< 630 px / 30
+  double wall_inset_m = 0.2;             ///< walls occupy [0, inset] at each side; free region [inset, W - inset]
+  double wall_friction = 0.0;            ///< Box2D friction coefficient of the walls
+  double wall_restitution = 1.0;
+};
+
+enum class Layout { grid, random };
+
+struct RobotsDef {
+  int count = 144;
+  double radius_m = 0.2;
+  double density_kg_m2 = 1.0;            ///< mass = density * pi r^2 = 0.1257 kg at the defaults
+  double friction = 0.0;
+  double restitution = 0.1;
+  Layout layout = Layout::grid;
+  // grid: robot i at (grid_x0_m + pitch*(i % columns), grid_y0_m + pitch*(i / columns))
+  double grid_x0_m = 2.0;
+  double grid_y0_m = 16.0;
+  int grid_columns = 12;
+  double grid_pitch_m = 0.4;
+  // random: uniform, non-overlapping, in [box_x0_m, box_x1_m] x [box_y0_m, box_y1_m], from the seed
+  double box_x0_m = 1.0, box_y0_m = 1.0, box_x1_m = 6.0, box_y1_m = 6.0;
+};
+
+enum class ObjectKind { none, rectangle, door };
+
+struct ObjectDef {
+  ObjectKind kind = ObjectKind::door;
+  double length_m = 12.0;                ///< along the major axis (L)
+  double width_m = 0.2;                  ///< along the minor axis
+  double x_m = 18.666666666666668;       ///< centre of mass (rectangle); ignored for the door
+  double y_m = 6.2;
+  double theta_rad = 1.5707963267948966; ///< major-axis angle at start
+  double density_kg_m2 = 100.0;
+  double friction = 0.0;
+  double restitution = 0.0;
+  // door: hinged at one end to a static pivot disc; the door's centre is
+  // pivot + (L/2)(cos theta, sin theta)
+  double pivot_x_m = 18.666666666666668;
+  double pivot_y_m = 0.2;
+  double pivot_radius_m = 0.5;
+};
+
+enum class RobotDynamics { overdamped, damped };
+enum class ObjectContact { quasistatic, damped, coulomb };
+
+struct PhysicsDef {
+  double dt_s = 1.0 / 60.0;
+  int velocity_iterations = 10;
+  int position_iterations = 10;
+  /// overdamped: every robot's velocity is reset before each force (the original's semantics);
+  /// damped: velocities carry over, with robot_damping_per_s as Box2D linear damping.
+  RobotDynamics robot_dynamics = RobotDynamics::overdamped;
+  /// Box2D 2.4 linear/angular damping of the robots, 1/s. The original's c = 1 under Box2D 2.1's
+  /// formula v*(1 - h c) equals c' = c / (1 - h c) = 1.016949 under 2.4's v/(1 + h c) (reference §2.1).
+  double robot_damping_per_s = 1.0169491525423728;
+  /// quasistatic: object velocity removed before each step (the original door, damping 120);
+  /// damped: Box2D damping object_damping_per_s; coulomb: a friction joint to the ground.
+  ObjectContact object_contact = ObjectContact::quasistatic;
+  double object_damping_per_s = 9.230769230769232;  ///< original c = 8 converted (reference §2.1)
+  double object_ground_friction = 0.3;   ///< Coulomb coefficient mu (coulomb mode): max force mu m g
+  double gravity_mps2 = 9.81;            ///< only for the normal force of ground friction
+};
+
+struct NoiseDef {
+  /// Brownian force per robot per step, N: uniform direction, magnitude uniform in [0, brownian_force_N].
+  double brownian_force_N = 0.0;
+};
+
+struct RunDef {
+  double duration_s = 20.0;
+  unsigned long long seed = 1;
+  int log_every = 1;          ///< trajectory.csv stride, steps
+  int robots_every = 10;      ///< robots.csv stride, steps
+};
+
+enum class ControllerType { mean, torque, orientation, translation, line, pose_naive, pose, pose_prev };
+enum class CornerRule { fixed, by_target };
+
+struct HysteresisDef {
+  bool enabled = true;
+  double var_max_m2 = 9.0;    ///< enter regather when either variance exceeds this
+  double var_min_m2 = 2.0;    ///< leave when both are below this
+  /// Extra enter trigger: swarm mean within this distance (per axis) of its goal, m; 0 = off.
+  /// The door task uses 0.5 m: the swarm has flowed past the door (reference §3.7).
+  double reach_trigger_m = 0.5;
+  CornerRule corner_rule = CornerRule::fixed;
+  double corner_x_m = 0.0, corner_y_m = 21.0;           ///< fixed corner, or the one for targets below 90 deg
+  double corner_alt_x_m = 0.0, corner_alt_y_m = 0.0;    ///< by_target: corner for targets at or above 90 deg
+};
+
+struct ControllerDef {
+  ControllerType type = ControllerType::torque;
+  double kp_N_per_m = 12.0;   ///< PD proportional gain, eq. (4)
+  double kd_N_s_per_m = 0.5;  ///< PD derivative gain, eq. (4)
+  HysteresisDef hysteresis;
+  // mean: fixed goal
+  double goal_x_m = 0.0, goal_y_m = 0.0;
+  // torque, eq. (5): C as a fraction of the door length L, measured from the pivot
+  double C = 0.625;
+  /// "paper": g = pivot + C L (cos O_theta, sin O_theta) (eq. 5, measured from the pivot);
+  /// "original": g = COM + (C L - L/2) * (cos(O_theta - a), sin(O_theta - a)), a = atan2(0.5, L/2)
+  std::string torque_law = "paper";
+  // orientation, eq. (6)
+  std::string orientation_law = "eq6";  ///< "eq6" or "fixed-point" (the bang-bang law of Fig. 3's data)
+  double k_orient_m_per_rad = 10.0;
+  double orient_clamp_m = 4.0;          ///< |offset| clamp of eq. (6), m; 0 = none
+  double fixed_point_along_m = 6.0;     ///< fixed-point law: offsets along / across (reference §4.2)
+  double fixed_point_across_m = 4.0;
+  std::vector<double> targets_rad = {1.0471975511965976};  ///< major-axis targets, cycled
+  int target_every_steps = 0;           ///< switch to the next target every N steps; 0 = keep the first
+  double reached_tol_rad = 0.008726646259971648;  ///< 0.5 deg
+  bool park_when_reached = false;       ///< latch "reached" and park the swarm until the next target
+  double park_x_m = 2.0, park_y_m = 19.0;
+  double park_alt_x_m = 2.0, park_alt_y_m = 2.0;  ///< park point for targets at or above 90 deg
+  // translation, eq. (7)
+  double k_tau_m_per_rad = 7.0;
+  double goal_theta_rad = 1.5707963267948966;
+  double push_dir_rad = 0.0;            ///< direction the object is pushed, from +x
+  // line following, eqs. (8)-(9): line a x + b y + c = 0
+  double line_a = 0.5, line_b = 0.8660254037844386, line_c = -39.55255888325765;
+  std::string line_law = "paper";       ///< "paper" (eq. 9) or "original" (reference §4.4)
+  double k_line = 0.3;                  ///< K_p of eq. (9), m per m
+  double k_line_tau_m_per_rad = 10.0;   ///< K_tau of eq. (9)
+  double line_clamp_m = 6.666666666666667;  ///< original law's clamp (2/3 of the half-length)
+  double approach_theta_rad = 2.0943951023931957;  ///< original: target during the approach (120 deg)
+  double approach_tol_m = 2.5;          ///< original: switch when |O - P|_inf below this
+  // pose, Alg. 1 and Alg. 2
+  double pose_x_m = 40.0, pose_y_m = 22.0, pose_theta_rad = 1.0471975511965976;
+  double alg2_C_m = 0.9;                ///< Alg. 2: switch to the final line when d < C (C < 1)
+  double T_x_m = 1.0, T_y_m = 1.0, T_theta_rad = 0.08726646259971647;  ///< Alg. 1 thresholds (5 deg)
+  double stop_radius_m = 0.0;           ///< force off while the object is within this of the goal; 0 = never
+};
+
+struct Scenario {
+  std::string name = "custom";
+  std::string description;
+  WorkspaceDef workspace;
+  RobotsDef robots;
+  ObjectDef object;
+  PhysicsDef physics;
+  NoiseDef noise;
+  RunDef run;
+  ControllerDef controller;
+  std::string calibration_file;  ///< set by --calibration; recorded for provenance
+};
+
+/// Loads a scenario from a TOML file. Unknown keys, wrong types and out-of-range values throw
+/// gs::Error naming the file, line and key. `overrides` are "key=value" strings (for example
+/// "controller.C=1.0", "robots.count=400"), applied on top of the file with the same checks.
+Scenario load_scenario_file(const std::string& path, const std::vector<std::string>& overrides = {});
+/// Same, from TOML text; `source_name` is used in error messages.
+Scenario load_scenario_text(const std::string& toml_text, const std::string& source_name,
+                            const std::vector<std::string>& overrides = {});
+/// Resolves SCENARIO: a built-in name or a TOML path.
+Scenario load_scenario(const std::string& name_or_path, const std::vector<std::string>& overrides = {});
+
+/// The fully resolved scenario as TOML; load_scenario_text(to_toml(s)) == s, bit for bit.
+std::string to_toml(const Scenario& s);
+
+struct BuiltinScenario {
+  const char* name;
+  const char* summary;
+  const char* toml;
+};
+/// The built-in scenarios, one per task of the paper.
+const std::vector<BuiltinScenario>& builtin_scenarios();
+
+const char* to_string(ControllerType t);
+
+}  // namespace gs

@@ -1,0 +1,134 @@
+// SPDX-License-Identifier: MIT
+#include "core/world.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "core/error.h"
+#include "core/stats.h"
+
+namespace gs {
+namespace {
+
+// A double in [0, 1) from the top 53 bits: std::uniform_real_distribution is implementation-
+// defined, std::mt19937_64's sequence is not.
+double uniform01(std::mt19937_64& g) { return double(g() >> 11) * 0x1.0p-53; }
+
+constexpr std::uint64_t kLayoutStream = 0x6c61796f7574ULL;  // "layout"
+constexpr std::uint64_t kNoiseStream = 0x6e6f697365ULL;     // "noise"
+
+}  // namespace
+
+std::vector<Vec2> robot_start_positions(const Scenario& s) {
+  const auto& r = s.robots;
+  const auto& w = s.workspace;
+  std::vector<Vec2> p;
+  p.reserve(std::size_t(r.count));
+  if (r.layout == Layout::grid) {
+    for (int i = 0; i < r.count; ++i)
+      p.push_back({r.grid_x0_m + r.grid_pitch_m * (i % r.grid_columns), r.grid_y0_m + r.grid_pitch_m * (i / r.grid_columns)});
+  } else {
+    std::mt19937_64 g(s.run.seed ^ kLayoutStream);
+    const double min_d2 = 4 * r.radius_m * r.radius_m;
+    const long max_tries = 1000L * r.count;
+    long tries = 0;
+    while (int(p.size()) < r.count) {
+      if (++tries > max_tries)
+        throw Error(fmt::format("robots: could not place {} non-overlapping robots of radius {} m in the random box "
+                                "after {} tries",
+                                r.count, r.radius_m, max_tries));
+      Vec2 q{r.box_x0_m + r.radius_m + (r.box_x1_m - r.box_x0_m - 2 * r.radius_m) * uniform01(g),
+             r.box_y0_m + r.radius_m + (r.box_y1_m - r.box_y0_m - 2 * r.radius_m) * uniform01(g)};
+      bool ok = true;
+      for (const auto& o : p)
+        if (dot(q - o, q - o) < min_d2) {
+          ok = false;
+          break;
+        }
+      if (ok) p.push_back(q);
+    }
+  }
+  const double lo = w.wall_inset_m - 1e-9;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p[i].x < lo || p[i].y < lo || p[i].x > w.width_m - lo || p[i].y > w.height_m - lo)
+      throw Error(fmt::format("robots: robot {} starts at ({}, {}) m, outside the free region [{}, {}] x [{}, {}] m",
+                              i, p[i].x, p[i].y, w.wall_inset_m, w.width_m - w.wall_inset_m, w.wall_inset_m,
+                              w.height_m - w.wall_inset_m));
+  return p;
+}
+
+World::World(const Scenario& s)
+    : sc_(s), phys_(s, robot_start_positions(s)), rng_(s.run.seed ^ kNoiseStream) {
+  pos_.resize(std::size_t(s.robots.count));
+  vel_.resize(std::size_t(s.robots.count));
+  measure();
+  control_and_apply();
+}
+
+Vec2 World::torque_origin() const {
+  if (sc_.object.kind == ObjectKind::door) return {sc_.object.pivot_x_m, sc_.object.pivot_y_m};
+  return meas_.object.position();
+}
+
+void World::step() {
+  phys_.step();
+  ++step_;
+  measure();
+  check_sane();
+  control_and_apply();
+}
+
+void World::measure() {
+  const int n = phys_.robot_count();
+  for (int i = 0; i < n; ++i) {
+    pos_[std::size_t(i)] = phys_.robot_position(i);
+    vel_[std::size_t(i)] = phys_.robot_velocity(i);
+  }
+  phys_.touching(pairs_, on_object_);
+  rho_ = gs::contact_set(n, pairs_, on_object_);
+  n_contact_ = 0;
+  for (auto r : rho_) n_contact_ += r;
+  meas_.step = step_;
+  meas_.t_s = time_s();
+  meas_.swarm = swarm_stats(pos_, vel_);
+  meas_.has_object = phys_.has_object();
+  meas_.object = phys_.object_pose();
+  meas_.pivot_m = {sc_.object.pivot_x_m, sc_.object.pivot_y_m};
+  torque_contact_ = meas_.has_object ? phys_.robot_contact_torque(torque_origin()) : 0.0;
+}
+
+void World::control_and_apply() {
+  cmd_ = control(sc_, meas_, ctrl_);
+  torque_input_ = meas_.has_object ? input_torque(pos_, rho_, cmd_.u_N, torque_origin()) : 0.0;
+  const bool overdamped = sc_.physics.robot_dynamics == RobotDynamics::overdamped;
+  const double noise = sc_.noise.brownian_force_N;
+  const int n = phys_.robot_count();
+  for (int i = 0; i < n; ++i) {
+    if (overdamped) phys_.set_robot_velocity(i, {0.0, 0.0});
+    Vec2 f = cmd_.u_N;
+    if (noise > 0) {
+      const double a = 2 * kPi * uniform01(rng_), m = noise * uniform01(rng_);
+      f = f + m * dir(a);
+    }
+    phys_.apply_robot_force(i, f);
+  }
+}
+
+void World::check_sane() const {
+  const auto& w = sc_.workspace;
+  const double margin = 1.0;
+  auto outside = [&](Vec2 p) {
+    return !(p.x >= -margin && p.y >= -margin && p.x <= w.width_m + margin && p.y <= w.height_m + margin);
+  };
+  for (std::size_t i = 0; i < pos_.size(); ++i)
+    if (outside(pos_[i]))  // also catches NaN
+      throw Error(fmt::format("step {}: robot {} left the workspace (at {}, {} m); the simulation is unstable "
+                              "(try a smaller physics.dt_s or smaller gains)",
+                              step_, i, pos_[i].x, pos_[i].y));
+  if (meas_.has_object && (outside(meas_.object.position()) || !std::isfinite(meas_.object.theta_rad)))
+    throw Error(fmt::format("step {}: the object left the workspace or became NaN (at {}, {} m)", step_,
+                            meas_.object.x_m, meas_.object.y_m));
+}
+
+}  // namespace gs

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: MIT
+// gs::World: the mutable state of one simulation (MuJoCo's mjData), stepped from a Scenario.
+//
+// One call of step() does what one frame of the original simulations did (reference §3.4):
+//   1. step the physics once (forces applied at the end of the previous step act now);
+//   2. measure: swarm statistics from the post-step positions and velocities, the object pose,
+//      the contact set rho_i (eq. 2) and the torque the robots' contacts delivered;
+//   3. control: the task's goal and the global input u (controllers/task.h);
+//   4. apply: reset every robot's velocity (overdamped dynamics), then the same force u (plus
+//      optional Brownian noise) on every robot.
+// The constructor performs 2-4 on the start state, so the first step is already pushed.
+//
+// Reproducible: the same binary, scenario and seed give bit-identical states. The world watches
+// itself: a NaN or a body outside the workspace stops it with gs::Error.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <span>
+#include <vector>
+
+#include "core/controllers/task.h"
+#include "core/geometry.h"
+#include "core/physics.h"
+#include "core/scenario.h"
+
+namespace gs {
+
+/// The robots' start centres (m) for the scenario's layout; random layouts use the run seed.
+/// Throws gs::Error when the robots cannot be placed inside the free region without overlap.
+std::vector<Vec2> robot_start_positions(const Scenario& s);
+
+class World {
+ public:
+  explicit World(const Scenario& scenario);
+
+  /// Advances one step of scenario.physics.dt_s (see the file comment).
+  void step();
+
+  const Scenario& scenario() const { return sc_; }
+  long step_index() const { return step_; }
+  double time_s() const { return double(step_) * sc_.physics.dt_s; }
+
+  std::span<const Vec2> robot_positions() const { return pos_; }
+  /// rho_i of eq. (2) for every robot, 0 or 1.
+  std::span<const std::uint8_t> contact_set() const { return rho_; }
+  int n_contact() const { return n_contact_; }
+  const Measurement& measurement() const { return meas_; }
+  const Command& command() const { return cmd_; }
+  const ControllerState& controller_state() const { return ctrl_; }
+  /// Eq. (2) with the input u now applied, about the pivot (door) or the COM (free object), N m.
+  double torque_input_Nm() const { return torque_input_; }
+  /// Torque the robots' contact impulses delivered to the object in the last step, same point.
+  double torque_contact_Nm() const { return torque_contact_; }
+  /// The torque reference point: the door's pivot or the object's COM (m).
+  Vec2 torque_origin() const;
+
+ private:
+  void measure();
+  void control_and_apply();
+  void check_sane() const;
+
+  Scenario sc_;
+  Physics phys_;
+  std::mt19937_64 rng_;
+  long step_ = 0;
+  std::vector<Vec2> pos_, vel_;
+  std::vector<std::uint8_t> rho_;
+  std::vector<std::pair<int, int>> pairs_;
+  std::vector<int> on_object_;
+  int n_contact_ = 0;
+  Measurement meas_;
+  Command cmd_;
+  ControllerState ctrl_;
+  double torque_input_ = 0.0, torque_contact_ = 0.0;
+};
+
+}  // namespace gs
