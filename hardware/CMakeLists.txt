@@ -1,6 +1,39 @@
 # hardware: the light rig's firmware, the host serial driver, `globalswarm lights`, tracker input.
 add_subdirectory(firmware)
 
+# ---- host library: serial transport, light rig driver, fake firmware, tracker input ------------
+add_library(gs_hardware STATIC
+  light_mask.cpp
+  serial_port.cpp
+  light_rig.cpp
+  fake_firmware.cpp
+  signal_guard.cpp
+  tracker.cpp)
+target_include_directories(gs_hardware PUBLIC ${GS_SOURCE_DIR})
+target_link_libraries(gs_hardware PUBLIC gs_core gs_hardware_protocol Threads::Threads PRIVATE util)
+
+# `globalswarm lights`
+add_library(gs_hardware_cli OBJECT cli/lights_command.cpp)
+target_link_libraries(gs_hardware_cli PRIVATE gs_hardware gs_core)
+# The OBJECT library's users (the globalswarm binary) need gs_hardware too.
+target_link_libraries(gs_hardware_cli INTERFACE gs_hardware)
+
+gs_add_test(hardware_test
+  SOURCES light_mask_test.cpp light_rig_test.cpp tracker_test.cpp signal_guard_test.cpp
+  LIBS gs_hardware
+  LABELS cpu hardware)
+
+# The command line, run as a process against the fake firmware.
+gs_add_test(hardware_cli_test
+  SOURCES cli/lights_command_test.cpp
+  LIBS gs_hardware
+  LABELS cpu hardware)
+target_compile_definitions(hardware_cli_test PRIVATE GS_BINARY="$<TARGET_FILE:globalswarm>")
+add_dependencies(hardware_cli_test globalswarm)
+
+set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/light_rig_bench.cpp)
+set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_hardware)
+
 # ---- firmware-in-the-loop (simavr) ------------------------------------------------------------
 find_path(GS_SIMAVR_INCLUDE sim_avr.h PATH_SUFFIXES simavr)
 find_library(GS_SIMAVR_LIB simavr)
@@ -10,7 +43,7 @@ if(GS_SIMAVR_INCLUDE AND GS_SIMAVR_LIB)
     firmware/sim/firmware_sim_test.cpp)
   target_compile_definitions(hardware_firmware_sim_test PRIVATE GS_FIRMWARE_ELF="${GS_FIRMWARE_ELF}")
   target_include_directories(hardware_firmware_sim_test PRIVATE ${GS_SIMAVR_INCLUDE}/..)
-  target_link_libraries(hardware_firmware_sim_test PRIVATE gs_core ${GS_SIMAVR_LIB} GTest::gtest Threads::Threads)
+  target_link_libraries(hardware_firmware_sim_test PRIVATE gs_hardware ${GS_SIMAVR_LIB} GTest::gtest Threads::Threads)
   if(TARGET gs_firmware)
     add_dependencies(hardware_firmware_sim_test gs_firmware)
   endif()
