@@ -14,10 +14,23 @@ add_library(gs_render STATIC
   geometry.cpp
   overlay.cpp
   renderer.cpp
+  run_scene.cpp
+  png_pool.cpp
+  video.cpp
+  sheet.cpp
 )
-target_link_libraries(gs_render PUBLIC gs_core PRIVATE PkgConfig::CAIRO ${CMAKE_DL_LIBS})
-if(TARGET gs_image)
-  target_link_libraries(gs_render PUBLIC gs_image)
+target_link_libraries(gs_render PUBLIC gs_core gs_image Threads::Threads PRIVATE PkgConfig::CAIRO ${CMAKE_DL_LIBS})
+
+# From a run (live World or saved folder) to scenes; needs core's simulator (core/run.h).
+# Transitional guard while core's simulator is being committed.
+if(EXISTS ${GS_SOURCE_DIR}/core/run.h AND EXISTS ${GS_SOURCE_DIR}/core/cli/run_command.h)
+  set(GS_RENDER_RUNS ON)
+  target_sources(gs_render PRIVATE run_source.cpp run_reader.cpp live_frames.cpp)
+
+  # `globalswarm render` and the `run --frames` extension.
+  add_library(gs_render_cli OBJECT cli/render_command.cpp cli/run_frames.cpp)
+  target_link_libraries(gs_render_cli PRIVATE gs_render)
+  target_link_libraries(gs_render_cli INTERFACE gs_render)
 endif()
 
 # GL tests: each exits 77 (skipped) when no GL context can be made.

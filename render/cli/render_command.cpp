@@ -1,0 +1,155 @@
+// SPDX-License-Identifier: MIT
+// `globalswarm render RUN_DIR`: frames, a video or a contact sheet from a saved run.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <regex>
+
+#include "core/atomic_file.h"
+#include "core/cli/registry.h"
+#include "core/csv.h"
+#include "core/error.h"
+#include "core/progress.h"
+#include "render/cli/render_options.h"
+#include "render/live_frames.h"
+#include "render/png_pool.h"
+#include "render/renderer.h"
+#include "render/run_reader.h"
+#include "render/sheet.h"
+#include "render/video.h"
+
+namespace gs::render::cli {
+
+void parse_size(const std::string& text, int& w, int& h) {
+  const auto x = text.find('x');
+  std::int64_t a = 0, b = 0;
+  if (x == std::string::npos || !parse_int(text.substr(0, x), a) || !parse_int(text.substr(x + 1), b) || a < 16 ||
+      b < 16 || a > 16384 || b > 16384) {
+    throw Error("--size: '" + text + "' is not WIDTHxHEIGHT in pixels (16..16384), e.g. 1280x720");
+  }
+  w = static_cast<int>(a);
+  h = static_cast<int>(b);
+}
+
+namespace {
+
+struct RenderArgs {
+  std::string run_dir, out, size, gl = "auto", video, sheet;
+  long every = 1;
+  double fps = 0.0;
+  int zlib = 1, threads = 0, columns = 0;
+  bool quiet = false;
+};
+
+/// Removes frame_NNNNNN.png files numbered `count` or higher left by an earlier, longer render.
+void remove_stale_frames(const std::string& dir, long count) {
+  static const std::regex name(R"(frame_(\d{6,})\.png)");
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    std::smatch m;
+    const std::string f = e.path().filename().string();
+    if (std::regex_match(f, m, name) && std::stol(m[1].str()) >= count) std::filesystem::remove(e.path(), ec);
+  }
+}
+
+void run_sheet(const RenderArgs& a, const RunData& run, Renderer& renderer) {
+  ViewSettings view;
+  view.width_px = 640;
+  view.height_px = 360;
+  if (!a.size.empty()) parse_size(a.size, view.width_px, view.height_px);
+  view.draw_text = false;  // each tile is labelled with its time instead
+  const std::vector<double> times = parse_times(a.sheet);
+  const double t_end = run.snapshots.back().t_s;
+  std::vector<SheetTile> tiles;
+  ReplayCursor cursor(run);
+  for (double t : times) {
+    if (t > t_end + 1e-9) {
+      throw Error(fmt::format("--sheet: time {} s is after the last saved frame ({} s) of {}", t, t_end, a.run_dir));
+    }
+    const std::size_t i = snapshot_at_time(run, t);
+    tiles.push_back({renderer.render(cursor.scene(i), view), fmt::format("t = {:.1f} s", run.snapshots[i].t_s)});
+  }
+  SheetOptions so;
+  so.columns = a.columns;
+  const Image sheet = compose_sheet(tiles, so);
+  const std::filesystem::path out(a.out);
+  if (out.has_parent_path()) make_dirs(out.parent_path().string());
+  write_png(a.out, sheet, 6);  // one image: spend the time on a smaller file
+  if (!a.quiet) fmt::print("{}: {} frames at t = {} -> {} ({}x{})\n", a.run_dir, tiles.size(), a.sheet, a.out,
+                           sheet.width, sheet.height);
+}
+
+void run_frames(const RenderArgs& a, const RunData& run, Renderer& renderer) {
+  ViewSettings view;
+  if (!a.size.empty()) parse_size(a.size, view.width_px, view.height_px);
+  if (a.every < 1) throw Error("--every must be at least 1");
+  make_dirs(a.out);
+  std::vector<std::size_t> picks;
+  for (std::size_t i = 0; i < run.snapshots.size(); i += static_cast<std::size_t>(a.every)) picks.push_back(i);
+  Progress progress("render", static_cast<long>(picks.size()), a.quiet);
+  ReplayCursor cursor(run);
+  {
+    PngWriterPool pool(a.threads, a.zlib);
+    long n = 0;
+    for (std::size_t i : picks) {
+      pool.submit(a.out + "/" + frame_file_name(n), renderer.render(cursor.scene(i), view));
+      progress.update(++n);
+    }
+    pool.finish();
+    progress.finish();
+  }
+  const long count = static_cast<long>(picks.size());
+  remove_stale_frames(a.out, count);
+  if (!a.video.empty()) {
+    VideoOptions vo;
+    if (a.fps > 0.0) {
+      vo.fps = a.fps;
+    } else if (picks.size() >= 2) {  // real time: the simulated time between rendered frames
+      const double dt = (run.snapshots[picks.back()].t_s - run.snapshots[picks.front()].t_s) /
+                        static_cast<double>(picks.size() - 1);
+      vo.fps = dt > 0.0 ? std::clamp(1.0 / dt, 1.0, 60.0) : 30.0;
+    }
+    encode_video(a.out, count, a.video, vo);
+  }
+  if (!a.quiet) {
+    fmt::print("{}: {} frames ({}x{}, {}) -> {}{}\n", a.run_dir, count, view.width_px, view.height_px,
+               renderer.description(), a.out, a.video.empty() ? "" : ", video " + a.video);
+  }
+}
+
+void setup(CLI::App& app) {
+  auto a = std::make_shared<RenderArgs>();
+  auto* cmd = app.add_subcommand("render", "Render a saved run to PNG frames, an MP4 video or a contact sheet");
+  cmd->add_option("run_dir", a->run_dir, "Run folder (trajectory.csv, robots.csv, scenario.toml)")->required();
+  cmd->add_option("--out", a->out, "Frames folder (frame_000000.png, ...), or the sheet PNG with --sheet")->required();
+  cmd->add_option("--every", a->every, "Render every N-th saved robots snapshot (default 1)");
+  cmd->add_option("--size", a->size, "Image (or, with --sheet, tile) size WxH (default 1280x720; tiles 640x360)");
+  cmd->add_option("--gl", a->gl, "OpenGL backend: auto (OSMesa, else EGL), osmesa or egl")
+      ->check(CLI::IsMember({"auto", "osmesa", "egl"}));
+  cmd->add_option("--video", a->video, "Also encode an H.264 MP4 with ffmpeg");
+  cmd->add_option("--fps", a->fps, "Video frame rate (default: real time, from the frames' simulated times)");
+  cmd->add_option("--sheet", a->sheet, "Contact sheet of the frames nearest to these simulated times: t1,t2,...");
+  cmd->add_option("--columns", a->columns, "Contact sheet columns (default: one row up to 4 frames)");
+  cmd->add_option("--zlib", a->zlib, "PNG zlib level of frames, 0-9 (default 1: fast)")->check(CLI::Range(0, 9));
+  cmd->add_option("--threads", a->threads, "PNG encoding threads (default: one per core)");
+  cmd->add_flag("--quiet", a->quiet, "No progress line or summary");
+  cmd->callback([a] {
+    const RunData run = load_run(a->run_dir);  // fails before any output on a bad folder
+    Renderer renderer(RendererOptions{parse_gl_backend(a->gl), 4});
+    if (!a->sheet.empty()) {
+      if (!a->video.empty()) throw Error("--video and --sheet cannot be combined");
+      run_sheet(*a, run, renderer);
+    } else {
+      run_frames(*a, run, renderer);
+    }
+  });
+}
+
+}  // namespace
+}  // namespace gs::render::cli
+
+GS_REGISTER_COMMAND(render, 20, gs::render::cli::setup);
