@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <vector>
 
 #include "core/error.h"
 
@@ -97,7 +98,42 @@ CompareResult compare(const Image& actual, const Image& expected, const CompareO
     for (const Worst& w : worst)
       if (w.delta > 0) r.message += fmt::format(" {},{}:{}", w.x, w.y, w.delta);
   }
+  if (!r.passed) r.message += "\n  delta map (' ' same, '.' within tolerance, ':+#@' <=16/64/128/255):\n" +
+                              delta_map(actual, expected, options);
   return r;
+}
+
+std::string delta_map(const Image& actual, const Image& expected, const CompareOptions& options, int columns) {
+  check_consistent(actual, "actual");
+  check_consistent(expected, "expected");
+  if (actual.width != expected.width || actual.height != expected.height || actual.width == 0 || columns < 1)
+    return {};
+  const int cell_w = (actual.width + std::min(columns, actual.width) - 1) / std::min(columns, actual.width);
+  const int cell_h = 2 * cell_w;
+  const int cols = (actual.width + cell_w - 1) / cell_w;  // <= columns, and no column past the image
+  const int rows = (actual.height + cell_h - 1) / cell_h;
+  std::vector<int> cell(static_cast<std::size_t>(cols) * rows, 0);
+  for (int y = 0; y < actual.height; ++y) {
+    const std::uint8_t* a = actual.row(y);
+    const std::uint8_t* e = expected.row(y);
+    for (int x = 0; x < actual.width; ++x, a += actual.channels, e += expected.channels) {
+      int d = 0;
+      for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int{a[c]} - int{e[c]}));
+      int& m = cell[static_cast<std::size_t>(y / cell_h) * cols + x / cell_w];
+      m = std::max(m, d);
+    }
+  }
+  std::string out;
+  for (int j = 0; j < rows; ++j) {
+    out += "  |";
+    for (int i = 0; i < cols; ++i) {
+      const int d = cell[static_cast<std::size_t>(j) * cols + i];
+      out += d == 0 ? ' ' : d <= options.max_delta ? '.' : d <= 16 ? ':' : d <= 64 ? '+' : d <= 128 ? '#' : '@';
+    }
+    out += "|\n";
+  }
+  if (!out.empty()) out.pop_back();
+  return out;
 }
 
 Image diff_image(const Image& actual, const Image& expected, const CompareOptions& options) {

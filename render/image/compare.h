@@ -50,6 +50,14 @@ struct CompareResult {
 /// throws gs::Error only for an internally inconsistent Image (pixels.size() wrong).
 CompareResult compare(const Image& actual, const Image& expected, const CompareOptions& options = {});
 
+/// A coarse ASCII map of where the images differ, for logs that cannot show pictures (Magnum style):
+/// at most `columns` characters wide, one character per cell of w x 2w pixels showing the cell's
+/// largest per-pixel difference: ' ' none, '.' within max_delta, then ':' <= 16, '+' <= 64,
+/// '#' <= 128, '@' above. Framed with '|'; empty for images of different size. compare() appends
+/// it to the message of a failed comparison.
+std::string delta_map(const Image& actual, const Image& expected, const CompareOptions& options = {},
+                      int columns = 48);
+
 /// A diff picture of the size of `expected`, RGB: the expected image faded to grey
 /// (grey = 0.25 * luma, i.e. 0-64 of 255, so the picture stays recognisable but dark), with
 /// pixels whose difference exceeds options.max_delta in bright red (255,0,0) and pixels that

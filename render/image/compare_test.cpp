@@ -158,3 +158,24 @@ TEST(DiffImage, SizeMismatchMarksOutsideOverlap) {
   EXPECT_EQ(d.row(3)[0], 255);  // row 3 exists only in expected
   EXPECT_EQ(d.row(3)[1], 0);
 }
+
+TEST(DeltaMap, MarksTheShiftedSquare) {
+  // 64 px wide with 16 columns: cells of 4x8 px, 8 rows. The square spans rows 20-29 (cell rows
+  // 2-3) and differs in columns 20-22 (cell 5) and 30-32 (cells 7 and 8), by 255 ('@').
+  const std::string map = gs::render::delta_map(square_at(23), square_at(20), {}, 16);
+  const std::string want =
+      "  |                |\n"
+      "  |                |\n"
+      "  |     @ @@       |\n"
+      "  |     @ @@       |\n"
+      "  |                |\n"
+      "  |                |\n"
+      "  |                |\n"
+      "  |                |";
+  EXPECT_EQ(map, want);
+  const std::string wide = gs::render::delta_map(square_at(23), square_at(20));  // 48 columns
+  EXPECT_NE(gs::render::compare(square_at(23), square_at(20)).message.find(wide), std::string::npos);
+  EXPECT_EQ(gs::render::delta_map(solid(4, 4, 0, 0, 0), solid(4, 5, 0, 0, 0)), "");
+  // 64 px in at most 48 columns: cells of 2 px, so 32 columns, none past the image.
+  EXPECT_EQ(wide.find('\n'), std::string::size_type{2 + 32 + 2});
+}
