@@ -69,6 +69,7 @@ struct Band {
   std::string label;
   std::vector<double> x, lower, upper;
   Color color{0, 0, 1, 0.2};
+  bool in_legend = true;  ///< false: the label names the band in the CSV only
 };
 
 /// A shaded interval x0 <= x <= x1 over the full height of the panel (regather periods).

@@ -553,7 +553,7 @@ class Painter {
     for (const auto& s : p.scatters)
       if (!s.label.empty()) e.push_back({LegendEntry::Kind::marker, s.label, {}, s.color, s.marker});
     for (const auto& b : p.bands)
-      if (!b.label.empty()) e.push_back({LegendEntry::Kind::fill, b.label, {}, b.color, {}});
+      if (!b.label.empty() && b.in_legend) e.push_back({LegendEntry::Kind::fill, b.label, {}, b.color, {}});
     for (const auto& l : p.ref_lines)
       if (!l.label.empty()) e.push_back({LegendEntry::Kind::line, l.label, l.stroke, {}, {}});
     std::set<std::string> seen;

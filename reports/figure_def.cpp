@@ -1,0 +1,319 @@
+// SPDX-License-Identifier: MIT
+#include "reports/figure_def.h"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <set>
+#include <toml++/toml.h>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "reports/run_table.h"
+
+namespace gs::reports {
+
+const RunSpec* FigureSpec::find_run(const std::string& id) const {
+  for (const RunSpec& r : runs)
+    if (r.id == id) return &r;
+  return nullptr;
+}
+
+namespace {
+
+class Reader {
+ public:
+  explicit Reader(std::string source) : src_(std::move(source)) {}
+
+  [[noreturn]] void fail(const toml::node* n, const std::string& key, const std::string& msg) const {
+    input_error(src_, n ? static_cast<long>(n->source().begin.line) : 0, key, msg);
+  }
+
+  void known(const toml::table& t, std::initializer_list<const char*> keys, const std::string& prefix) const {
+    for (const auto& [k, v] : t) {
+      std::string_view name = k.str();
+      if (std::none_of(keys.begin(), keys.end(), [&](const char* x) { return name == x; }))
+        fail(&v, prefix + std::string(name), "unknown key");
+    }
+  }
+
+  const toml::node* get(const toml::table& t, const char* key) const { return t.get(key); }
+
+  std::string str(const toml::table& t, const char* key, const std::string& prefix, std::string def = {},
+                  bool required = false) const {
+    const toml::node* n = t.get(key);
+    if (!n) {
+      if (required) fail(&t, prefix + key, "is required");
+      return def;
+    }
+    if (!n->is_string()) fail(n, prefix + key, "must be a string");
+    return std::string(n->as_string()->get());
+  }
+
+  double num(const toml::table& t, const char* key, const std::string& prefix, double def) const {
+    const toml::node* n = t.get(key);
+    if (!n) return def;
+    if (n->is_integer()) return static_cast<double>(n->as_integer()->get());
+    if (n->is_floating_point()) {
+      double v = n->as_floating_point()->get();
+      if (!std::isfinite(v)) fail(n, prefix + key, "must be a finite number");
+      return v;
+    }
+    fail(n, prefix + key, "must be a number");
+  }
+
+  std::optional<double> opt_num(const toml::table& t, const char* key, const std::string& prefix) const {
+    if (!t.get(key)) return std::nullopt;
+    return num(t, key, prefix, 0);
+  }
+
+  bool boolean(const toml::table& t, const char* key, const std::string& prefix, bool def) const {
+    const toml::node* n = t.get(key);
+    if (!n) return def;
+    if (!n->is_boolean()) fail(n, prefix + key, "must be true or false");
+    return n->as_boolean()->get();
+  }
+
+  // Parses with one of the gs::plot parse_* functions; its gs::Error gets the location.
+  template <class F>
+  auto parsed(const toml::table& t, const char* key, const std::string& prefix, F parse) const
+      -> std::optional<decltype(parse(std::string_view{}))> {
+    const toml::node* n = t.get(key);
+    if (!n) return std::nullopt;
+    if (!n->is_string()) fail(n, prefix + key, "must be a string");
+    try {
+      return parse(n->as_string()->get());
+    } catch (const Error& e) {
+      fail(n, prefix + key, e.what());
+    }
+  }
+
+  std::vector<const toml::table*> tables(const toml::table& t, const char* key, const std::string& prefix) const {
+    std::vector<const toml::table*> out;
+    const toml::node* n = t.get(key);
+    if (!n) return out;
+    const toml::array* a = n->as_array();
+    if (!a) fail(n, prefix + key, fmt::format("must be an array of tables ([[{}{}]])", prefix, key));
+    for (const toml::node& e : *a) {
+      if (!e.is_table()) fail(&e, prefix + key, "must be an array of tables");
+      out.push_back(e.as_table());
+    }
+    return out;
+  }
+
+  long line(const toml::table& t) const { return static_cast<long>(t.source().begin.line); }
+  const std::string& source() const { return src_; }
+
+ private:
+  std::string src_;
+};
+
+plot::Stroke stroke(const Reader& r, const toml::table& t, const std::string& p, plot::Stroke def) {
+  if (auto c = r.parsed(t, "color", p, plot::parse_color)) def.color = *c;
+  def.width_pt = r.num(t, "width", p, def.width_pt);
+  if (def.width_pt <= 0) r.fail(t.get("width"), p + "width", "must be positive");
+  if (auto d = r.parsed(t, "dash", p, plot::parse_dash)) def.dash = *d;
+  return def;
+}
+
+void check_column(const Reader& r, const toml::table& t, const char* key, const std::string& p,
+                  const std::string& column) {
+  const auto& cols = run_table_columns();
+  if (std::find(cols.begin(), cols.end(), column) == cols.end()) {
+    std::string list;
+    for (const auto& c : cols) list += (list.empty() ? "" : ", ") + c;
+    r.fail(t.get(key), p + key, fmt::format("unknown column '{}' (columns: {})", column, list));
+  }
+}
+
+void check_run(const Reader& r, const FigureSpec& f, const toml::table& t, const std::string& p, const std::string& id) {
+  if (!f.find_run(id)) r.fail(t.get("run"), p + "run", fmt::format("no [[run]] has id '{}'", id));
+}
+
+}  // namespace
+
+FigureSpec parse_figure_spec(const std::string& text, const std::string& source) {
+  Reader r(source);
+  toml::table doc;
+  try {
+    doc = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    input_error(source, static_cast<long>(e.source().begin.line), "", std::string(e.description()));
+  }
+  r.known(doc, {"figure", "run", "panel"}, "");
+  FigureSpec f;
+  f.source = source;
+
+  const toml::node* fig_node = doc.get("figure");
+  if (!fig_node || !fig_node->is_table()) r.fail(&doc, "figure", "a [figure] table is required");
+  const toml::table& ft = *fig_node->as_table();
+  r.known(ft, {"name", "title", "caption", "width_pt", "height_pt", "share_x", "quick_duration_s", "quick_seeds"}, "figure.");
+  f.name = r.str(ft, "name", "figure.", {}, true);
+  if (f.name.empty() || f.name.find_first_of("/\\ ") != std::string::npos)
+    r.fail(ft.get("name"), "figure.name", "must be a non-empty file name without '/', '\\' or spaces");
+  f.title = r.str(ft, "title", "figure.");
+  f.caption = r.str(ft, "caption", "figure.");
+  f.width_pt = r.num(ft, "width_pt", "figure.", f.width_pt);
+  if (f.width_pt < 100 || f.width_pt > 5000) r.fail(ft.get("width_pt"), "figure.width_pt", "must be in [100, 5000]");
+  f.height_pt = r.num(ft, "height_pt", "figure.", f.height_pt);
+  if (f.height_pt != 0 && (f.height_pt < 100 || f.height_pt > 5000))
+    r.fail(ft.get("height_pt"), "figure.height_pt", "must be 0 (automatic) or in [100, 5000]");
+  f.share_x = r.boolean(ft, "share_x", "figure.", f.share_x);
+  f.quick_duration_s = r.num(ft, "quick_duration_s", "figure.", f.quick_duration_s);
+  if (f.quick_duration_s <= 0) r.fail(ft.get("quick_duration_s"), "figure.quick_duration_s", "must be positive");
+  double qs = r.num(ft, "quick_seeds", "figure.", f.quick_seeds);
+  if (qs < 1 || qs != std::floor(qs)) r.fail(ft.get("quick_seeds"), "figure.quick_seeds", "must be a positive integer");
+  f.quick_seeds = static_cast<int>(qs);
+
+  // Runs.
+  std::set<std::string> ids;
+  auto runs = r.tables(doc, "run", "");
+  if (runs.empty()) r.fail(&doc, "run", "at least one [[run]] is required");
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const toml::table& t = *runs[i];
+    const std::string p = fmt::format("run[{}].", i + 1);
+    r.known(t, {"id", "scenario", "overrides", "seeds", "seed_count"}, p);
+    RunSpec run;
+    run.line = r.line(t);
+    run.id = r.str(t, "id", p, {}, true);
+    if (run.id.empty()) r.fail(t.get("id"), p + "id", "must not be empty");
+    if (!ids.insert(run.id).second) r.fail(t.get("id"), p + "id", fmt::format("run id '{}' is used twice", run.id));
+    run.scenario = r.str(t, "scenario", p, {}, true);
+    if (const toml::node* n = t.get("overrides")) {
+      const toml::array* a = n->as_array();
+      if (!a) r.fail(n, p + "overrides", "must be an array of \"key=value\" strings");
+      for (const toml::node& e : *a) {
+        if (!e.is_string()) r.fail(&e, p + "overrides", "must be an array of \"key=value\" strings");
+        std::string s(e.as_string()->get());
+        if (s.find('=') == std::string::npos) r.fail(&e, p + "overrides", fmt::format("'{}' is not key=value", s));
+        run.overrides.push_back(std::move(s));
+      }
+    }
+    if (t.get("seeds") && t.get("seed_count")) r.fail(t.get("seed_count"), p + "seed_count", "give seeds or seed_count, not both");
+    if (const toml::node* n = t.get("seeds")) {
+      const toml::array* a = n->as_array();
+      if (!a || a->empty()) r.fail(n, p + "seeds", "must be a non-empty array of non-negative integers");
+      for (const toml::node& e : *a) {
+        if (!e.is_integer() || e.as_integer()->get() < 0) r.fail(&e, p + "seeds", "must be non-negative integers");
+        run.seeds.push_back(static_cast<unsigned long long>(e.as_integer()->get()));
+      }
+    }
+    if (t.get("seed_count")) {
+      double n = r.num(t, "seed_count", p, 0);
+      if (n < 1 || n > 10000 || n != std::floor(n)) r.fail(t.get("seed_count"), p + "seed_count", "must be an integer in [1, 10000]");
+      for (int s = 1; s <= static_cast<int>(n); ++s) run.seeds.push_back(static_cast<unsigned long long>(s));
+    }
+    f.runs.push_back(std::move(run));
+  }
+
+  // Panels.
+  auto panels = r.tables(doc, "panel", "");
+  if (panels.empty()) r.fail(&doc, "panel", "at least one [[panel]] is required");
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    const toml::table& t = *panels[i];
+    const std::string p = fmt::format("panel[{}].", i + 1);
+    r.known(t, {"title", "x_label", "y_label", "x_csv", "y_csv", "x_min", "x_max", "y_min", "y_max", "legend", "grid",
+                "series", "span", "hline", "vline"},
+            p);
+    PanelSpec ps;
+    ps.title = r.str(t, "title", p);
+    ps.x_label = r.str(t, "x_label", p);
+    ps.y_label = r.str(t, "y_label", p);
+    ps.x_csv = r.str(t, "x_csv", p);
+    ps.y_csv = r.str(t, "y_csv", p);
+    ps.x_min = r.opt_num(t, "x_min", p);
+    ps.x_max = r.opt_num(t, "x_max", p);
+    ps.y_min = r.opt_num(t, "y_min", p);
+    ps.y_max = r.opt_num(t, "y_max", p);
+    if (ps.x_min && ps.x_max && !(*ps.x_min < *ps.x_max)) r.fail(t.get("x_max"), p + "x_max", "must be greater than x_min");
+    if (ps.y_min && ps.y_max && !(*ps.y_min < *ps.y_max)) r.fail(t.get("y_max"), p + "y_max", "must be greater than y_min");
+    if (auto l = r.parsed(t, "legend", p, plot::parse_legend_position)) ps.legend = *l;
+    ps.grid = r.boolean(t, "grid", p, false);
+
+    auto series = r.tables(t, "series", p);
+    for (std::size_t k = 0; k < series.size(); ++k) {
+      const toml::table& st = *series[k];
+      const std::string q = fmt::format("{}series[{}].", p, k + 1);
+      r.known(st, {"run", "x", "y", "x_scale", "x_offset", "y_scale", "y_offset", "label", "color", "width", "dash",
+                   "kind", "marker", "size", "band", "band_color"},
+              q);
+      SeriesSpec s;
+      s.line = r.line(st);
+      s.run = r.str(st, "run", q, {}, true);
+      check_run(r, f, st, q, s.run);
+      s.x.column = r.str(st, "x", q, "t_s");
+      check_column(r, st, "x", q, s.x.column);
+      s.y.column = r.str(st, "y", q, {}, true);
+      check_column(r, st, "y", q, s.y.column);
+      s.x.scale = r.num(st, "x_scale", q, 1);
+      s.x.offset = r.num(st, "x_offset", q, 0);
+      s.y.scale = r.num(st, "y_scale", q, 1);
+      s.y.offset = r.num(st, "y_offset", q, 0);
+      s.label = r.str(st, "label", q);
+      s.stroke = stroke(r, st, q, s.stroke);
+      std::string kind = r.str(st, "kind", q, "line");
+      if (kind == "line") s.kind = SeriesSpec::Kind::line;
+      else if (kind == "scatter") s.kind = SeriesSpec::Kind::scatter;
+      else r.fail(st.get("kind"), q + "kind", fmt::format("'{}' is not line or scatter", kind));
+      if (auto m = r.parsed(st, "marker", q, plot::parse_marker)) s.marker = *m;
+      s.marker_size_pt = r.num(st, "size", q, s.marker_size_pt);
+      if (s.marker_size_pt <= 0) r.fail(st.get("size"), q + "size", "must be positive");
+      s.band = r.boolean(st, "band", q, false);
+      s.band_color = r.parsed(st, "band_color", q, plot::parse_color);
+      ps.series.push_back(std::move(s));
+    }
+    auto spans = r.tables(t, "span", p);
+    for (std::size_t k = 0; k < spans.size(); ++k) {
+      const toml::table& st = *spans[k];
+      const std::string q = fmt::format("{}span[{}].", p, k + 1);
+      r.known(st, {"run", "column", "x", "x_scale", "x_offset", "label", "color"}, q);
+      SpanSpec s;
+      s.line = r.line(st);
+      s.run = r.str(st, "run", q, {}, true);
+      check_run(r, f, st, q, s.run);
+      s.column = r.str(st, "column", q, s.column);
+      check_column(r, st, "column", q, s.column);
+      s.x = r.str(st, "x", q, s.x);
+      check_column(r, st, "x", q, s.x);
+      s.x_scale = r.num(st, "x_scale", q, 1);
+      s.x_offset = r.num(st, "x_offset", q, 0);
+      s.label = r.str(st, "label", q);
+      if (auto c = r.parsed(st, "color", q, plot::parse_color)) s.color = *c;
+      ps.spans.push_back(std::move(s));
+    }
+    for (const char* key : {"hline", "vline"}) {
+      auto lines = r.tables(t, key, p);
+      for (std::size_t k = 0; k < lines.size(); ++k) {
+        const toml::table& lt = *lines[k];
+        const std::string q = fmt::format("{}{}[{}].", p, key, k + 1);
+        r.known(lt, {"value", "label", "color", "width", "dash"}, q);
+        RefLineSpec l;
+        l.orientation = key[0] == 'h' ? plot::RefLine::Orientation::horizontal : plot::RefLine::Orientation::vertical;
+        if (!lt.get("value")) r.fail(&lt, q + "value", "is required");
+        l.value = r.num(lt, "value", q, 0);
+        l.label = r.str(lt, "label", q);
+        l.stroke = stroke(r, lt, q, l.stroke);
+        ps.ref_lines.push_back(std::move(l));
+      }
+    }
+    if (ps.series.empty() && ps.ref_lines.empty())
+      r.fail(&t, p + "series", "a panel needs at least one [[panel.series]] or reference line");
+    f.panels.push_back(std::move(ps));
+  }
+  return f;
+}
+
+FigureSpec load_figure_spec_file(const std::string& path) { return parse_figure_spec(read_file(path), path); }
+
+FigureSpec load_figure_spec(const std::string& name) {
+  if (name.find('/') != std::string::npos || (name.size() > 5 && name.substr(name.size() - 5) == ".toml"))
+    return load_figure_spec_file(name);
+  std::string names;
+  for (const BuiltinFigure& b : builtin_figures()) {
+    if (name == b.name) return parse_figure_spec(b.toml, std::string("builtin:") + b.name);
+    names += (names.empty() ? "" : ", ") + std::string(b.name);
+  }
+  throw Error(fmt::format("unknown figure '{}' (built-in figures: {}; or give a path to a .toml file)", name, names));
+}
+
+}  // namespace gs::reports

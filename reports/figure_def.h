@@ -1,0 +1,136 @@
+// SPDX-License-Identifier: MIT
+// Figure definitions: which runs a figure needs and how their columns become plot series.
+//
+// Why it exists: the paper's figures are data, not code (issue 4): a TOML file in
+// reports/figures/ names the scenarios, parameter overrides and seeds to run, which trajectory
+// columns go on which axes, and the labels and colours (chosen as in the paper). This header
+// holds the parsed form; figure_build.h turns it plus run tables into a gs::plot::Figure.
+//
+// File format (every key is checked: unknown keys, wrong types and dangling references are
+// errors naming the file and line):
+//
+//   [figure]
+//   name = "fig2"                 # output files DIR/fig2.{png,svg,pdf,csv}
+//   title = "..."                 # optional
+//   caption = "..."               # for the report
+//   width_pt = 560                # optional; height_pt = 0 means automatic
+//   share_x = true                # stacked panels share the x axis
+//   quick_duration_s = 8          # --quick: runs last at most this long (default 10 s)
+//   quick_seeds = 2               # --quick: at most this many seeds per run (default 2)
+//
+//   [[run]]
+//   id = "c58"                    # referenced by series and spans
+//   scenario = "door"             # built-in scenario name or TOML path
+//   overrides = ["controller.C=0.625", "run.duration_s=30"]
+//   seeds = [1, 2, 3]             # or seed_count = 10 (seeds 1..10); default: the scenario's
+//
+//   [[panel]]
+//   x_label = "Time (s)"   y_label = "θ (°)"   x_csv = "t_s"   y_csv = "theta_deg"
+//   x_min = 0   x_max = 30   y_min/y_max   legend = "upper-left"   grid = false   title = ""
+//     [[panel.series]]
+//     run = "c58"   x = "t_s"   y = "tilt_deg"      # columns of the run's table
+//     y_scale = 1   y_offset = 0   x_scale = 1   x_offset = 0   # value = column * scale + offset
+//     label = "C = 5L/8"   color = "green"   width = 1.5   dash = "solid"
+//     kind = "line"                # or "scatter" (marker = "circle", size = 4)
+//     band = true                  # with several seeds: mean line and a mean ± sd band
+//     band_color = "#00990033"     # default: the line colour at 20 % opacity
+//     [[panel.span]]               # shaded where a 0/1 column is 1 (regather periods)
+//     run = "c100"   column = "regather"   x = "t_s"   label = "variance control"   color = "..."
+//     [[panel.hline]]  /  [[panel.vline]]
+//     value = 0   label = "Goal"   color = "green"   width = 1.5   dash = "dashed"
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "reports/plot/figure.h"
+
+namespace gs::reports {
+
+struct RunSpec {
+  std::string id;
+  std::string scenario;
+  std::vector<std::string> overrides;
+  std::vector<unsigned long long> seeds;  ///< empty: one run with the scenario's own seed
+  long line = 0;                          ///< where it is defined, for error messages
+};
+
+struct ColumnRef {
+  std::string column;
+  double scale = 1, offset = 0;  ///< plotted value = column value * scale + offset
+};
+
+struct SeriesSpec {
+  std::string run;
+  ColumnRef x, y;
+  std::string label;
+  enum class Kind { line, scatter } kind = Kind::line;
+  plot::Stroke stroke;
+  plot::Marker marker = plot::Marker::circle;
+  double marker_size_pt = 4;
+  bool band = false;
+  std::optional<plot::Color> band_color;
+  long line = 0;
+};
+
+struct SpanSpec {
+  std::string run;
+  std::string column = "regather";
+  std::string x = "t_s";
+  double x_scale = 1, x_offset = 0;
+  std::string label;
+  plot::Color color = plot::colors::light_red;
+  long line = 0;
+};
+
+struct RefLineSpec {
+  plot::RefLine::Orientation orientation = plot::RefLine::Orientation::horizontal;
+  double value = 0;
+  std::string label;
+  plot::Stroke stroke{plot::colors::green, 1.5, plot::Dash::dashed};
+};
+
+struct PanelSpec {
+  std::string title, x_label, y_label, x_csv, y_csv;
+  std::optional<double> x_min, x_max, y_min, y_max;
+  plot::LegendPosition legend = plot::LegendPosition::upper_right;
+  bool grid = false;
+  std::vector<SeriesSpec> series;
+  std::vector<SpanSpec> spans;
+  std::vector<RefLineSpec> ref_lines;
+};
+
+struct FigureSpec {
+  std::string name, title, caption;
+  double width_pt = 560, height_pt = 0;
+  bool share_x = true;
+  double quick_duration_s = 10;
+  int quick_seeds = 2;
+  std::vector<RunSpec> runs;
+  std::vector<PanelSpec> panels;
+  std::string source;  ///< file name (or "builtin:NAME") for error messages
+
+  const RunSpec* find_run(const std::string& id) const;
+};
+
+/// Parses a figure definition. Throws gs::Error "SOURCE:LINE: field 'KEY': message" for TOML
+/// syntax errors, unknown keys, wrong types, bad colours, unknown runs and unknown columns
+/// (columns are checked against run_table_columns()).
+FigureSpec parse_figure_spec(const std::string& toml_text, const std::string& source);
+
+/// Reads and parses a figure definition file.
+FigureSpec load_figure_spec_file(const std::string& path);
+
+struct BuiltinFigure {
+  const char* name;
+  const char* toml;
+};
+/// The definitions in reports/figures/*.toml, embedded at build time.
+const std::vector<BuiltinFigure>& builtin_figures();
+
+/// A built-in figure by name, or a definition file by path (anything with a '/' or ending in
+/// ".toml"). Throws gs::Error listing the built-in names when NAME is unknown.
+FigureSpec load_figure_spec(const std::string& name_or_path);
+
+}  // namespace gs::reports
