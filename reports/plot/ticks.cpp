@@ -75,7 +75,8 @@ Limits auto_limits(double lo, double hi, int max_ticks) {
   if (max_ticks < 2) max_ticks = 2;
   Step s = nice((hi - lo) / (max_ticks - 1));
   double step = s.value();
-  const double fuzz = 1e-9;
+  // Data within 0.1 % of a step beyond a tick end on that tick (-2.5e-6 gives 0, not -10).
+  const double fuzz = 1e-3;
   Limits l;
   l.lo = s.multiple(static_cast<long long>(std::floor(lo / step + fuzz)));
   l.hi = s.multiple(static_cast<long long>(std::ceil(hi / step - fuzz)));

@@ -87,6 +87,11 @@ TEST(AutoLimits, WidenToTicks) {
   l = auto_limits(-0.3, 1.7);
   EXPECT_DOUBLE_EQ(l.lo, -0.5);
   EXPECT_DOUBLE_EQ(l.hi, 2.0);
+  l = auto_limits(-2.5e-6, 59.1);  // a hair below a tick ends on it (step 10)
+  EXPECT_DOUBLE_EQ(l.lo, 0);
+  EXPECT_DOUBLE_EQ(l.hi, 60);
+  l = auto_limits(-0.2, 59.1);  // clearly below: one step more
+  EXPECT_DOUBLE_EQ(l.lo, -10);
   l = auto_limits(10, 30);  // already on ticks: unchanged
   EXPECT_DOUBLE_EQ(l.lo, 10);
   EXPECT_DOUBLE_EQ(l.hi, 30);

@@ -1,0 +1,162 @@
+// SPDX-License-Identifier: MIT
+#include "reports/figure_run.h"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/progress.h"
+#include "reports/plot/csv_export.h"
+#include "reports/plot/render.h"
+
+namespace gs::reports {
+
+// add_derived_columns() recognises regather by this value of the mode column.
+static_assert(static_cast<int>(Mode::regather) == 2, "run_table.cpp's kRegatherMode must match core's Mode");
+
+RunTable table_from_rows(const std::vector<TrajectoryRow>& rows) {
+  const std::size_t n = rows.size();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto col = [&](auto get) {
+    std::vector<double> v(n);
+    for (std::size_t i = 0; i < n; ++i) v[i] = get(rows[i]);
+    return v;
+  };
+  RunTable t;
+  t.add("step", col([](const TrajectoryRow& r) { return static_cast<double>(r.step); }));
+  t.add("t_s", col([](const TrajectoryRow& r) { return r.t_s; }));
+  t.add("mode", col([](const TrajectoryRow& r) { return static_cast<double>(static_cast<int>(r.mode)); }));
+  t.add("object_x_m", col([](const TrajectoryRow& r) { return r.object.x_m; }));
+  t.add("object_y_m", col([](const TrajectoryRow& r) { return r.object.y_m; }));
+  t.add("object_theta_rad", col([](const TrajectoryRow& r) { return r.object.theta_rad; }));
+  t.add("mean_x_m", col([](const TrajectoryRow& r) { return r.swarm.mean_m.x; }));
+  t.add("mean_y_m", col([](const TrajectoryRow& r) { return r.swarm.mean_m.y; }));
+  t.add("var_x_m2", col([](const TrajectoryRow& r) { return r.swarm.var_x_m2; }));
+  t.add("var_y_m2", col([](const TrajectoryRow& r) { return r.swarm.var_y_m2; }));
+  t.add("cov_xy_m2", col([](const TrajectoryRow& r) { return r.swarm.cov_xy_m2; }));
+  t.add("goal_x_m", col([](const TrajectoryRow& r) { return r.goal_m.x; }));
+  t.add("goal_y_m", col([](const TrajectoryRow& r) { return r.goal_m.y; }));
+  t.add("u_x_N", col([](const TrajectoryRow& r) { return r.u_N.x; }));
+  t.add("u_y_N", col([](const TrajectoryRow& r) { return r.u_N.y; }));
+  t.add("n_contact", col([](const TrajectoryRow& r) { return static_cast<double>(r.n_contact); }));
+  t.add("torque_input_Nm", col([](const TrajectoryRow& r) { return r.torque_input_Nm; }));
+  t.add("torque_contact_Nm", col([](const TrajectoryRow& r) { return r.torque_contact_Nm; }));
+  t.add("target_theta_rad", col([](const TrajectoryRow& r) { return r.target_theta_rad; }));
+  t.add("line_a", col([&](const TrajectoryRow& r) { return r.has_line ? r.line.a : nan; }));
+  t.add("line_b", col([&](const TrajectoryRow& r) { return r.has_line ? r.line.b : nan; }));
+  t.add("line_c", col([&](const TrajectoryRow& r) { return r.has_line ? r.line.c : nan; }));
+  t.add("vmean_x_mps", col([](const TrajectoryRow& r) { return r.swarm.mean_velocity_mps.x; }));
+  t.add("vmean_y_mps", col([](const TrajectoryRow& r) { return r.swarm.mean_velocity_mps.y; }));
+  add_derived_columns(t);
+  return t;
+}
+
+std::vector<FigureJob> figure_jobs(const FigureSpec& spec, bool quick) {
+  std::vector<FigureJob> jobs;
+  for (std::size_t i = 0; i < spec.runs.size(); ++i) {
+    const RunSpec& run = spec.runs[i];
+    Scenario base;
+    try {
+      base = load_scenario(run.scenario, run.overrides);
+    } catch (const Error& e) {
+      input_error(spec.source, run.line, fmt::format("run[{}]", i + 1),
+                  fmt::format("run '{}': {}", run.id, e.what()));
+    }
+    if (quick) base.run.duration_s = std::min(base.run.duration_s, spec.quick_duration_s);
+    std::vector<unsigned long long> seeds = run.seeds;
+    if (seeds.empty()) seeds.push_back(base.run.seed);
+    if (quick && seeds.size() > static_cast<std::size_t>(spec.quick_seeds)) seeds.resize(static_cast<std::size_t>(spec.quick_seeds));
+    for (std::size_t k = 0; k < seeds.size(); ++k) {
+      FigureJob job{run.id, k, base};
+      job.scenario.run.seed = seeds[k];
+      jobs.push_back(std::move(job));
+    }
+  }
+  return jobs;
+}
+
+RunTables run_figure_jobs(const std::vector<FigureJob>& jobs, const FigureRunOptions& options) {
+  RunTables out;
+  for (const FigureJob& j : jobs) {
+    auto& v = out[j.run_id];
+    if (v.size() <= j.seed_index) v.resize(j.seed_index + 1);
+  }
+  int threads = options.jobs > 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::max(1, std::min<int>(threads, static_cast<int>(jobs.size())));
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex mu;
+  std::exception_ptr error;
+  auto worker = [&] {
+    for (;;) {
+      {
+        std::lock_guard<std::mutex> lock(mu);
+        if (error) return;
+      }
+      std::size_t i = next.fetch_add(1);
+      if (i >= jobs.size()) return;
+      try {
+        RunOptions ro;
+        ro.quiet = true;
+        ro.keep_rows = true;
+        RunResult r = run_scenario(jobs[i].scenario, ro);
+        RunTable t = table_from_rows(r.rows);
+        std::lock_guard<std::mutex> lock(mu);
+        out[jobs[i].run_id][jobs[i].seed_index] = std::move(t);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mu);
+        if (!error) error = std::current_exception();
+      }
+      done.fetch_add(1);
+    }
+  };
+  Progress progress("simulations", static_cast<long>(jobs.size()), options.quiet);
+  std::vector<std::thread> pool;
+  for (int k = 0; k < threads; ++k) pool.emplace_back(worker);
+  while (done.load() < jobs.size()) {
+    {
+      std::lock_guard<std::mutex> lock(mu);
+      if (error) break;
+    }
+    progress.update(static_cast<long>(done.load()));
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  for (auto& t : pool) t.join();
+  progress.finish();
+  if (error) std::rethrow_exception(error);
+  return out;
+}
+
+std::vector<std::string> write_figure_files(const plot::Figure& figure, const std::string& out_dir,
+                                            const std::string& name) {
+  make_dirs(out_dir);
+  std::vector<std::string> paths;
+  for (const char* ext : {".png", ".svg", ".pdf"}) {
+    std::string p = out_dir + "/" + name + ext;
+    plot::save(figure, p);
+    paths.push_back(p);
+  }
+  std::string csv = out_dir + "/" + name + ".csv";
+  plot::write_figure_csv(figure, csv);
+  paths.push_back(csv);
+  return paths;
+}
+
+std::vector<std::string> render_figure(const FigureSpec& spec, const std::string& out_dir,
+                                       const FigureRunOptions& options) {
+  std::vector<FigureJob> jobs = figure_jobs(spec, options.quick);
+  RunTables tables = run_figure_jobs(jobs, options);
+  plot::Figure fig = build_figure(spec, tables);
+  plot::validate(fig);
+  return write_figure_files(fig, out_dir, spec.name);
+}
+
+}  // namespace gs::reports
