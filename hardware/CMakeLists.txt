@@ -20,14 +20,12 @@ target_link_libraries(gs_hardware_cli INTERFACE gs_hardware)
 
 gs_add_test(hardware_test
   SOURCES light_mask_test.cpp light_rig_test.cpp tracker_test.cpp signal_guard_test.cpp
-  LIBS gs_hardware
-  LABELS cpu hardware)
+  LIBS gs_hardware)
 
 # The command line, run as a process against the fake firmware.
 gs_add_test(hardware_cli_test
   SOURCES cli/lights_command_test.cpp
-  LIBS gs_hardware
-  LABELS cpu hardware)
+  LIBS gs_hardware)
 target_compile_definitions(hardware_cli_test PRIVATE GS_BINARY="$<TARGET_FILE:globalswarm>")
 add_dependencies(hardware_cli_test globalswarm)
 

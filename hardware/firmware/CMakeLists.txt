@@ -12,8 +12,7 @@ set_target_properties(gs_hardware_protocol PROPERTIES C_STANDARD 99 C_STANDARD_R
 
 gs_add_test(hardware_protocol_test
   SOURCES protocol_test.cpp
-  LIBS gs_hardware_protocol
-  LABELS cpu hardware)
+  LIBS gs_hardware_protocol)
 
 find_program(GS_AVR_GCC avr-gcc)
 find_program(GS_AVR_OBJCOPY avr-objcopy)

@@ -10,6 +10,7 @@
  * and the reset leaves the pins as inputs, which the relay board reads as off (pulled up). */
 #include <avr/interrupt.h>
 #include <avr/io.h>
+#include <avr/sleep.h>
 #include <avr/wdt.h>
 #include <stdint.h>
 #include <util/atomic.h>
@@ -158,6 +159,7 @@ int main(void) {
   uart_init();
   timer_init();
   gsl_linebuf_init(&lb);
+  set_sleep_mode(SLEEP_MODE_IDLE);
   sei();
   wdt_enable(WDT_PERIOD);
 
@@ -192,5 +194,15 @@ int main(void) {
       n = gsl_format_timeout(out, sizeof out);
       uart_put(out, n);
     }
+    /* Idle until the next interrupt (the 1 ms tick or a received byte). The check and the
+     * sleep are atomic: sei takes effect after the next instruction, which is the sleep. */
+    cli();
+    if (g_rx_tail == g_rx_head) {
+      sleep_enable();
+      sei();
+      sleep_cpu();
+      sleep_disable();
+    }
+    sei();
   }
 }

@@ -7,7 +7,16 @@
 #include <filesystem>
 #include <string>
 
+#include <pty.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+
 #include "hardware/firmware/sim/avr_sim.h"
+#include "hardware/light_rig.h"
 
 #ifndef GS_FIRMWARE_ELF
 #error "GS_FIRMWARE_ELF must name the built firmware"
@@ -95,13 +104,15 @@ TEST_F(Booted, MalformedLinesAreRejectedAndChangeNothing) {
   EXPECT_EQ(ask(sim, "P 9"), "PONG 9");  // still in sync after all of that
 }
 
+// Long phases avoid NE and SE: their pins (D2, D3) are INT0/INT1, and simavr polls a LOW level
+// there every few cycles, which makes the idle firmware simulate ~50x slower (measured).
 TEST_F(Booted, SilenceSwitchesOffAfterOneSecondAndSaysTimeoutOnce) {
-  ASSERT_EQ(ask(sim, "L 0x03 1"), "OK 3 1");
+  ASSERT_EQ(ask(sim, "L 0x11 1"), "OK 17 1");
   // Keep-alives every 0.5 s hold the lights for 2 s.
   for (int i = 0; i < 4; ++i) {
     sim.run_for(0.5);
     ASSERT_EQ(ask(sim, "P " + std::to_string(10 + i)), "PONG " + std::to_string(10 + i));
-    ASSERT_EQ(sim.light_mask(), 0x03) << i;
+    ASSERT_EQ(sim.light_mask(), 0x11) << i;
   }
   const double last = sim.time_s();
   SimLine l;
@@ -136,7 +147,7 @@ TEST_F(Booted, InvalidLinesDoNotKeepTheLightsOn) {
 }
 
 TEST_F(Booted, WatchdogResetsAHungFirmware) {
-  ASSERT_EQ(ask(sim, "L 0xff 1"), "OK 255 1");
+  ASSERT_EQ(ask(sim, "L 0xc5 1"), "OK 197 1");
   sim.hang();
   const double t0 = sim.time_s();
   SimLine l;
@@ -155,11 +166,88 @@ TEST_F(Booted, WatchdogResetsAHungFirmware) {
 
 TEST_F(Booted, BurstOfRequestResponseCommands) {
   int answered = 0;
-  for (int i = 0; i < 200; ++i)
-    if (ask(sim, "L " + std::to_string(i % 256) + " " + std::to_string(i)) ==
-        "OK " + std::to_string(i % 256) + " " + std::to_string(i))
+  for (int i = 0; i < 200; ++i) {
+    const int m = i & 0xf5;  // not NE/SE, see above
+    if (ask(sim, "L " + std::to_string(m) + " " + std::to_string(i)) ==
+        "OK " + std::to_string(m) + " " + std::to_string(i))
       ++answered;
+  }
   EXPECT_EQ(answered, 200);
+}
+
+// The host driver (LightRig over termios) against the firmware, through a pseudo-terminal
+// whose master is the simulated UART0, paced to wall-clock time.
+TEST(FirmwareWithDriver, LightRigDrivesTheSimulatedFirmware) {
+  using Clock = std::chrono::steady_clock;
+  auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  auto wait_mask = [&](const AvrSim& s, std::uint8_t m, double timeout_s) {
+    const auto t0 = Clock::now();
+    while (since(t0) < timeout_s) {
+      if (s.bridged_mask() == m) return since(t0);
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return s.bridged_mask() == m ? since(t0) : -1.0;
+  };
+  int master = -1, slave = -1;
+  char name[128] = {0};
+  ASSERT_EQ(::openpty(&master, &slave, name, nullptr, nullptr), 0);
+  termios t{};
+  ::tcgetattr(slave, &t);
+  ::cfmakeraw(&t);
+  ::tcsetattr(slave, TCSANOW, &t);
+  ::close(slave);
+
+  AvrSim sim(kElf);
+  std::atomic<bool> stop{false};
+  std::thread runner([&] { sim.bridge(master, stop); });
+  struct Join {
+    std::atomic<bool>& stop;
+    std::thread& t;
+    int fd;
+    ~Join() {
+      stop = true;
+      t.join();
+      ::close(fd);
+    }
+  } join{stop, runner, master};
+
+  LightRigOptions o;
+  o.ready_wait_s = 0.5;
+  o.ack_timeout_s = 0.1;
+  {
+    LightRig rig(name, o);
+    rig.set_mask(0x05);
+    EXPECT_GE(wait_mask(sim, 0x05, 0.05), 0);
+    EXPECT_EQ(rig.query(), 0x05);
+    // Round trip of acknowledged L commands through the simulated UART at 115200 baud.
+    const int n = 50;
+    const auto t0 = Clock::now();
+    for (int i = 0; i < n; ++i) rig.set_mask(std::uint8_t(0x40 | (i & 1)));
+    std::printf("[ figure ] L -> OK round trip via simavr: %.2f ms mean over %d\n", since(t0) / n * 1e3, n);
+    EXPECT_EQ(rig.stats().retries, 0);
+    rig.set_mask(0x81);
+    // Held past the 1 s firmware timeout by the keep-alive.
+    const auto hold = Clock::now();
+    bool held = true;
+    while (since(hold) < 1.5) {
+      held &= sim.bridged_mask() == 0x81;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    EXPECT_TRUE(held);
+    // The host dies: the firmware's own timeout switches off.
+    rig.abandon();
+    const double off = wait_mask(sim, 0x00, 3.0);
+    ASSERT_GE(off, 0);
+    EXPECT_GT(off, 0.8);
+    EXPECT_LT(off, 1.5);  // 1 s simulated; slack for a loaded machine
+    std::printf("[ figure ] host gone -> relays off after %.3f s wall (simavr)\n", off);
+  }
+  {
+    LightRig rig(name, o);  // a new host on the same port
+    rig.set_mask(0x10);
+    EXPECT_GE(wait_mask(sim, 0x10, 0.05), 0);
+  }  // destroyed: L 0 at once
+  EXPECT_GE(wait_mask(sim, 0x00, 0.05), 0);
 }
 
 }  // namespace
