@@ -168,6 +168,14 @@ void FakeFirmware::run() {
         }
       }
     }
+    if (reset_requested_.exchange(false)) {
+      set_mask_locked(0);
+      gsl_linebuf_init(&lb);
+      ready_pending = true;
+      boot_at = t + opt_.boot_delay_s;
+      last_valid = boot_at;
+      timed_out = false;
+    }
     if (ready_pending && t >= boot_at) {
       ready_pending = false;
       write_locked(out, gsl_format_ready(out, sizeof out));

@@ -50,6 +50,8 @@ class FakeFirmware {
   void vanish();
   /// Re-plug: a new pseudo-terminal behind the same symlink, freshly booted (mask 0).
   void reappear();
+  /// A firmware reset (watchdog, brown-out) without unplugging: lights off, READY after the boot delay.
+  void reset() { reset_requested_ = true; }
   /// The next `n` replies are swallowed (the commands still take effect, as with a lost ack).
   void drop_replies(int n) { drop_replies_ = n; }
   /// While mute, nothing is read or answered (a hung board); the timeout still runs.
@@ -84,6 +86,7 @@ class FakeFirmware {
   std::atomic<std::uint8_t> mask_{0};
   std::atomic<int> drop_replies_{0};
   std::atomic<bool> mute_{false};
+  std::atomic<bool> reset_requested_{false};
   std::atomic<long> reply_delay_us_{0};
   std::atomic<long> timeouts_{0}, valid_{0}, invalid_{0}, opens_{0};
   std::vector<Change> history_;

@@ -35,6 +35,6 @@ void BM_LightRigSetMaskRoundTrip(benchmark::State& state) {
   }
   std::filesystem::remove_all(dir);
 }
-BENCHMARK(BM_LightRigSetMaskRoundTrip)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
+BENCHMARK(BM_LightRigSetMaskRoundTrip)->Unit(benchmark::kMicrosecond)->MinTime(0.5)->UseRealTime();
 
 }  // namespace

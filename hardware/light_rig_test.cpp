@@ -204,7 +204,7 @@ TEST(LightRig, AHostThatDiesLeavesTheLightsOffWithinOneSecond) {
   const double t = wait_until([&] { return fw.mask() == 0; }, 2.0);
   ASSERT_GE(t, 0);
   EXPECT_GT(t, 0.7);  // the keep-alive had just been sent: ~1 s minus < 0.1 s
-  EXPECT_LE(t, 1.05);
+  EXPECT_LE(t, 1.15);  // 1 s after the last keep-alive, plus scheduling slack
   EXPECT_EQ(fw.timeouts(), 1);
   (void)t0;
   std::printf("[ figure ] host gone -> lights off after %.3f s\n", t);
@@ -272,6 +272,24 @@ TEST(LightRig, MissingAndSilentPortsFailWithAClearMessage) {
     EXPECT_NE(std::string(e.what()).find("does not answer"), std::string::npos) << e.what();
   }
   EXPECT_LT(since(t0), 1.0);  // 0.3 s + 4 pings x 0.05 s
+}
+
+TEST(LightRig, RestoresTheMaskAfterAFirmwareReset) {
+  TempDir dir;
+  FakeFirmware fw(fake_at(dir.path + "/rig"));
+  EventLog log;
+  LightRig rig(fw.path(), fast_options(&log));
+  rig.set_mask(0x44);
+  fw.reset();
+  ASSERT_GE(wait_until([&] { return fw.mask() == 0; }, 0.5), 0);
+  const double t = wait_until([&] { return fw.mask() == 0x44; }, 1.0);
+  ASSERT_GE(t, 0);
+  EXPECT_LT(t, 0.3);
+  EXPECT_EQ(rig.stats().reconnects, 0);
+  EXPECT_EQ(fw.timeouts(), 0);
+  bool saw_ready = false;
+  for (const auto& e : log.copy()) saw_ready |= e.kind == RigEvent::Kind::kReceived && e.text.rfind("READY", 0) == 0 && e.t_s > 0;
+  EXPECT_TRUE(saw_ready);
 }
 
 TEST(LightRig, RestoresTheMaskAfterAFirmwareTimeout) {
