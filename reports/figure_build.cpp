@@ -34,6 +34,78 @@ std::vector<double> scaled(const FigureSpec& spec, const RunTable& t, const Colu
   return out;
 }
 
+// The statistic of one run over the series' time window.
+double sweep_stat(const FigureSpec& spec, const SeriesSpec& s, const RunTable& t, const std::string& key,
+                  const std::string& run) {
+  const std::vector<double> y = scaled(spec, t, s.y, t.rows(), s.line, key + ".y", run);
+  const std::vector<double>& ts = t.column("t_s");
+  double n = 0, sum = 0, st = 0, stt = 0, sty = 0, lo = INFINITY, hi = -INFINITY, last = NAN;
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    if (ts[i] < s.from_s || ts[i] > s.to_s) continue;
+    if (s.stat == SweepStat::time_to && y[i] >= s.threshold) return ts[i];
+    n += 1;
+    sum += y[i];
+    st += ts[i];
+    stt += ts[i] * ts[i];
+    sty += ts[i] * y[i];
+    lo = std::min(lo, y[i]);
+    hi = std::max(hi, y[i]);
+    last = y[i];
+  }
+  if (s.stat == SweepStat::time_to)
+    input_error(spec.source, s.line, key + ".threshold",
+                fmt::format("run '{}' never reaches {} in the window (a longer run or a lower threshold?)", run, s.threshold));
+  if (n == 0) input_error(spec.source, s.line, key + ".from_s", fmt::format("run '{}' has no rows in the window", run));
+  switch (s.stat) {
+    case SweepStat::final: return last;
+    case SweepStat::mean: return sum / n;
+    case SweepStat::max: return hi;
+    case SweepStat::min: return lo;
+    case SweepStat::slope: {
+      const double den = n * stt - st * st;
+      if (n < 2 || den <= 0) input_error(spec.source, s.line, key + ".stat", fmt::format("run '{}': a slope needs two times", run));
+      return (n * sty - st * sum) / den;
+    }
+    case SweepStat::time_to: break;
+  }
+  return NAN;
+}
+
+void add_sweep_series(const FigureSpec& spec, const SeriesSpec& s, const RunTables& all, const std::string& key,
+                      plot::Panel& p) {
+  const SweepSpec& w = *spec.find_sweep(s.sweep);
+  std::vector<double> x, y, lo, hi;
+  bool several = false;
+  for (std::size_t k = 0; k < w.values.size(); ++k) {
+    const std::vector<RunTable>& ts = tables_of(spec, all, w.run_ids[k], s.line, key + ".sweep");
+    std::vector<double> v;
+    for (const RunTable& t : ts) v.push_back(sweep_stat(spec, s, t, key, w.run_ids[k]));
+    double mean = 0;
+    for (double d : v) mean += d;
+    mean /= static_cast<double>(v.size());
+    double ss = 0;
+    for (double d : v) ss += (d - mean) * (d - mean);
+    const double sd = v.size() > 1 ? std::sqrt(ss / static_cast<double>(v.size() - 1)) : 0;
+    several = several || v.size() > 1;
+    x.push_back(w.values[k] * s.x.scale + s.x.offset);
+    y.push_back(mean);
+    lo.push_back(mean - sd);
+    hi.push_back(mean + sd);
+  }
+  if (s.band && several) {
+    plot::Color c = s.band_color.value_or(plot::Color{s.stroke.color.r, s.stroke.color.g, s.stroke.color.b, 0.2});
+    p.add_band(s.label.empty() ? "" : s.label + " ± sd", x, std::move(lo), std::move(hi), c).in_legend = false;
+  }
+  if (s.kind == SeriesSpec::Kind::line) {
+    plot::LineSeries& l = p.add_line(s.label, std::move(x), std::move(y), s.stroke);
+    l.markers = true;
+    l.marker = s.marker;
+    l.marker_size_pt = s.marker_size_pt;
+  } else {
+    p.add_scatter(s.label, std::move(x), std::move(y), s.stroke.color, s.marker).size_pt = s.marker_size_pt;
+  }
+}
+
 }  // namespace
 
 plot::Figure build_figure(const FigureSpec& spec, const RunTables& all) {
@@ -82,6 +154,10 @@ plot::Figure build_figure(const FigureSpec& spec, const RunTables& all) {
     for (std::size_t si = 0; si < ps.series.size(); ++si) {
       const SeriesSpec& s = ps.series[si];
       const std::string key = fmt::format("panel[{}].series[{}]", pi + 1, si + 1);
+      if (!s.sweep.empty()) {
+        add_sweep_series(spec, s, all, key, p);
+        continue;
+      }
       const std::vector<RunTable>& ts = tables_of(spec, all, s.run, s.line, key + ".run");
       std::size_t rows = ts.front().rows();
       for (const RunTable& t : ts) rows = std::min(rows, t.rows());

@@ -161,3 +161,66 @@ TEST(BuildFigure, ErrorsNameTheDefinition) {
 
 }  // namespace
 }  // namespace gs::reports
+
+namespace gs::reports {
+namespace {
+
+TEST(BuildFigure, SweepStatistics) {
+  const char* text = R"toml(
+[figure]
+name = "s"
+[[sweep]]
+id = "c"
+scenario = "door"
+parameter = "controller.C"
+values = [0.5, 1]
+seed_count = 2
+[[panel]]
+  [[panel.series]]
+  sweep = "c"
+  y = "tilt_deg"
+  stat = "STAT"
+  from_s = 0.2
+  to_s = 0.6
+  threshold = 1.5
+  x_scale = 10
+  band = true
+)toml";
+  // tilt_deg = theta_step·i·180/π with t_s = i/10; theta_step = k·π/180 gives tilt = k·i = 10·k·t_s.
+  RunTables tables;
+  tables["c[0]"] = {table(10, 1 * M_PI / 180), table(10, 3 * M_PI / 180)};  // tilt = i, 3i
+  tables["c[1]"] = {table(10, 2 * M_PI / 180), table(10, 2 * M_PI / 180)};  // tilt = 2i
+  auto point = [&](const std::string& stat, std::size_t k) {
+    std::string t = text;
+    t.replace(t.find("STAT"), 4, stat);
+    plot::Figure f = build_figure(parse_figure_spec(t, "s.toml"), tables);
+    const plot::Panel& p = f.panels[0];
+    EXPECT_EQ(p.lines.size(), 1u);
+    EXPECT_TRUE(p.lines[0].markers);
+    EXPECT_EQ(p.lines[0].x, (std::vector<double>{5, 10}));  // parameter × x_scale
+    return std::make_pair(p.lines[0].y[k], p.bands.empty() ? 0.0 : p.bands[0].upper[k] - p.lines[0].y[k]);
+  };
+  // Rows 2..6 are in the window [0.2, 0.6].
+  EXPECT_NEAR(point("final", 0).first, (6 + 18) / 2.0, 1e-9);
+  EXPECT_NEAR(point("mean", 1).first, 8, 1e-9);         // 2·(2+3+4+5+6)/5
+  EXPECT_NEAR(point("max", 1).first, 12, 1e-9);
+  EXPECT_NEAR(point("min", 0).first, (2 + 6) / 2.0, 1e-9);
+  EXPECT_NEAR(point("slope", 0).first, (10 + 30) / 2.0, 1e-9);  // degrees per second
+  EXPECT_NEAR(point("slope", 0).second, std::sqrt(200.0), 1e-9);  // sample sd of {10, 30}
+  EXPECT_NEAR(point("slope", 1).second, 0, 1e-9);
+  // time_to 1.5: seed 1 (tilt = i) at row 2 (t = 0.2), seed 2 (3i) at row 2 as well; 2i at row 2.
+  EXPECT_NEAR(point("time_to", 0).first, 0.2, 1e-12);
+  std::string t = text;
+  t.replace(t.find("STAT"), 4, "time_to");
+  t.replace(t.find("threshold = 1.5"), 15, "threshold = 99");
+  try {
+    build_figure(parse_figure_spec(t, "s.toml"), tables);
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "s.toml:11: field 'panel[1].series[1].threshold': run 'c[0]' never reaches 99 in the window "
+                           "(a longer run or a lower threshold?)");
+  }
+}
+
+}  // namespace
+}  // namespace gs::reports

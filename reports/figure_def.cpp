@@ -19,6 +19,12 @@ const RunSpec* FigureSpec::find_run(const std::string& id) const {
   return nullptr;
 }
 
+const SweepSpec* FigureSpec::find_sweep(const std::string& id) const {
+  for (const SweepSpec& w : sweeps)
+    if (w.id == id) return &w;
+  return nullptr;
+}
+
 namespace {
 
 class Reader {
@@ -140,7 +146,7 @@ FigureSpec parse_figure_spec(const std::string& text, const std::string& source)
   } catch (const toml::parse_error& e) {
     input_error(source, static_cast<long>(e.source().begin.line), "", std::string(e.description()));
   }
-  r.known(doc, {"figure", "run", "panel"}, "");
+  r.known(doc, {"figure", "run", "sweep", "panel"}, "");
   FigureSpec f;
   f.source = source;
 
@@ -165,45 +171,89 @@ FigureSpec parse_figure_spec(const std::string& text, const std::string& source)
   if (qs < 1 || qs != std::floor(qs)) r.fail(ft.get("quick_seeds"), "figure.quick_seeds", "must be a positive integer");
   f.quick_seeds = static_cast<int>(qs);
 
-  // Runs.
+  // Runs, and the runs of sweeps.
   std::set<std::string> ids;
-  auto runs = r.tables(doc, "run", "");
-  if (runs.empty()) r.fail(&doc, "run", "at least one [[run]] is required");
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    const toml::table& t = *runs[i];
-    const std::string p = fmt::format("run[{}].", i + 1);
-    r.known(t, {"id", "scenario", "overrides", "seeds", "seed_count"}, p);
-    RunSpec run;
-    run.line = r.line(t);
-    run.id = r.str(t, "id", p, {}, true);
-    if (run.id.empty()) r.fail(t.get("id"), p + "id", "must not be empty");
-    if (!ids.insert(run.id).second) r.fail(t.get("id"), p + "id", fmt::format("run id '{}' is used twice", run.id));
-    run.scenario = r.str(t, "scenario", p, {}, true);
-    if (const toml::node* n = t.get("overrides")) {
-      const toml::array* a = n->as_array();
-      if (!a) r.fail(n, p + "overrides", "must be an array of \"key=value\" strings");
-      for (const toml::node& e : *a) {
-        if (!e.is_string()) r.fail(&e, p + "overrides", "must be an array of \"key=value\" strings");
-        std::string s(e.as_string()->get());
-        if (s.find('=') == std::string::npos) r.fail(&e, p + "overrides", fmt::format("'{}' is not key=value", s));
-        run.overrides.push_back(std::move(s));
-      }
-    }
+  auto read_seeds = [&](const toml::table& t, const std::string& p, std::vector<unsigned long long>& seeds) {
     if (t.get("seeds") && t.get("seed_count")) r.fail(t.get("seed_count"), p + "seed_count", "give seeds or seed_count, not both");
     if (const toml::node* n = t.get("seeds")) {
       const toml::array* a = n->as_array();
       if (!a || a->empty()) r.fail(n, p + "seeds", "must be a non-empty array of non-negative integers");
       for (const toml::node& e : *a) {
         if (!e.is_integer() || e.as_integer()->get() < 0) r.fail(&e, p + "seeds", "must be non-negative integers");
-        run.seeds.push_back(static_cast<unsigned long long>(e.as_integer()->get()));
+        seeds.push_back(static_cast<unsigned long long>(e.as_integer()->get()));
       }
     }
     if (t.get("seed_count")) {
       double n = r.num(t, "seed_count", p, 0);
       if (n < 1 || n > 10000 || n != std::floor(n)) r.fail(t.get("seed_count"), p + "seed_count", "must be an integer in [1, 10000]");
-      for (int s = 1; s <= static_cast<int>(n); ++s) run.seeds.push_back(static_cast<unsigned long long>(s));
+      for (int k = 1; k <= static_cast<int>(n); ++k) seeds.push_back(static_cast<unsigned long long>(k));
     }
+  };
+  auto read_overrides = [&](const toml::table& t, const std::string& p, std::vector<std::string>& out) {
+    if (const toml::node* n = t.get("overrides")) {
+      const toml::array* a = n->as_array();
+      if (!a) r.fail(n, p + "overrides", "must be an array of \"key=value\" strings");
+      for (const toml::node& e : *a) {
+        if (!e.is_string()) r.fail(&e, p + "overrides", "must be an array of \"key=value\" strings");
+        std::string v(e.as_string()->get());
+        if (v.find('=') == std::string::npos) r.fail(&e, p + "overrides", fmt::format("'{}' is not key=value", v));
+        out.push_back(std::move(v));
+      }
+    }
+  };
+  auto read_id = [&](const toml::table& t, const std::string& p) {
+    std::string id = r.str(t, "id", p, {}, true);
+    if (id.empty() || id.find_first_of("[]") != std::string::npos)
+      r.fail(t.get("id"), p + "id", "must be non-empty, without '[' or ']'");
+    if (!ids.insert(id).second) r.fail(t.get("id"), p + "id", fmt::format("id '{}' is used twice", id));
+    return id;
+  };
+  auto runs = r.tables(doc, "run", "");
+  auto sweeps = r.tables(doc, "sweep", "");
+  if (runs.empty() && sweeps.empty()) r.fail(&doc, "run", "at least one [[run]] or [[sweep]] is required");
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const toml::table& t = *runs[i];
+    const std::string p = fmt::format("run[{}].", i + 1);
+    r.known(t, {"id", "scenario", "overrides", "seeds", "seed_count"}, p);
+    RunSpec run;
+    run.line = r.line(t);
+    run.id = read_id(t, p);
+    run.scenario = r.str(t, "scenario", p, {}, true);
+    read_overrides(t, p, run.overrides);
+    read_seeds(t, p, run.seeds);
     f.runs.push_back(std::move(run));
+  }
+  for (std::size_t i = 0; i < sweeps.size(); ++i) {
+    const toml::table& t = *sweeps[i];
+    const std::string p = fmt::format("sweep[{}].", i + 1);
+    r.known(t, {"id", "scenario", "parameter", "values", "overrides", "seeds", "seed_count"}, p);
+    SweepSpec w;
+    w.line = r.line(t);
+    w.id = read_id(t, p);
+    RunSpec base;
+    base.line = w.line;
+    base.scenario = r.str(t, "scenario", p, {}, true);
+    w.parameter = r.str(t, "parameter", p, {}, true);
+    if (w.parameter.empty() || w.parameter.find('=') != std::string::npos)
+      r.fail(t.get("parameter"), p + "parameter", "must be a scenario key such as controller.C");
+    const toml::node* vn = t.get("values");
+    const toml::array* va = vn ? vn->as_array() : nullptr;
+    if (!va || va->empty()) r.fail(vn ? vn : &t, p + "values", "must be a non-empty array of numbers");
+    for (const toml::node& e : *va) {
+      if (e.is_integer()) w.values.push_back(static_cast<double>(e.as_integer()->get()));
+      else if (e.is_floating_point() && std::isfinite(e.as_floating_point()->get())) w.values.push_back(e.as_floating_point()->get());
+      else r.fail(&e, p + "values", "must be finite numbers");
+    }
+    read_overrides(t, p, base.overrides);
+    read_seeds(t, p, base.seeds);
+    for (std::size_t k = 0; k < w.values.size(); ++k) {
+      RunSpec run = base;
+      run.id = fmt::format("{}[{}]", w.id, k);
+      run.overrides.push_back(fmt::format("{}={}", w.parameter, w.values[k]));
+      w.run_ids.push_back(run.id);
+      f.runs.push_back(std::move(run));
+    }
+    f.sweeps.push_back(std::move(w));
   }
 
   // Panels.
@@ -234,15 +284,42 @@ FigureSpec parse_figure_spec(const std::string& text, const std::string& source)
     for (std::size_t k = 0; k < series.size(); ++k) {
       const toml::table& st = *series[k];
       const std::string q = fmt::format("{}series[{}].", p, k + 1);
-      r.known(st, {"run", "x", "y", "x_scale", "x_offset", "y_scale", "y_offset", "label", "color", "width", "dash",
-                   "kind", "marker", "size", "band", "band_color"},
+      r.known(st, {"run", "sweep", "x", "y", "x_scale", "x_offset", "y_scale", "y_offset", "label", "color", "width",
+                   "dash", "kind", "marker", "size", "band", "band_color", "stat", "from_s", "to_s", "threshold"},
               q);
       SeriesSpec s;
       s.line = r.line(st);
-      s.run = r.str(st, "run", q, {}, true);
-      check_run(r, f, st, q, s.run);
-      s.x.column = r.str(st, "x", q, "t_s");
-      check_column(r, st, "x", q, s.x.column);
+      if (st.get("run") && st.get("sweep")) r.fail(st.get("sweep"), q + "sweep", "give run or sweep, not both");
+      if (st.get("sweep")) {
+        s.sweep = r.str(st, "sweep", q);
+        if (!f.find_sweep(s.sweep)) r.fail(st.get("sweep"), q + "sweep", fmt::format("no [[sweep]] has id '{}'", s.sweep));
+        if (st.get("x")) r.fail(st.get("x"), q + "x", "a sweep series plots against its parameter; x is not used");
+        std::string stat = r.str(st, "stat", q, "final");
+        static const std::pair<const char*, SweepStat> kStats[] = {
+            {"final", SweepStat::final}, {"mean", SweepStat::mean}, {"max", SweepStat::max},
+            {"min", SweepStat::min},     {"slope", SweepStat::slope}, {"time_to", SweepStat::time_to}};
+        bool found = false;
+        for (const auto& [name, v] : kStats)
+          if (stat == name) {
+            s.stat = v;
+            found = true;
+          }
+        if (!found)
+          r.fail(st.get("stat"), q + "stat", fmt::format("'{}' is not one of final, mean, max, min, slope, time_to", stat));
+        s.from_s = r.num(st, "from_s", q, s.from_s);
+        s.to_s = r.num(st, "to_s", q, s.to_s);
+        if (!(s.from_s < s.to_s)) r.fail(st.get("to_s"), q + "to_s", "must be greater than from_s");
+        if (s.stat == SweepStat::time_to && !st.get("threshold"))
+          r.fail(&st, q + "threshold", "stat = \"time_to\" needs a threshold");
+        s.threshold = r.num(st, "threshold", q, 0);
+      } else {
+        for (const char* k : {"stat", "from_s", "to_s", "threshold"})
+          if (st.get(k)) r.fail(st.get(k), q + k, "only sweep series take this key");
+        s.run = r.str(st, "run", q, {}, true);
+        check_run(r, f, st, q, s.run);
+        s.x.column = r.str(st, "x", q, "t_s");
+        check_column(r, st, "x", q, s.x.column);
+      }
       s.y.column = r.str(st, "y", q, {}, true);
       check_column(r, st, "y", q, s.y.column);
       s.x.scale = r.num(st, "x_scale", q, 1);

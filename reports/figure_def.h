@@ -38,6 +38,18 @@
 //     run = "c100"   column = "regather"   x = "t_s"   label = "variance control"   color = "..."
 //     [[panel.hline]]  /  [[panel.vline]]
 //     value = 0   label = "Goal"   color = "green"   width = 1.5   dash = "dashed"
+//
+// Parameter sweeps: one run per value of a scenario field, plotted as one point per value.
+//   [[sweep]]
+//   id = "c"   scenario = "door"   parameter = "controller.C"   values = [0.3, 0.5, 1.0]
+//   overrides = [...]   seeds / seed_count as for [[run]]
+//     [[panel.series]]
+//     sweep = "c"   y = "tilt_deg"   stat = "slope"   # x = the parameter value (x_scale, x_offset)
+//     from_s = 1.5   to_s = 8           # the time window (t_s) the statistic is taken over
+//     threshold = 45                    # for stat = "time_to": first t_s with y >= threshold
+//     marker = "circle"                 # points are drawn as a line with markers
+// stat: final, mean, max, min, slope (least-squares dy/dt_s), time_to. With several seeds the
+// point is the mean over seeds (band = true: ± sample sd).
 #pragma once
 
 #include <optional>
@@ -56,14 +68,27 @@ struct RunSpec {
   long line = 0;                          ///< where it is defined, for error messages
 };
 
+/// A parameter sweep: runs "ID[0]", "ID[1]", ... with PARAMETER set to each value.
+struct SweepSpec {
+  std::string id, parameter;
+  std::vector<double> values;
+  std::vector<std::string> run_ids;  ///< the expanded runs, one per value
+  long line = 0;
+};
+
 struct ColumnRef {
   std::string column;
   double scale = 1, offset = 0;  ///< plotted value = column value * scale + offset
 };
 
+enum class SweepStat { final, mean, max, min, slope, time_to };
+
 struct SeriesSpec {
-  std::string run;
-  ColumnRef x, y;
+  std::string run;    ///< a [[run]] id, or empty for a sweep series
+  std::string sweep;  ///< a [[sweep]] id, or empty
+  ColumnRef x, y;     ///< for a sweep series x.column is unused (x = the parameter value)
+  SweepStat stat = SweepStat::final;
+  double from_s = -1e300, to_s = 1e300, threshold = 0;
   std::string label;
   enum class Kind { line, scatter } kind = Kind::line;
   plot::Stroke stroke;
@@ -107,11 +132,13 @@ struct FigureSpec {
   bool share_x = true;
   double quick_duration_s = 10;
   int quick_seeds = 2;
-  std::vector<RunSpec> runs;
+  std::vector<RunSpec> runs;      ///< [[run]]s and the runs that [[sweep]]s expand into
+  std::vector<SweepSpec> sweeps;
   std::vector<PanelSpec> panels;
   std::string source;  ///< file name (or "builtin:NAME") for error messages
 
   const RunSpec* find_run(const std::string& id) const;
+  const SweepSpec* find_sweep(const std::string& id) const;
 };
 
 /// Parses a figure definition. Throws gs::Error "SOURCE:LINE: field 'KEY': message" for TOML

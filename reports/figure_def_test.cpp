@@ -103,7 +103,7 @@ TEST(FigureSpec, ErrorsNameFileLineAndKey) {
   e = error_of(replaced(kGood, "color = \"#ff0000\"", "color = \"purplish\""));
   EXPECT_NE(e.find("fig.toml:29: field 'panel[1].series[1].color': colour 'purplish' is not"), std::string::npos) << e;
   EXPECT_EQ(error_of(replaced(kGood, "x_max = 30", "x_max = -1")), "fig.toml:21: field 'panel[1].x_max': must be greater than x_min");
-  EXPECT_EQ(error_of(replaced(kGood, "id = \"b\"", "id = \"a\"")), "fig.toml:13: field 'run[2].id': run id 'a' is used twice");
+  EXPECT_EQ(error_of(replaced(kGood, "id = \"b\"", "id = \"a\"")), "fig.toml:13: field 'run[2].id': id 'a' is used twice");
   EXPECT_EQ(error_of(replaced(kGood, "seeds = [7, 9]", "seeds = [7, -9]")), "fig.toml:15: field 'run[2].seeds': must be non-negative integers");
   EXPECT_EQ(error_of(replaced(kGood, "width = 2", "width = \"wide\"")), "fig.toml:30: field 'panel[1].series[1].width': must be a number");
   EXPECT_EQ(error_of(replaced(kGood, "legend = \"upper-left\"", "legend = \"top\"")).substr(0, 41),
@@ -118,7 +118,7 @@ TEST(FigureSpec, StructuralErrors) {
   std::string e = error_of("[figure\nname = 1");
   EXPECT_EQ(e.substr(0, 11), "fig.toml:1:") << e;
   EXPECT_NE(error_of("[[run]]\nid = \"a\"\nscenario = \"door\"\n").find("a [figure] table is required"), std::string::npos);
-  EXPECT_NE(error_of("[figure]\nname = \"x\"\n").find("field 'run': at least one [[run]] is required"), std::string::npos);
+  EXPECT_NE(error_of("[figure]\nname = \"x\"\n").find("field 'run': at least one [[run]] or [[sweep]] is required"), std::string::npos);
   EXPECT_NE(error_of("[figure]\nname = \"x\"\n[[run]]\nid = \"a\"\nscenario = \"door\"\n").find("at least one [[panel]]"),
             std::string::npos);
   EXPECT_NE(error_of("[figure]\nname = \"x\"\n[[run]]\nid = \"a\"\n").find("field 'run[1].scenario': is required"),
@@ -140,9 +140,73 @@ TEST(FigureSpec, EveryBuiltinParses) {
     load_figure_spec("fig99");
     ADD_FAILURE();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown figure 'fig99' (built-in figures: fig2, fig3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unknown figure 'fig99' (built-in figures: c_sweep, fig2, fig2_seeds, fig3"), std::string::npos) << e.what();
   }
   EXPECT_THROW(load_figure_spec("/nonexistent/fig.toml"), Error);
+}
+
+}  // namespace
+}  // namespace gs::reports
+
+namespace gs::reports {
+namespace {
+
+const char* kSweep = R"toml(
+[figure]
+name = "s"
+[[sweep]]
+id = "c"
+scenario = "door"
+parameter = "controller.C"
+values = [0.5, 1]
+overrides = ["run.duration_s=7"]
+[[panel]]
+  [[panel.series]]
+  sweep = "c"
+  y = "tilt_deg"
+  stat = "slope"
+  from_s = 1.5
+  to_s = 7
+)toml";
+
+TEST(FigureSpec, SweepsExpandIntoRuns) {
+  FigureSpec f = parse_figure_spec(kSweep, "s.toml");
+  ASSERT_EQ(f.sweeps.size(), 1u);
+  EXPECT_EQ(f.sweeps[0].run_ids, (std::vector<std::string>{"c[0]", "c[1]"}));
+  ASSERT_EQ(f.runs.size(), 2u);
+  EXPECT_EQ(f.runs[1].id, "c[1]");
+  EXPECT_EQ(f.runs[1].overrides, (std::vector<std::string>{"run.duration_s=7", "controller.C=1"}));
+  EXPECT_EQ(f.runs[0].overrides.back(), "controller.C=0.5");
+  const SeriesSpec& s = f.panels[0].series[0];
+  EXPECT_EQ(s.sweep, "c");
+  EXPECT_TRUE(s.run.empty());
+  EXPECT_EQ(s.stat, SweepStat::slope);
+  EXPECT_EQ(s.from_s, 1.5);
+  EXPECT_EQ(s.to_s, 7);
+}
+
+TEST(FigureSpec, SweepErrors) {
+  auto err = [](const std::string& text) {
+    try {
+      parse_figure_spec(text, "s.toml");
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  auto rep = [](std::string s, const std::string& a, const std::string& b) { return s.replace(s.find(a), a.size(), b); };
+  EXPECT_EQ(err(rep(kSweep, "stat = \"slope\"", "stat = \"median\"")),
+            "s.toml:14: field 'panel[1].series[1].stat': 'median' is not one of final, mean, max, min, slope, time_to");
+  EXPECT_EQ(err(rep(kSweep, "sweep = \"c\"", "sweep = \"d\"")), "s.toml:12: field 'panel[1].series[1].sweep': no [[sweep]] has id 'd'");
+  EXPECT_EQ(err(rep(kSweep, "values = [0.5, 1]", "values = []")), "s.toml:8: field 'sweep[1].values': must be a non-empty array of numbers");
+  EXPECT_EQ(err(rep(kSweep, "values = [0.5, 1]", "values = [0.5, \"x\"]")), "s.toml:8: field 'sweep[1].values': must be finite numbers");
+  EXPECT_EQ(err(rep(kSweep, "to_s = 7", "to_s = 1")), "s.toml:16: field 'panel[1].series[1].to_s': must be greater than from_s");
+  EXPECT_EQ(err(rep(kSweep, "stat = \"slope\"", "stat = \"time_to\"")),
+            "s.toml:11: field 'panel[1].series[1].threshold': stat = \"time_to\" needs a threshold");
+  EXPECT_EQ(err(rep(kSweep, "  y = \"tilt_deg\"", "  x = \"t_s\"\n  y = \"tilt_deg\"")),
+            "s.toml:13: field 'panel[1].series[1].x': a sweep series plots against its parameter; x is not used");
+  EXPECT_EQ(err(rep(kSweep, "  sweep = \"c\"", "  run = \"c[0]\"\n  sweep = \"c\"")),
+            "s.toml:13: field 'panel[1].series[1].sweep': give run or sweep, not both");
 }
 
 }  // namespace

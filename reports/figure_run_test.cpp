@@ -101,7 +101,9 @@ class EveryFigure : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryFigure, RendersAllFourFiles) {
   FigureSpec spec = load_figure_spec(GetParam());
-  spec.quick_duration_s = 1.5;  // enough for contact in every task, short for CI
+  // 1.5 s is enough for contact in every task and short for CI; a sweep's statistics need
+  // their time window, which its own quick_duration_s covers.
+  if (spec.sweeps.empty()) spec.quick_duration_s = 1.5;
   spec.quick_seeds = 2;
   const std::string dir =
       (std::filesystem::temp_directory_path() / ("gs_figure_test_" + std::to_string(::getpid()) + "_" + GetParam()))
@@ -126,7 +128,11 @@ TEST_P(EveryFigure, RendersAllFourFiles) {
   EXPECT_GT(csv.header().size(), series);
   long rows = 0;
   while (csv.next()) ++rows;
-  EXPECT_GE(rows, 80);  // 1.5 s at 60 Hz = 91 rows, or fewer for a run that stops early
+  if (spec.sweeps.empty()) {
+    EXPECT_GE(rows, 80);  // 1.5 s at 60 Hz = 91 rows, or fewer for a run that stops early
+  } else {
+    EXPECT_EQ(rows, static_cast<long>(spec.sweeps[0].values.size()));  // one row per parameter value
+  }
   std::filesystem::remove_all(dir);
 }
 

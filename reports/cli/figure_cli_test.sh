@@ -50,7 +50,7 @@ TOML
 
 "$bin" figure no-such-figure --out "$work/x" 2> "$work/name.err"
 [ $? -eq 2 ] || fail "unknown name: exit code not 2"
-grep -qF "unknown figure 'no-such-figure' (built-in figures: fig2" "$work/name.err" || fail "unknown name: $(cat "$work/name.err")"
+grep -qF "unknown figure 'no-such-figure' (built-in figures: " "$work/name.err" || fail "unknown name: $(cat "$work/name.err")"
 
 "$bin" figures > "$work/list.txt" || fail "figures failed"
 grep -q '^fig5 ' "$work/list.txt" || fail "figures does not list fig5"

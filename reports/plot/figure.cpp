@@ -246,6 +246,7 @@ class Checker {
       pair(s.x, s.y, "y");
       positive(s.stroke.width_pt, "stroke width_pt");
       colour(s.stroke.color, "colour");
+      if (s.markers) positive(s.marker_size_pt, "marker size_pt");
     }
     for (std::size_t i = 0; i < pn.scatters.size(); ++i) {
       const ScatterSeries& s = pn.scatters[i];

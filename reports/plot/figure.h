@@ -53,6 +53,9 @@ struct LineSeries {
   std::string label;  ///< legend text; empty = not in the legend
   std::vector<double> x, y;
   Stroke stroke;
+  bool markers = false;  ///< also a marker (in the stroke colour) at every point
+  Marker marker = Marker::circle;
+  double marker_size_pt = 5;
 };
 
 /// One marker per point.

@@ -227,6 +227,7 @@ struct LegendEntry {
   Stroke stroke;
   Color color;
   Marker marker = Marker::circle;
+  bool with_marker = false;  ///< a line sample with a marker in its middle
 };
 
 class Painter {
@@ -495,6 +496,9 @@ class Painter {
       for (std::size_t k = 1; k < s.x.size(); ++k) cairo_line_to(cr, X(s.x[k]), Y(s.y[k]));
       if (s.x.size() == 1) cairo_close_path(cr);  // a single point draws as a dot (round cap)
       cairo_stroke(cr);
+      if (s.markers)
+        for (std::size_t k = 0; k < s.x.size(); ++k)
+          paint_marker(cr, s.marker, X(s.x[k]), Y(s.y[k]), s.marker_size_pt, s.stroke.color);
     }
     for (const ScatterSeries& s : p.scatters)
       for (std::size_t k = 0; k < s.x.size(); ++k) paint_marker(cr, s.marker, X(s.x[k]), Y(s.y[k]), s.size_pt, s.color);
@@ -549,7 +553,10 @@ class Painter {
     if (p.legend == LegendPosition::none) return;
     std::vector<LegendEntry> e;
     for (const auto& s : p.lines)
-      if (!s.label.empty()) e.push_back({LegendEntry::Kind::line, s.label, s.stroke, {}, {}});
+      if (!s.label.empty()) {
+        e.push_back({LegendEntry::Kind::line, s.label, s.stroke, s.stroke.color, s.marker});
+        e.back().with_marker = s.markers;
+      }
     for (const auto& s : p.scatters)
       if (!s.label.empty()) e.push_back({LegendEntry::Kind::marker, s.label, {}, s.color, s.marker});
     for (const auto& b : p.bands)
@@ -587,6 +594,7 @@ class Painter {
           cairo_move_to(cr, sx, cy);
           cairo_line_to(cr, sx + sample, cy);
           cairo_stroke(cr);
+          if (e[i].with_marker) paint_marker(cr, e[i].marker, sx + sample / 2, cy, std::min(fs * 0.7, 7.0), e[i].color);
           break;
         case LegendEntry::Kind::marker:
           paint_marker(cr, e[i].marker, sx + sample / 2, cy, std::min(fs * 0.7, 7.0), e[i].color);
