@@ -8,7 +8,8 @@ add_library(gs_hardware STATIC
   light_rig.cpp
   fake_firmware.cpp
   signal_guard.cpp
-  tracker.cpp)
+  tracker.cpp
+  tracker_server.cpp)
 target_include_directories(gs_hardware PUBLIC ${GS_SOURCE_DIR})
 target_link_libraries(gs_hardware PUBLIC gs_core gs_hardware_protocol Threads::Threads PRIVATE util)
 
@@ -19,7 +20,7 @@ target_link_libraries(gs_hardware_cli PRIVATE gs_hardware gs_core)
 target_link_libraries(gs_hardware_cli INTERFACE gs_hardware)
 
 gs_add_test(hardware_test
-  SOURCES light_mask_test.cpp light_rig_test.cpp tracker_test.cpp signal_guard_test.cpp
+  SOURCES light_mask_test.cpp light_rig_test.cpp tracker_test.cpp tracker_server_test.cpp signal_guard_test.cpp
   LIBS gs_hardware)
 
 # The command line, run as a process against the fake firmware.
