@@ -140,7 +140,10 @@ TEST(FigureSpec, EveryBuiltinParses) {
     load_figure_spec("fig99");
     ADD_FAILURE();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown figure 'fig99' (built-in figures: c_sweep, fig2, fig2_seeds, fig3"), std::string::npos) << e.what();
+    const std::string w = e.what();
+    EXPECT_EQ(w.rfind("unknown figure 'fig99' (built-in figures: ", 0), 0u) << w;
+    EXPECT_NE(w.find(" fig2, "), std::string::npos) << w;
+    EXPECT_NE(w.find("; or give a path to a .toml file)"), std::string::npos) << w;
   }
   EXPECT_THROW(load_figure_spec("/nonexistent/fig.toml"), Error);
 }

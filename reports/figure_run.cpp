@@ -159,4 +159,27 @@ std::vector<std::string> render_figure(const FigureSpec& spec, const std::string
   return write_figure_files(fig, out_dir, spec.name);
 }
 
+std::vector<std::string> render_figures(const std::vector<FigureSpec>& specs, const std::string& out_dir,
+                                        const FigureRunOptions& options) {
+  // Job ids become "FIGURE-INDEX/RUN-ID" so that equal run ids of different figures stay apart.
+  std::vector<FigureJob> all;
+  for (std::size_t i = 0; i < specs.size(); ++i)
+    for (FigureJob& j : figure_jobs(specs[i], options.quick)) {
+      j.run_id = fmt::format("{}/{}", i, j.run_id);
+      all.push_back(std::move(j));
+    }
+  RunTables tables = run_figure_jobs(all, options);
+  std::vector<RunTables> per(specs.size());
+  for (auto& [key, v] : tables) {
+    const std::size_t slash = key.find('/');
+    per[std::stoul(key.substr(0, slash))][key.substr(slash + 1)] = std::move(v);
+  }
+  std::vector<std::string> paths;
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    plot::Figure fig = build_figure(specs[i], per[i]);
+    for (std::string& p : write_figure_files(fig, out_dir, specs[i].name)) paths.push_back(std::move(p));
+  }
+  return paths;
+}
+
 }  // namespace gs::reports

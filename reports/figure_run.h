@@ -49,4 +49,9 @@ std::vector<std::string> write_figure_files(const plot::Figure& figure, const st
 std::vector<std::string> render_figure(const FigureSpec& spec, const std::string& out_dir,
                                        const FigureRunOptions& options);
 
+/// Several figures with all their simulations in one pool (keeps every core busy across
+/// figures, as `globalswarm report` needs). Writes DIR/NAME.* for each; returns all paths.
+std::vector<std::string> render_figures(const std::vector<FigureSpec>& specs, const std::string& out_dir,
+                                        const FigureRunOptions& options);
+
 }  // namespace gs::reports

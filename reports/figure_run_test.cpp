@@ -97,6 +97,39 @@ overrides = ["controller.nonsense=1"]
   EXPECT_THROW(figure_jobs(spec, false), Error);
 }
 
+TEST(FigureRun, SeveralFiguresInOnePool) {
+  const char* text = R"toml(
+[figure]
+name = "NAME"
+quick_duration_s = 0.3
+[[run]]
+id = "a"
+scenario = "door"
+overrides = ["CVAL"]
+[[panel]]
+  [[panel.series]]
+  run = "a"
+  y = "tilt_deg"
+)toml";
+  auto spec = [&](const std::string& name, const std::string& c) {
+    std::string t = text;
+    t.replace(t.find("NAME"), 4, name);
+    t.replace(t.find("CVAL"), 4, c);
+    return parse_figure_spec(t, name + ".toml");
+  };
+  const std::string dir = (std::filesystem::temp_directory_path() / ("gs_figures_" + std::to_string(::getpid()))).string();
+  FigureRunOptions opt{true, 2, true};
+  std::vector<FigureSpec> specs = {spec("one", "controller.C=0.5"), spec("two", "object.theta_rad=1.4")};
+  std::vector<std::string> files = render_figures(specs, dir, opt);
+  EXPECT_EQ(files.size(), 8u);
+  // Each figure got its own run (same id "a"), identical to rendering it alone.
+  const std::string two = read_file(dir + "/two.csv");
+  render_figure(specs[1], dir + "/alone", opt);
+  EXPECT_EQ(two, read_file(dir + "/alone/two.csv"));
+  EXPECT_NE(read_file(dir + "/one.csv"), two);
+  std::filesystem::remove_all(dir);
+}
+
 class EveryFigure : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryFigure, RendersAllFourFiles) {
