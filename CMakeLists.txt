@@ -40,9 +40,10 @@ function(gs_add_test name)
   if(T_LABELS)
     set(labels ${T_LABELS})
   endif()
+  string(REPLACE ";" "\\;" labels_escaped "${labels}")
   gtest_discover_tests(${name}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    PROPERTIES LABELS "${labels}" SKIP_RETURN_CODE 77
+    PROPERTIES LABELS "${labels_escaped}" SKIP_RETURN_CODE 77
     DISCOVERY_TIMEOUT 60)
 endfunction()
 

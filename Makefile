@@ -3,6 +3,7 @@
 #   make test    build, then run the whole ctest suite
 #   make report  build, then render the figure report into report/
 #   make bench   build, then run the benchmarks
+#   make golden-update  rewrite the golden baselines (review before committing)
 # Every target first installs the missing Debian packages listed in .ci/debian-packages.
 
 BUILD_DIR    ?= build
@@ -13,7 +14,7 @@ CTEST        ?= ctest
 CMAKE_FLAGS  ?=
 SUDO         := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps configure build test report bench clean
+.PHONY: all deps configure build test report bench golden-update clean
 
 all: build
 
@@ -42,6 +43,11 @@ report: build
 
 bench: build
 	$(BUILD_DIR)/globalswarm-bench
+
+# Rewrites the golden baselines and tests/golden/manifest.toml from the current build.
+# CI never runs this; review the changed PNGs before committing them.
+golden-update: build
+	cd $(BUILD_DIR) && GLOBALSWARM_UPDATE_GOLDEN=1 $(CTEST) -L golden --output-on-failure
 
 clean:
 	rm -rf $(BUILD_DIR)

@@ -37,5 +37,8 @@ add_library(gs_core_cli OBJECT cli/run_command.cpp cli/version_command.cpp)
 target_link_libraries(gs_core_cli PRIVATE gs_core)
 
 gs_add_test(core_test
-  SOURCES csv_test.cpp
+  SOURCES csv_test.cpp scenario_test.cpp stats_test.cpp world_test.cpp controllers/controllers_test.cpp
+  LIBS gs_core)
+gs_add_test(core_run_test
+  SOURCES run_test.cpp
   LIBS gs_core)

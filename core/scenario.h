@@ -138,6 +138,7 @@ struct ControllerDef {
   double park_alt_x_m = 2.0, park_alt_y_m = 2.0;  ///< park point for targets at or above 90 deg
   // translation, eq. (7)
   double k_tau_m_per_rad = 7.0;
+  double k_tau_clamp_m = 0.0;           ///< |offset| clamp of eq. (7), m; 0 = none
   double goal_theta_rad = 1.5707963267948966;
   double push_dir_rad = 0.0;            ///< direction the object is pushed, from +x
   // line following, eqs. (8)-(9): line a x + b y + c = 0

@@ -133,6 +133,7 @@ void visit_fields(V& v, Scenario& s) {
   v.num("park_alt_x_m", c.park_alt_x_m, "m, park point for targets >= 90 deg", -kInf, kInf);
   v.num("park_alt_y_m", c.park_alt_y_m, "m", -kInf, kInf);
   v.num("k_tau_m_per_rad", c.k_tau_m_per_rad, "m/rad, eq. (7)", 0.0, 1e6);
+  v.num("k_tau_clamp_m", c.k_tau_clamp_m, "m, eq. (7) offset clamp; 0 = none", 0.0, 1e6);
   v.num("goal_theta_rad", c.goal_theta_rad, "rad, translation target", -100.0, 100.0);
   v.num("push_dir_rad", c.push_dir_rad, "rad, translation push direction", -100.0, 100.0);
   v.num("line_a", c.line_a, "line a x + b y + c = 0", -1e6, 1e6);

@@ -19,7 +19,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    const int code = app.exit(e);  // prints help, version or the usage error
+    return code == 0 ? 0 : 2;      // every usage error exits 2, like every input error
   } catch (const gs::Error& e) {
     std::fprintf(stderr, "globalswarm: error: %s\n", e.what());
     return 2;

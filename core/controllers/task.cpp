@@ -81,7 +81,7 @@ Command task_goal(const Scenario& s, const Measurement& m, ControllerState& st) 
     }
 
     case ControllerType::translation:
-      cmd.goal_m = translation_goal(o, c.goal_theta_rad, c.k_tau_m_per_rad, c.push_dir_rad);
+      cmd.goal_m = translation_goal(o, c.goal_theta_rad, c.k_tau_m_per_rad, c.push_dir_rad, c.k_tau_clamp_m);
       cmd.target_theta_rad = c.goal_theta_rad;
       cmd.mode = Mode::translate;
       break;
@@ -104,18 +104,30 @@ Command task_goal(const Scenario& s, const Measurement& m, ControllerState& st) 
     }
 
     case ControllerType::pose: {
-      // Alg. 2. The final line passes through the goal with normal angle goal_theta.
+      // Alg. 2. The final line passes through the goal G with normal angle goal_theta (lines 1-3).
+      // Phase 1 (lines 4-13): move the COM to the final line, at its nearest point P, with the long
+      // axis perpendicular to the auxiliary line (along theta_t = goal_theta + pi/2), until
+      // d = |P - O| < C. Phase 2 (line 14): follow the final line to G with the long axis
+      // perpendicular to it. Both phases push perpendicular to the long axis, the purpose the
+      // paper gives Alg. 2; each push is the law of eq. (7) with its direction toward the phase's
+      // point (toward P, then along the line toward G), since eq. (9) as printed does not bring
+      // the object to the line (see line.h).
       const double tg = c.pose_theta_rad;
-      const Line final_line{std::cos(tg), std::sin(tg), -std::cos(tg) * c.pose_x_m - std::sin(tg) * c.pose_y_m};
-      const Vec2 P = nearest_point(final_line, o.position());
-      if (st.phase == 0 && norm(P - o.position()) < c.alg2_C_m) st.phase = 1;  // until d < C (line 13)
+      const Vec2 G{c.pose_x_m, c.pose_y_m}, O = o.position();
+      const Line final_line{std::cos(tg), std::sin(tg), -std::cos(tg) * G.x - std::sin(tg) * G.y};
+      const Vec2 P = nearest_point(final_line, O);
+      if (st.phase == 0 && norm(P - O) < c.alg2_C_m) st.phase = 1;
       Line l = final_line;
+      Vec2 toward = G;
       if (st.phase == 0) {
         const double tt = tg + kPi / 2;  // lines 7-10: the auxiliary line through P
         l = {std::cos(tt), std::sin(tt), -std::cos(tt) * P.x - std::sin(tt) * P.y};
+        toward = P;
       }
       const double target = perpendicular_angle(l, o.theta_rad);
-      cmd.goal_m = line_goal(c, o, l, target);
+      const Vec2 d = toward - O;
+      const double push = norm(d) > 1e-9 ? std::atan2(d.y, d.x) : tg;
+      cmd.goal_m = translation_goal(o, target, c.k_tau_m_per_rad, push, c.k_tau_clamp_m);
       cmd.target_theta_rad = target;
       cmd.has_line = true;
       cmd.line = l;
@@ -149,7 +161,7 @@ Command task_goal(const Scenario& s, const Measurement& m, ControllerState& st) 
         const Vec2 axis = st.mode == Mode::translate_x ? ex : ey;
         const double e = st.mode == Mode::translate_x ? x : y;
         const Vec2 d = (e > 0 ? -1.0 : 1.0) * axis;  // push toward the goal
-        cmd.goal_m = translation_goal(o, cmd.target_theta_rad, c.k_tau_m_per_rad, std::atan2(d.y, d.x));
+        cmd.goal_m = translation_goal(o, cmd.target_theta_rad, c.k_tau_m_per_rad, std::atan2(d.y, d.x), c.k_tau_clamp_m);
       } else {
         cmd.goal_m = m.swarm.mean_m;
         cmd.force_on = false;

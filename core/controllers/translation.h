@@ -12,14 +12,21 @@
 // The axis error is wrapped to (-pi/2, pi/2]: a major axis has no direction.
 #pragma once
 
+#include <algorithm>
+
 #include "core/geometry.h"
 
 namespace gs {
 
-/// Eq. (7). k_tau_m_per_rad = K_tau (original 7 m/rad); push_dir_rad = angle of d from +x.
-inline Vec2 translation_goal(Pose object, double goal_theta_rad, double k_tau_m_per_rad, double push_dir_rad) {
+/// Eq. (7). k_tau_m_per_rad = K_tau (original 7 m/rad); push_dir_rad = angle of d from +x;
+/// clamp_m > 0 limits the offset across d (keeping the goal inside the object, so that a large
+/// angle error does not give the swarm a reachable goal beside it); 0 = no clamp, as eq. (7).
+inline Vec2 translation_goal(Pose object, double goal_theta_rad, double k_tau_m_per_rad, double push_dir_rad,
+                             double clamp_m = 0.0) {
   const double err = wrap_half_pi(object.theta_rad - goal_theta_rad);
-  return object.position() + (k_tau_m_per_rad * err) * perp(dir(push_dir_rad));
+  double offset = k_tau_m_per_rad * err;
+  if (clamp_m > 0) offset = std::clamp(offset, -clamp_m, clamp_m);
+  return object.position() + offset * perp(dir(push_dir_rad));
 }
 
 }  // namespace gs

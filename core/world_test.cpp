@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: MIT
+// The World on small hand-built models, written inline next to their assertions.
+#include "core/world.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+
+namespace gs {
+namespace {
+
+// Four robots in a 2 x 2 grid (centres 0.5 m apart: they do not touch each other) to the left of
+// a 2 x 4 m rectangle whose left face touches the right column. No input.
+Scenario small_world(double pitch_m) {
+  return load_scenario_text(R"(
+[workspace]
+width_m = 10.0
+height_m = 10.0
+[robots]
+count = 4
+radius_m = 0.2
+grid_x0_m = 2.0
+grid_y0_m = 4.0
+grid_columns = 2
+grid_pitch_m = )" + std::to_string(pitch_m) + R"(
+[object]
+kind = "rectangle"
+length_m = 4.0
+width_m = 2.0
+theta_rad = 1.5707963267948966
+)" + "x_m = " + std::to_string(2.0 + pitch_m + 0.2 + 1.0) + R"(
+y_m = 4.25
+[controller]
+type = "mean"
+kp_N_per_m = 0.0
+kd_N_s_per_m = 0.0
+[controller.hysteresis]
+enabled = false
+)",
+                            "small.toml");
+}
+
+TEST(World, ContactSetOnlyRobotsTouchingTheObject) {
+  World w(small_world(0.5));
+  w.step();
+  // Robots 1 and 3 (right column) touch the object; 0 and 2 touch nothing.
+  EXPECT_EQ(std::vector<std::uint8_t>(w.contact_set().begin(), w.contact_set().end()),
+            (std::vector<std::uint8_t>{0, 1, 0, 1}));
+  EXPECT_EQ(w.n_contact(), 2);
+}
+
+TEST(World, ContactSetThroughChainsOfTouchingRobots) {
+  World w(small_world(0.39));  // pitch just under the diameter: the 2 x 2 block touches itself
+  w.step();
+  EXPECT_EQ(w.n_contact(), 4);
+}
+
+TEST(World, UniformForceMovesEveryRobotAlikeAndOverdampedForgetsVelocity) {
+  Scenario s = load_scenario_text(R"(
+[workspace]
+width_m = 20.0
+height_m = 20.0
+[robots]
+count = 3
+grid_x0_m = 5.0
+grid_y0_m = 5.0
+grid_columns = 1
+grid_pitch_m = 2.0
+[object]
+kind = "none"
+[controller]
+type = "mean"
+goal_x_m = 15.0
+goal_y_m = 7.0
+[controller.hysteresis]
+enabled = false
+)",
+                                  "free.toml");
+  World w(s);
+  // Mean (5, 7), goal (15, 7): u = 12 * (10, 0) = (120, 0) N on each robot.
+  EXPECT_NEAR(w.command().u_N.x, 120.0, 1e-9);
+  EXPECT_NEAR(w.command().u_N.y, 0.0, 1e-9);
+  w.step();
+  // A free robot starting at rest under u moves h^2 u / (m (1 + h c)) in one step (reference §2.2).
+  const double h = 1.0 / 60, m = 0.2 * 0.2 * kPi, c = s.physics.robot_damping_per_s;
+  const double dx = h * h * 120.0 / (m * (1 + h * c));
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(w.robot_positions()[std::size_t(i)].x, 5.0 + dx, 1e-4) << i;
+    EXPECT_NEAR(w.robot_positions()[std::size_t(i)].y, 5.0 + 2.0 * i, 1e-5) << i;
+  }
+  EXPECT_NEAR(w.measurement().swarm.mean_velocity_mps.x, dx / h, 1e-3);
+}
+
+TEST(World, RobotsOutsideTheWallsAreRejected) {
+  EXPECT_THROW(World(load_scenario_text("[robots]\ngrid_x0_m = 0.1\n", "out.toml")), Error);
+}
+
+TEST(World, RandomLayoutIsSeededAndNonOverlapping) {
+  Scenario s = load_scenario("door", {"robots.layout=random", "robots.box_x0_m=1.0", "robots.box_x1_m=8.0",
+                                      "robots.box_y0_m=12.0", "robots.box_y1_m=20.0", "run.seed=7"});
+  auto a = robot_start_positions(s), b = robot_start_positions(s);
+  ASSERT_EQ(a.size(), 144u);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].x, b[i].x);
+    for (std::size_t j = 0; j < i; ++j) EXPECT_GE(norm(a[i] - a[j]), 0.4 - 1e-12);
+  }
+  s.run.seed = 8;
+  EXPECT_NE(robot_start_positions(s)[0].x, a[0].x);
+}
+
+}  // namespace
+}  // namespace gs
