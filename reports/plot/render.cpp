@@ -372,9 +372,9 @@ class Painter {
         break;
       }
       case Dash::dash_dot: {
-        const double d[] = {5 * w, 3 * w, 0, 3 * w};  // round caps add w/2 at each end
+        const double d[] = {6 * w, 2 * w, 1.2 * w, 2 * w};
         cairo_set_dash(cr, d, 4, 0);
-        cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+        cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
         break;
       }
     }
