@@ -42,3 +42,6 @@ gs_add_test(core_test
 gs_add_test(core_run_test
   SOURCES run_test.cpp
   LIBS gs_core)
+
+set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/core_bench.cpp)
+set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_core box2d::box2d)
