@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "hardware/light_rig.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "core/error.h"
@@ -36,7 +37,7 @@ LightRig::LightRig(std::string port, LightRigOptions options)
   if (opt_.keepalive_period_s > 0.2) throw gs::Error("light rig: keep-alive period must be at most 0.2 s");
   {
     std::lock_guard<std::mutex> lk(io_);
-    open_and_sync();
+    open_and_sync(opt_.ready_wait_s);
   }
   if (opt_.keepalive_period_s > 0) keepalive_ = std::thread([this] { keepalive_loop(); });
 }
@@ -59,7 +60,7 @@ RigStats LightRig::stats() const {
   return stats_;
 }
 
-void LightRig::open_and_sync() {
+void LightRig::open_and_sync(double ready_wait_s) {
   port_.reset();
   port_ = std::make_unique<SerialPort>(path_, opt_.baud);
   ready_line_.clear();
@@ -67,7 +68,7 @@ void LightRig::open_and_sync() {
   const auto t_open = Clock::now();
   bool synced = false;
   while (!synced) {
-    const double left = opt_.ready_wait_s - seconds_since(t_open);
+    const double left = ready_wait_s - seconds_since(t_open);
     if (left <= 0) break;
     std::string line;
     auto st = port_->read_line(line, left);
@@ -95,7 +96,7 @@ void LightRig::open_and_sync() {
   if (!synced) {
     port_.reset();
     throw gs::Error("serial port '" + path_ + "': the light firmware does not answer (no READY within " +
-                    std::to_string(opt_.ready_wait_s).substr(0, 4) + " s, no PONG to " +
+                    std::to_string(ready_wait_s).substr(0, 4) + " s, no PONG to " +
                     std::to_string(opt_.retries + 1) + " pings)");
   }
   connected_ = true;
@@ -173,7 +174,10 @@ bool LightRig::reconnect(double timeout_s) {
   for (;;) {
     if (stop_.load() && closed_.load()) return false;
     try {
-      open_and_sync();
+      // A caller that is waiting gets at most its remaining time; the keep-alive thread
+      // (timeout 0) waits the full READY time, because an Uno that was re-plugged needs it.
+      const double left = timeout_s - seconds_since(t_start);
+      open_and_sync(timeout_s > 0 ? std::min(opt_.ready_wait_s, std::max(0.0, left)) : opt_.ready_wait_s);
       if (restore_mask()) {
         ++stats_.reconnects;
         return true;

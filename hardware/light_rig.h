@@ -112,7 +112,7 @@ class LightRig {
   double now() const;
   void emit(RigEvent::Kind kind, std::string text);
   // All below run with io_ held.
-  void open_and_sync();  // throws gs::Error
+  void open_and_sync(double ready_wait_s);  // throws gs::Error
   Result transact_once(const std::string& command, std::uint32_t seq, const Match& match, std::string* reply);
   Result transact_retrying(const Make& make, const Match& match, std::string* reply);
   bool restore_mask();

@@ -66,6 +66,7 @@ void run(const Args& a) {
     fmt::print("state 0x{:02x} {}\n", m, gs::hardware::light_names(m));
     return;
   }
+  if (guard.stop_requested()) return;  // interrupted while connecting: the rig switches off
   rig.set_mask(*mask);
   if (*mask == 0) {
     fmt::print("lights off\n");
