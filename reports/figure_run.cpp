@@ -111,6 +111,12 @@ RunTables run_figure_jobs(const std::vector<FigureJob>& jobs, const FigureRunOpt
         RunTable t = table_from_rows(r.rows);
         std::lock_guard<std::mutex> lock(mu);
         out[jobs[i].run_id][jobs[i].seed_index] = std::move(t);
+      } catch (const Error& e) {
+        // Name the run: "run 'c100' (seed 1, scenario door): <what the simulator said>".
+        std::lock_guard<std::mutex> lock(mu);
+        if (!error)
+          error = std::make_exception_ptr(Error(fmt::format("run '{}' (seed {}, scenario {}): {}", jobs[i].run_id,
+                                                            jobs[i].scenario.run.seed, jobs[i].scenario.name, e.what())));
       } catch (...) {
         std::lock_guard<std::mutex> lock(mu);
         if (!error) error = std::current_exception();

@@ -130,6 +130,32 @@ overrides = ["CVAL"]
   std::filesystem::remove_all(dir);
 }
 
+TEST(FigureRun, SimulationErrorsNameTheRun) {
+  FigureSpec spec = parse_figure_spec(R"toml(
+[figure]
+name = "q"
+[[run]]
+id = "outside"
+scenario = "door"
+overrides = ["robots.grid_x0_m=-5.0", "run.duration_s=0.1"]
+seeds = [4]
+[[panel]]
+  [[panel.series]]
+  run = "outside"
+  y = "tilt_deg"
+)toml",
+                                      "q.toml");
+  try {
+    render_figure(spec, "/nonexistent-dir-never-created", {false, 1, true});
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    std::string w = e.what();
+    EXPECT_EQ(w.rfind("run 'outside' (seed 4, scenario door): ", 0), 0u) << w;
+    EXPECT_NE(w.find("outside the free region"), std::string::npos) << w;
+  }
+  EXPECT_FALSE(std::filesystem::exists("/nonexistent-dir-never-created"));
+}
+
 class EveryFigure : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryFigure, RendersAllFourFiles) {
