@@ -4,7 +4,7 @@
 // robot at every step, the same velocity reset), at 144, 1,000 and 10,000 robots.
 //
 //   build/globalswarm-bench --benchmark_filter=Door
-// Counters: ms_per_step, and x_real_time = simulated seconds per wall second.
+// Counters: per_step (wall seconds per step), and x_real_time = simulated seconds per wall second.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -35,8 +35,7 @@ long steps_for(int n) { return n <= 144 ? 1200 : (n <= 1000 ? 300 : 40); }
 
 void report(benchmark::State& state, long steps, const Scenario& s) {
   const double total_steps = double(steps) * double(state.iterations());
-  state.counters["ms_per_step"] =
-      benchmark::Counter(total_steps / 1000.0, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["per_step"] = benchmark::Counter(total_steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["x_real_time"] = benchmark::Counter(total_steps * s.physics.dt_s, benchmark::Counter::kIsRate);
 }
 
