@@ -496,13 +496,22 @@ class Painter {
       for (std::size_t k = 1; k < s.x.size(); ++k) cairo_line_to(cr, X(s.x[k]), Y(s.y[k]));
       if (s.x.size() == 1) cairo_close_path(cr);  // a single point draws as a dot (round cap)
       cairo_stroke(cr);
+    }
+    cairo_restore(cr);
+
+    // Markers are not clipped by the box, so a point on a limit shows whole; points outside the
+    // limits are left out.
+    auto inside = [&](double x, double y) {
+      const double ex = 1e-9 * (pl.x.hi - pl.x.lo), ey = 1e-9 * (pl.y.hi - pl.y.lo);
+      return x >= pl.x.lo - ex && x <= pl.x.hi + ex && y >= pl.y.lo - ey && y <= pl.y.hi + ey;
+    };
+    for (const LineSeries& s : p.lines)
       if (s.markers)
         for (std::size_t k = 0; k < s.x.size(); ++k)
-          paint_marker(cr, s.marker, X(s.x[k]), Y(s.y[k]), s.marker_size_pt, s.stroke.color);
-    }
+          if (inside(s.x[k], s.y[k])) paint_marker(cr, s.marker, X(s.x[k]), Y(s.y[k]), s.marker_size_pt, s.stroke.color);
     for (const ScatterSeries& s : p.scatters)
-      for (std::size_t k = 0; k < s.x.size(); ++k) paint_marker(cr, s.marker, X(s.x[k]), Y(s.y[k]), s.size_pt, s.color);
-    cairo_restore(cr);
+      for (std::size_t k = 0; k < s.x.size(); ++k)
+        if (inside(s.x[k], s.y[k])) paint_marker(cr, s.marker, X(s.x[k]), Y(s.y[k]), s.size_pt, s.color);
 
     // Box and inward ticks.
     cairo_set_source_rgb(cr, 0, 0, 0);

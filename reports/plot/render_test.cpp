@@ -144,6 +144,19 @@ TEST(Raster, BandFillsBetweenLowerAndUpper) {
   EXPECT_RGB(at(img, p.page_x(5), p.page_y(7)), 255, 255, 255, 0);    // above upper(5) = 6
 }
 
+TEST(Raster, MarkersOnALimitShowWholeOutsideOnesNot) {
+  Figure f = fixed_box();
+  f.panels[0].add_scatter("", {10, 10.3, 5}, {5, 2, 12}, colors::blue, Marker::square).size_pt = 8;
+  const PanelLayout p = compute_layout(f).panels[0];
+  gs::render::Image img = render_image(f, 1.0);
+  EXPECT_RGB(at(img, p.page_x(10) - 2, p.page_y(5)), 0, 0, 255, 0);  // inside the box
+  EXPECT_RGB(at(img, p.page_x(10) + 2, p.page_y(5)), 0, 0, 255, 0);  // beyond its right edge
+  EXPECT_RGB(at(img, p.page_x(10) + 6, p.page_y(5)), 255, 255, 255, 0);
+  // x = 10.3 and y = 12 are outside the limits: nothing drawn there.
+  EXPECT_RGB(at(img, p.page_x(10.3), p.page_y(2)), 255, 255, 255, 0);
+  EXPECT_RGB(at(img, p.page_x(5), p.page_y(10) - 3), 255, 255, 255, 0);
+}
+
 TEST(Raster, StackedPanelsShareTheXAxis) {
   Figure f;
   f.style.height_pt = 600;
