@@ -91,6 +91,85 @@ enabled = false
   EXPECT_NEAR(w.measurement().swarm.mean_velocity_mps.x, dx / h, 1e-3);
 }
 
+// Four robots in a column push a 4 kg box with about 4 x 8 N. Coulomb ground friction through
+// Box2D's friction joint holds it when mu m g (196 N at mu = 5) exceeds the push, not at mu = 0.1.
+double pushed_box_travel_m(double mu) {
+  Scenario s = load_scenario_text(R"(
+[workspace]
+width_m = 20.0
+height_m = 10.0
+[robots]
+count = 4
+grid_x0_m = 2.0
+grid_y0_m = 4.0
+grid_columns = 1
+grid_pitch_m = 0.4
+[object]
+kind = "rectangle"
+length_m = 4.0
+width_m = 1.0
+x_m = 2.7
+y_m = 4.6
+theta_rad = 1.5707963267948966
+density_kg_m2 = 1.0
+[physics]
+object_contact = "coulomb"
+[controller]
+type = "mean"
+kp_N_per_m = 0.5
+goal_x_m = 18.0
+goal_y_m = 4.6
+[controller.hysteresis]
+enabled = false
+)",
+                                  "coulomb.toml", {"physics.object_ground_friction=" + std::to_string(mu)});
+  World w(s);
+  for (int k = 0; k < 60; ++k) w.step();
+  return w.measurement().object.x_m - 2.7;
+}
+
+TEST(World, CoulombGroundFrictionHoldsOrYields) {
+  EXPECT_LT(pushed_box_travel_m(5.0), 0.01);
+  EXPECT_GT(pushed_box_travel_m(0.1), 0.3);
+}
+
+TEST(World, DampedDynamicsCarryVelocityToTheTerminalSpeed) {
+  // One free robot, force u = 0.001 * (1000 - x) ~ 1 N, damped dynamics: the discrete Box2D update
+  // v <- (v + h u / m) / (1 + h c) approaches u / (m c) = 7.8 m/s with time constant 1/c.
+  Scenario s = load_scenario_text(R"(
+[workspace]
+width_m = 100.0
+height_m = 10.0
+[robots]
+count = 1
+grid_x0_m = 2.0
+grid_y0_m = 5.0
+[object]
+kind = "none"
+[physics]
+robot_dynamics = "damped"
+[controller]
+type = "mean"
+kp_N_per_m = 0.001
+kd_N_s_per_m = 0.0
+goal_x_m = 1000.0
+goal_y_m = 5.0
+[controller.hysteresis]
+enabled = false
+)",
+                                  "damped.toml");
+  World w(s);
+  const double h = s.physics.dt_s, c = s.physics.robot_damping_per_s, m = 0.2 * 0.2 * kPi;
+  double v = 0.0;
+  for (int k = 0; k < 120; ++k) {
+    const double u = w.command().u_N.x;
+    w.step();
+    v = (v + h * u / m) / (1 + h * c);
+  }
+  EXPECT_NEAR(w.measurement().swarm.mean_velocity_mps.x, v, 1e-3 * v);
+  EXPECT_GT(v, 6.0);  // two time constants: about 1 - e^-2 of the terminal speed
+}
+
 TEST(World, RobotsOutsideTheWallsAreRejected) {
   EXPECT_THROW(World(load_scenario_text("[robots]\ngrid_x0_m = 0.1\n", "out.toml")), Error);
 }
