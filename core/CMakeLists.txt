@@ -19,6 +19,7 @@ add_library(gs_core STATIC
   cli/registry.cpp
   scenario_io.cpp
   ${GS_BUILTIN_CPP}
+  kilobot.cpp
   physics.cpp
   stats.cpp
   controllers/line.cpp
@@ -26,6 +27,8 @@ add_library(gs_core STATIC
   world.cpp
   outcome.cpp
   run.cpp
+  recording.cpp
+  calibration.cpp
 )
 target_include_directories(gs_core PUBLIC ${GS_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(gs_core
@@ -45,3 +48,6 @@ gs_add_test(core_run_test
 
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/core_bench.cpp)
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_core box2d::box2d)
+gs_add_test(core_kilobot_test
+  SOURCES kilobot_test.cpp recording_test.cpp
+  LIBS gs_core)

@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "core/kilobot.h"
+
 namespace gs {
 namespace {
 
@@ -62,6 +64,9 @@ Physics::Physics(const Scenario& s, const std::vector<Vec2>& starts) : impl_(std
   m.sc = s;
   m.world.SetContactListener(&m.listener);
   m.listener.inv_dt = 1.0 / s.physics.dt_s;
+  const bool lights = s.physics.input == RobotInput::lights;
+  // Kilobots crawl at about 1 cm/s, Box2D's sleep tolerance: never let them or the object sleep.
+  if (lights) m.world.SetAllowSleeping(false);
 
   // Walls: one static body, four boxes whose inner faces are wall_inset_m inside the workspace.
   const auto& w = s.workspace;
@@ -147,13 +152,15 @@ Physics::Physics(const Scenario& s, const std::vector<Vec2>& starts) : impl_(std
   fd.density = float(r.density_kg_m2);
   fd.friction = float(r.friction);
   fd.restitution = float(r.restitution);
+  const double robot_damping =
+      lights ? kilobot::box2d_damping_per_s(s.kilobot.response_time_s, p.dt_s) : p.robot_damping_per_s;
   m.robots.reserve(starts.size());
   for (std::size_t i = 0; i < starts.size(); ++i) {
     b2BodyDef bd;
     bd.type = b2_dynamicBody;
     bd.position = to_b2(starts[i]);
-    bd.linearDamping = float(p.robot_damping_per_s);
-    bd.angularDamping = float(p.robot_damping_per_s);
+    bd.linearDamping = float(robot_damping);
+    bd.angularDamping = float(robot_damping);
     bd.userData.pointer = kTagRobot0 + i;
     b2Body* b = m.world.CreateBody(&bd);
     b->CreateFixture(&fd);

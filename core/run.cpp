@@ -22,7 +22,7 @@ TrajectoryRow trajectory_row(const World& w) {
   const auto& m = w.measurement();
   const auto& c = w.command();
   return {w.step_index(), w.time_s(), c.mode, m.object, m.swarm, c.goal_m, c.u_N, w.n_contact(),
-          w.torque_input_Nm(), w.torque_contact_Nm(), c.target_theta_rad, c.has_line, c.line};
+          w.torque_input_Nm(), w.torque_contact_Nm(), c.target_theta_rad, c.has_line, c.line, w.light_mask()};
 }
 
 namespace {
@@ -31,13 +31,13 @@ namespace {
 std::string num(double x) { return std::isnan(x) ? std::string() : fmt::format("{}", x); }
 
 void write_row(std::FILE* f, const TrajectoryRow& r) {
-  fmt::print(f, "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.step, num(r.t_s),
+  fmt::print(f, "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.step, num(r.t_s),
              to_string(r.mode), num(r.object.x_m), num(r.object.y_m), num(r.object.theta_rad), num(r.swarm.mean_m.x),
              num(r.swarm.mean_m.y), num(r.swarm.var_x_m2), num(r.swarm.var_y_m2), num(r.swarm.cov_xy_m2),
              num(r.goal_m.x), num(r.goal_m.y), num(r.u_N.x), num(r.u_N.y), r.n_contact, num(r.torque_input_Nm),
              num(r.torque_contact_Nm), num(r.target_theta_rad), r.has_line ? num(r.line.a) : "",
              r.has_line ? num(r.line.b) : "", r.has_line ? num(r.line.c) : "", num(r.swarm.mean_velocity_mps.x),
-             num(r.swarm.mean_velocity_mps.y));
+             num(r.swarm.mean_velocity_mps.y), r.light_mask >= 0 ? std::to_string(r.light_mask) : "");
 }
 
 void write_robots(std::FILE* f, const World& w) {
@@ -58,7 +58,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
     make_dirs(opt.out_dir);
     traj.emplace(opt.out_dir + "/trajectory.csv");
     robots.emplace(opt.out_dir + "/robots.csv");
-    fmt::print(traj->stream(), "{}\n", kTrajectoryColumns);
+    fmt::print(traj->stream(), "{},light_mask\n", kTrajectoryColumns);
     fmt::print(robots->stream(), "step,t_s,id,x_m,y_m,rho\n");
   }
   RunResult res;

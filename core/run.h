@@ -25,7 +25,8 @@
 
 namespace gs {
 
-/// The trajectory.csv header, in order.
+/// The trajectory.csv header, in order, without the last column `light_mask` (written after
+/// these: the light mask in lights mode, empty in force mode).
 extern const char* const kTrajectoryColumns;
 
 /// Watches a run. on_step() is called for the start state (step 0) and after every step.
@@ -56,6 +57,7 @@ struct TrajectoryRow {
   double torque_input_Nm, torque_contact_Nm, target_theta_rad;
   bool has_line;
   Line line;
+  int light_mask = -1;  ///< lights mode: mask applied at this step; -1 (empty cell) in force mode
 };
 TrajectoryRow trajectory_row(const World& w);
 

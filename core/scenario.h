@@ -65,6 +65,11 @@ struct ObjectDef {
 };
 
 enum class RobotDynamics { overdamped, damped };
+/// How the global input reaches the robots. force: the controller's force u_N on every robot
+/// (the paper's simulations). lights: the kilobot rig; u_N's direction selects lit lights and every
+/// robot drives toward them (core/kilobot.h), with the [kilobot] speed and response time.
+enum class RobotInput { force, lights };
+enum class LightChoice { nearest, share };
 enum class ObjectContact { quasistatic, damped, coulomb };
 
 struct PhysicsDef {
@@ -83,6 +88,36 @@ struct PhysicsDef {
   double object_damping_per_s = 9.230769230769232;  ///< original c = 8 converted (reference §2.1)
   double object_ground_friction = 0.3;   ///< Coulomb coefficient mu (coulomb mode): max force mu m g
   double gravity_mps2 = 9.81;            ///< only for the normal force of ground friction
+  RobotInput input = RobotInput::force;
+};
+
+/// The kilobot rig (reference §5.2): a table with its origin at the south-west corner (x east,
+/// y north, metres; in lights mode the world frame is the table frame) and eight lights, bit 0 = N,
+/// 1 = NE, 2 = E, 3 = SE, 4 = S, 5 = SW, 6 = W, 7 = NW. By default the lights stand at the vertices
+/// of a light_square_m square centred on the table (edge midpoints N/E/S/W, corners for the
+/// diagonals), light_height_m above it; light_x_m/light_y_m/light_z_m (8 values each) override that.
+struct RigDef {
+  double table_width_m = 1.5;    ///< along x (east)
+  double table_height_m = 1.2;   ///< along y (north)
+  double light_square_m = 6.0;   ///< side of the square whose vertices hold the lights
+  double light_height_m = 1.5;   ///< above the table plane
+  std::vector<double> light_x_m, light_y_m, light_z_m;  ///< explicit positions (table frame), or empty
+};
+
+/// The kilobot motion model of lights mode: phototaxis toward the lit lights at a terminal speed,
+/// with a first-order response (linear damping 1/response_time_s) and heading noise.
+struct KilobotDef {
+  double speed_mps = 0.01;         ///< terminal speed under a steady light (mean, noise included)
+  double response_time_s = 0.5;    ///< time constant of the first-order velocity response
+  double heading_noise_rad = 0.0;  ///< sd of a Gaussian heading error, drawn per robot per step
+  /// nearest: the light nearest u's direction; share: the two neighbouring lights in turn, each
+  /// for a fraction of share_period_s proportional to u's angular closeness to it.
+  LightChoice light_choice = LightChoice::nearest;
+  double share_period_s = 1.0;
+  /// A fixed light program that replaces the controller's choice (calibration runs): the masks
+  /// (integers 0..255) are lit in turn, each for program_period_s, cycled. Empty = the controller.
+  std::vector<double> program_masks;
+  double program_period_s = 5.0;
 };
 
 struct NoiseDef {
@@ -166,6 +201,8 @@ struct Scenario {
   NoiseDef noise;
   RunDef run;
   ControllerDef controller;
+  RigDef rig;
+  KilobotDef kilobot;
   std::string calibration_file;  ///< set by --calibration; recorded for provenance
 };
 

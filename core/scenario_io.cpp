@@ -31,6 +31,8 @@ const EnumNames<RobotDynamics> kDynamics{{{RobotDynamics::overdamped, "overdampe
 const EnumNames<ObjectContact> kContact{{{ObjectContact::quasistatic, "quasistatic"},
                                          {ObjectContact::damped, "damped"},
                                          {ObjectContact::coulomb, "coulomb"}}};
+const EnumNames<RobotInput> kInput{{{RobotInput::force, "force"}, {RobotInput::lights, "lights"}}};
+const EnumNames<LightChoice> kLightChoice{{{LightChoice::nearest, "nearest"}, {LightChoice::share, "share"}}};
 const EnumNames<ControllerType> kController{{{ControllerType::mean, "mean"},
                                              {ControllerType::torque, "torque"},
                                              {ControllerType::orientation, "orientation"},
@@ -99,6 +101,7 @@ void visit_fields(V& v, Scenario& s) {
   v.num("object_damping_per_s", p.object_damping_per_s, "1/s (damped)", 0.0, 1e4);
   v.num("object_ground_friction", p.object_ground_friction, "Coulomb mu (coulomb)", 0.0, 100.0);
   v.num("gravity_mps2", p.gravity_mps2, "m/s^2, normal force of ground friction only", 0.0, 1000.0);
+  v.enumeration("input", p.input, kInput, "\"force\" (u on every robot) or \"lights\" (kilobot rig)");
 
   v.section("noise", "");
   v.num("brownian_force_N", s.noise.brownian_force_N, "N, per robot per step; 0 = off", 0.0, 1e6);
@@ -165,6 +168,26 @@ void visit_fields(V& v, Scenario& s) {
   v.num("corner_y_m", h.corner_y_m, "m", -kInf, kInf);
   v.num("corner_alt_x_m", h.corner_alt_x_m, "m, by-target: for targets >= 90 deg", -kInf, kInf);
   v.num("corner_alt_y_m", h.corner_alt_y_m, "m", -kInf, kInf);
+
+  auto& rig = s.rig;
+  v.section("rig", "kilobot rig (lights mode): table frame, origin at its south-west corner");
+  v.num("table_width_m", rig.table_width_m, "m, along x (east)", 0.01, 1e4);
+  v.num("table_height_m", rig.table_height_m, "m, along y (north)", 0.01, 1e4);
+  v.num("light_square_m", rig.light_square_m, "m, lights at the vertices of this square, centred", 0.0, 1e5);
+  v.num("light_height_m", rig.light_height_m, "m, above the table", 0.0, 1e5);
+  v.list("light_x_m", rig.light_x_m, "m, 8 explicit positions N..NW, or [] for the square");
+  v.list("light_y_m", rig.light_y_m, "m");
+  v.list("light_z_m", rig.light_z_m, "m, heights");
+
+  auto& kb = s.kilobot;
+  v.section("kilobot", "kilobot model (lights mode)");
+  v.num("speed_mps", kb.speed_mps, "m/s, terminal speed toward the lit lights", 1e-6, 100.0);
+  v.num("response_time_s", kb.response_time_s, "s, first-order time constant (damping 1/tau)", 1e-3, 1e4);
+  v.num("heading_noise_rad", kb.heading_noise_rad, "rad, sd per robot per step", 0.0, 3.2);
+  v.enumeration("light_choice", kb.light_choice, kLightChoice, "\"nearest\" or \"share\"");
+  v.num("share_period_s", kb.share_period_s, "s, period of time sharing (share)", 1e-3, 1e4);
+  v.list("program_masks", kb.program_masks, "light masks 0..255 lit in turn (replaces the controller); [] = off");
+  v.num("program_period_s", kb.program_period_s, "s per program mask", 1e-3, 1e6);
 
   v.section("calibration", "");
   v.str("file", s.calibration_file, "calibration loaded with --calibration (provenance)");
@@ -377,6 +400,13 @@ void validate(const Scenario& s, const std::string& source) {
     if (r.count * 4 * r.radius_m * r.radius_m > 0.6 * area)
       bad("robots.count", fmt::format("{} robots of radius {} m do not fit in the random box", r.count, r.radius_m));
   }
+  const auto& rig = s.rig;
+  const std::size_t nl = rig.light_x_m.size();
+  if (nl != rig.light_y_m.size() || nl != rig.light_z_m.size() || (nl != 0 && nl != 8))
+    bad("rig.light_x_m", "light_x_m, light_y_m and light_z_m must all be empty or all hold 8 values (N..NW)");
+  for (double m : s.kilobot.program_masks)
+    if (m != std::floor(m) || m < 0 || m > 255)
+      bad("kilobot.program_masks", fmt::format("{} is not a light mask (an integer 0..255)", m));
   if (s.run.duration_s / s.physics.dt_s > 1e9) bad("run.duration_s", "more than 1e9 steps");
 }
 

@@ -3,9 +3,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
+#include "core/kilobot.h"
 #include "core/stats.h"
 
 namespace gs {
@@ -17,6 +19,13 @@ double uniform01(std::mt19937_64& g) { return double(g() >> 11) * 0x1.0p-53; }
 
 constexpr std::uint64_t kLayoutStream = 0x6c61796f7574ULL;  // "layout"
 constexpr std::uint64_t kNoiseStream = 0x6e6f697365ULL;     // "noise"
+constexpr std::uint64_t kHeadingStream = 0x68656164ULL;     // "head"
+
+// A standard normal deviate (Box-Muller) from uniform01: portable across standard libraries.
+double normal01(std::mt19937_64& g) {
+  const double u1 = 1.0 - uniform01(g), u2 = uniform01(g);
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * kPi * u2);
+}
 
 }  // namespace
 
@@ -59,7 +68,13 @@ std::vector<Vec2> robot_start_positions(const Scenario& s) {
 }
 
 World::World(const Scenario& s)
-    : sc_(s), phys_(s, robot_start_positions(s)), rng_(s.run.seed ^ kNoiseStream) {
+    : sc_(s), phys_(s, robot_start_positions(s)), rng_(s.run.seed ^ kNoiseStream),
+      heading_rng_(s.run.seed ^ kHeadingStream) {
+  if (s.physics.input == RobotInput::lights) {
+    lights_ = kilobot::light_positions(s.rig);
+    const double c = kilobot::box2d_damping_per_s(s.kilobot.response_time_s, s.physics.dt_s);
+    drive_N_ = phys_.robot_mass_kg() * c * s.kilobot.speed_mps * kilobot::heading_noise_gain(s.kilobot.heading_noise_rad);
+  }
   pos_.resize(std::size_t(s.robots.count));
   vel_.resize(std::size_t(s.robots.count));
   measure();
@@ -101,6 +116,10 @@ void World::measure() {
 void World::control_and_apply() {
   cmd_ = control(sc_, meas_, ctrl_);
   torque_input_ = meas_.has_object ? input_torque(pos_, rho_, cmd_.u_N, torque_origin()) : 0.0;
+  if (sc_.physics.input == RobotInput::lights) {
+    apply_lights();
+    return;
+  }
   const bool overdamped = sc_.physics.robot_dynamics == RobotDynamics::overdamped;
   const double noise = sc_.noise.brownian_force_N;
   const int n = phys_.robot_count();
@@ -112,6 +131,29 @@ void World::control_and_apply() {
       f = f + m * dir(a);
     }
     phys_.apply_robot_force(i, f);
+  }
+}
+
+void World::apply_lights() {
+  const auto& prog = sc_.kilobot.program_masks;
+  unsigned mask;
+  if (!prog.empty()) {
+    // Step-based slot index: exact at slot boundaries, unlike floor(t / period).
+    const long per = std::max(1L, std::lround(sc_.kilobot.program_period_s / sc_.physics.dt_s));
+    mask = unsigned(prog[std::size_t((step_ / per) % long(prog.size()))]);
+  } else {
+    mask = cmd_.force_on ? kilobot::choose_lights(sc_.kilobot, cmd_.u_N, time_s()) : 0u;
+  }
+  light_mask_ = int(mask);
+  const double sigma = sc_.kilobot.heading_noise_rad;
+  const int n = phys_.robot_count();
+  for (int i = 0; i < n; ++i) {
+    Vec2 d = kilobot::light_direction(lights_, pos_[std::size_t(i)], mask);
+    if (sigma > 0) {
+      const double e = sigma * normal01(heading_rng_), c = std::cos(e), sn = std::sin(e);
+      d = {c * d.x - sn * d.y, sn * d.x + c * d.y};
+    }
+    phys_.apply_robot_force(i, drive_N_ * d);
   }
 }
 

@@ -7,7 +7,9 @@
 //      the contact set rho_i (eq. 2) and the torque the robots' contacts delivered;
 //   3. control: the task's goal and the global input u (controllers/task.h);
 //   4. apply: reset every robot's velocity (overdamped dynamics), then the same force u (plus
-//      optional Brownian noise) on every robot.
+//      optional Brownian noise) on every robot. In lights mode (physics.input = "lights") u's
+//      direction selects the lit lights instead, and every robot gets its own drive force toward
+//      them (core/kilobot.h) with damped dynamics and heading noise.
 // The constructor performs 2-4 on the start state, so the first step is already pushed.
 //
 // Reproducible: the same binary, scenario and seed give bit-identical states. The world watches
@@ -22,6 +24,7 @@
 
 #include "core/controllers/task.h"
 #include "core/geometry.h"
+#include "core/kilobot.h"
 #include "core/physics.h"
 #include "core/scenario.h"
 
@@ -53,12 +56,16 @@ class World {
   double torque_input_Nm() const { return torque_input_; }
   /// Torque the robots' contact impulses delivered to the object in the last step, same point.
   double torque_contact_Nm() const { return torque_contact_; }
+  /// Lights mode: the light mask applied at the end of this step (bit 0 = N ... bit 7 = NW);
+  /// -1 in force mode.
+  int light_mask() const { return light_mask_; }
   /// The torque reference point: the door's pivot or the object's COM (m).
   Vec2 torque_origin() const;
 
  private:
   void measure();
   void control_and_apply();
+  void apply_lights();
   void check_sane() const;
 
   Scenario sc_;
@@ -74,6 +81,11 @@ class World {
   Command cmd_;
   ControllerState ctrl_;
   double torque_input_ = 0.0, torque_contact_ = 0.0;
+  // lights mode
+  int light_mask_ = -1;
+  std::mt19937_64 heading_rng_;
+  kilobot::Lights lights_{};
+  double drive_N_ = 0.0;  ///< drive force magnitude per robot, N
 };
 
 }  // namespace gs

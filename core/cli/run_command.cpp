@@ -7,8 +7,10 @@
 
 #include <vector>
 
+#include "core/calibration.h"
 #include "core/cli/registry.h"
 #include "core/error.h"
+#include "core/recording.h"
 #include "core/run.h"
 
 namespace gs::cli {
@@ -26,6 +28,9 @@ struct RunArgs {
   double duration_s = -1;
   int every = 0, robots_every = 0;
   bool quiet = false;
+  std::string calibration;
+  RecordOptions record;
+  long long record_seed = -1;
 };
 
 void setup_run(CLI::App& app) {
@@ -40,6 +45,17 @@ void setup_run(CLI::App& app) {
   cmd->add_option("--every", args->every, "Write a trajectory row every N steps (overrides run.log_every)");
   cmd->add_option("--robots-every", args->robots_every, "Write robot positions every N steps (run.robots_every)");
   cmd->add_flag("--quiet", args->quiet, "No progress line");
+  cmd->add_option("--calibration", args->calibration,
+                  "Load a calibration.toml (globalswarm fit) into kilobot.speed_mps, kilobot.response_time_s and "
+                  "physics.object_ground_friction");
+  cmd->add_option("--record", args->record.dir,
+                  "Also write the run as a recording (robots.csv, lights.csv, object.csv, rig.toml; lights mode)");
+  cmd->add_option("--record-hz", args->record.camera_hz, "Recording camera rate, frames per second (default 10)");
+  cmd->add_option("--record-noise", args->record.noise_m, "Recording tracking noise sd per axis, m (default 0)");
+  cmd->add_option("--record-dropout", args->record.dropout, "Probability a robot is missing from a frame (0)");
+  cmd->add_option("--record-outliers", args->record.outliers, "Probability a detection is a random point (0)");
+  cmd->add_option("--record-object-noise", args->record.object_noise_m, "Object tracking noise sd, m (0)");
+  cmd->add_option("--record-seed", args->record_seed, "Seed of the recording's imperfections (default: run seed)");
   for (const auto& e : extensions())
     if (e.add_options) e.add_options(*cmd);
   cmd->callback([args] {
@@ -49,6 +65,10 @@ void setup_run(CLI::App& app) {
     if (args->every > 0) sets.push_back(fmt::format("run.log_every={}", args->every));
     if (args->robots_every > 0) sets.push_back(fmt::format("run.robots_every={}", args->robots_every));
     Scenario s = load_scenario(args->scenario, sets);
+    if (!args->calibration.empty()) {
+      std::string log = apply_calibration(read_calibration(args->calibration), args->calibration, s);
+      if (!args->quiet) fmt::print("calibration {}:\n{}", args->calibration, log);
+    }
     for (const auto& e : extensions())
       if (e.prepare) e.prepare(s);
     std::vector<std::unique_ptr<RunObserver>> owned;
@@ -61,6 +81,13 @@ void setup_run(CLI::App& app) {
           opt.observers.push_back(o.get());
           owned.push_back(std::move(o));
         }
+    if (!args->record.dir.empty()) {
+      RecordOptions ro = args->record;
+      ro.seed = args->record_seed >= 0 ? static_cast<unsigned long long>(args->record_seed) : s.run.seed;
+      auto rec = make_recorder(s, ro);
+      opt.observers.push_back(rec.get());
+      owned.push_back(std::move(rec));
+    }
     RunResult r = run_scenario(s, opt);
     if (!args->quiet)
       fmt::print("{}: {} steps, {:.1f} s simulated in {:.2f} s ({:.0f}x real time) -> {}\n", s.name,
