@@ -73,6 +73,9 @@ SerialPort::SerialPort(const std::string& path, int baud) : path_(path) {
 
 SerialPort::~SerialPort() {
   if (fd_ >= 0) {
+    // A pty's tty outlives our close while its master is open; without TIOCNXCL the exclusive
+    // flag would stay and lock out the next (non-root) open, e.g. our own reconnect.
+    ::ioctl(fd_, TIOCNXCL);
     ::flock(fd_, LOCK_UN);
     ::close(fd_);
   }
