@@ -5,6 +5,7 @@ add_subdirectory(image)
 # No GL library is linked: OSMesa and EGL are dlopen()ed at run time and every GL call goes
 # through a function table (render/gl_api.h). Only the headers are needed at build time.
 find_package(PkgConfig REQUIRED)
+find_package(PNG REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_library(gs_render STATIC
@@ -15,11 +16,12 @@ add_library(gs_render STATIC
   overlay.cpp
   renderer.cpp
   run_scene.cpp
+  frame_png.cpp
   png_pool.cpp
   video.cpp
   sheet.cpp
 )
-target_link_libraries(gs_render PUBLIC gs_core gs_image Threads::Threads PRIVATE PkgConfig::CAIRO ${CMAKE_DL_LIBS})
+target_link_libraries(gs_render PUBLIC gs_core gs_image Threads::Threads PRIVATE PkgConfig::CAIRO PNG::PNG ${CMAKE_DL_LIBS})
 
 # From a run (live World or saved folder) to scenes; needs core's simulator (core/run.h).
 # Transitional guard while core's simulator is being committed.
@@ -33,8 +35,25 @@ if(EXISTS ${GS_SOURCE_DIR}/core/run.h AND EXISTS ${GS_SOURCE_DIR}/core/cli/run_c
   target_link_libraries(gs_render_cli INTERFACE gs_render)
 endif()
 
+gs_add_test(render_cpu_test
+  SOURCES frame_png_test.cpp
+  LIBS gs_render)
+
 # GL tests: each exits 77 (skipped) when no GL context can be made.
 gs_add_test(render_gl_test
   SOURCES renderer_test.cpp
   LIBS gs_render
   LABELS gl)
+
+if(GS_RENDER_RUNS)
+  gs_add_test(render_run_test
+    SOURCES run_reader_test.cpp
+    LIBS gs_render)
+  gs_add_test(render_live_replay_test
+    SOURCES live_replay_test.cpp
+    LIBS gs_render
+    LABELS gl)
+endif()
+
+set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/render_bench.cpp)
+set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_render)

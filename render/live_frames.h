@@ -21,7 +21,7 @@ struct LiveFrameOptions {
   long every_steps = 2;     ///< a frame every N steps (30 frames/s of simulated time at dt = 1/60)
   ViewSettings view;
   GlBackend backend = GlBackend::automatic;
-  int zlib_level = 1;
+  int zlib_level = kFrameZlibLevel;
   int threads = 0;          ///< PNG threads; 0 = one per core
 };
 

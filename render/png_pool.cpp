@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "render/frame_png.h"
+
 namespace gs::render {
 
 PngWriterPool::PngWriterPool(int threads, int zlib_level, int max_queued) : level_(zlib_level) {
@@ -65,7 +67,7 @@ void PngWriterPool::work() {
     has_room_.notify_one();
     std::exception_ptr err;
     try {
-      write_png(job.path, job.image, level_);
+      write_frame_png(job.path, job.image, level_);
     } catch (...) {
       err = std::current_exception();
     }

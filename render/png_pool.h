@@ -6,9 +6,8 @@
 // pool lets the next frame render while earlier ones encode, so both cores work. The queue is
 // bounded: submit() blocks when `max_queued` frames wait, so memory stays small for long runs.
 //
-// zlib level 1 is the default for frames: rendered frames are large flat areas, which level 1
-// already compresses well (measured in render_bench: a few percent larger than level 6 at a
-// fraction of the time).
+// Frames are written by write_frame_png (no row filter; see render/frame_png.h for the
+// measurements behind the default zlib level 3).
 #pragma once
 
 #include <condition_variable>
@@ -19,14 +18,14 @@
 #include <thread>
 #include <vector>
 
-#include "render/image/image.h"
+#include "render/frame_png.h"
 
 namespace gs::render {
 
 class PngWriterPool {
  public:
   /// threads <= 0: one per hardware thread. max_queued <= 0: 2 per thread.
-  explicit PngWriterPool(int threads = 0, int zlib_level = 1, int max_queued = 0);
+  explicit PngWriterPool(int threads = 0, int zlib_level = 3, int max_queued = 0);
   /// Waits for the queued frames; errors are swallowed here (call finish() to see them).
   ~PngWriterPool();
   PngWriterPool(const PngWriterPool&) = delete;

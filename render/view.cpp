@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/csv.h"
 #include "core/error.h"
 
 namespace gs::render {
@@ -33,6 +34,17 @@ ViewTransform fit_view(const Scene& scene, const ViewSettings& view) {
   const double top = t.text_band_px + 0.5 * (view.height_px - t.text_band_px - t.scale_px_per_m * h);
   t.offset_y_px = top + t.scale_px_per_m * h;
   return t;
+}
+
+void parse_image_size(const std::string& text, int& w, int& h) {
+  const auto x = text.find('x');
+  std::int64_t a = 0, b = 0;
+  if (x == std::string::npos || !parse_int(text.substr(0, x), a) || !parse_int(text.substr(x + 1), b) || a < 16 ||
+      b < 16 || a > 16384 || b > 16384) {
+    throw Error("--size: '" + text + "' is not WIDTHxHEIGHT in pixels (16..16384), e.g. 1280x720");
+  }
+  w = static_cast<int>(a);
+  h = static_cast<int>(b);
 }
 
 }  // namespace gs::render

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "render/scene.h"
 
@@ -67,5 +68,9 @@ struct ViewTransform {
 /// Fits the scene's workspace into the view. Throws gs::Error for a non-positive image size or
 /// workspace.
 ViewTransform fit_view(const Scene& scene, const ViewSettings& view);
+
+/// Parses "WxH" (e.g. "1280x720") into width and height; throws gs::Error for anything else or
+/// for sizes outside 16..16384.
+void parse_image_size(const std::string& text, int& width_px, int& height_px);
 
 }  // namespace gs::render

@@ -14,7 +14,6 @@
 #include "core/csv.h"
 #include "core/error.h"
 #include "core/progress.h"
-#include "render/cli/render_options.h"
 #include "render/live_frames.h"
 #include "render/png_pool.h"
 #include "render/renderer.h"
@@ -24,24 +23,13 @@
 
 namespace gs::render::cli {
 
-void parse_size(const std::string& text, int& w, int& h) {
-  const auto x = text.find('x');
-  std::int64_t a = 0, b = 0;
-  if (x == std::string::npos || !parse_int(text.substr(0, x), a) || !parse_int(text.substr(x + 1), b) || a < 16 ||
-      b < 16 || a > 16384 || b > 16384) {
-    throw Error("--size: '" + text + "' is not WIDTHxHEIGHT in pixels (16..16384), e.g. 1280x720");
-  }
-  w = static_cast<int>(a);
-  h = static_cast<int>(b);
-}
-
 namespace {
 
 struct RenderArgs {
   std::string run_dir, out, size, gl = "auto", video, sheet;
   long every = 1;
   double fps = 0.0;
-  int zlib = 1, threads = 0, columns = 0;
+  int zlib = kFrameZlibLevel, threads = 0, columns = 0;
   bool quiet = false;
 };
 
@@ -60,7 +48,7 @@ void run_sheet(const RenderArgs& a, const RunData& run, Renderer& renderer) {
   ViewSettings view;
   view.width_px = 640;
   view.height_px = 360;
-  if (!a.size.empty()) parse_size(a.size, view.width_px, view.height_px);
+  if (!a.size.empty()) parse_image_size(a.size, view.width_px, view.height_px);
   view.draw_text = false;  // each tile is labelled with its time instead
   const std::vector<double> times = parse_times(a.sheet);
   const double t_end = run.snapshots.back().t_s;
@@ -78,14 +66,14 @@ void run_sheet(const RenderArgs& a, const RunData& run, Renderer& renderer) {
   const Image sheet = compose_sheet(tiles, so);
   const std::filesystem::path out(a.out);
   if (out.has_parent_path()) make_dirs(out.parent_path().string());
-  write_png(a.out, sheet, 6);  // one image: spend the time on a smaller file
+  write_frame_png(a.out, sheet, 6);  // one image: spend the time on a smaller file
   if (!a.quiet) fmt::print("{}: {} frames at t = {} -> {} ({}x{})\n", a.run_dir, tiles.size(), a.sheet, a.out,
                            sheet.width, sheet.height);
 }
 
 void run_frames(const RenderArgs& a, const RunData& run, Renderer& renderer) {
   ViewSettings view;
-  if (!a.size.empty()) parse_size(a.size, view.width_px, view.height_px);
+  if (!a.size.empty()) parse_image_size(a.size, view.width_px, view.height_px);
   if (a.every < 1) throw Error("--every must be at least 1");
   make_dirs(a.out);
   std::vector<std::size_t> picks;
@@ -134,7 +122,7 @@ void setup(CLI::App& app) {
   cmd->add_option("--fps", a->fps, "Video frame rate (default: real time, from the frames' simulated times)");
   cmd->add_option("--sheet", a->sheet, "Contact sheet of the frames nearest to these simulated times: t1,t2,...");
   cmd->add_option("--columns", a->columns, "Contact sheet columns (default: one row up to 4 frames)");
-  cmd->add_option("--zlib", a->zlib, "PNG zlib level of frames, 0-9 (default 1: fast)")->check(CLI::Range(0, 9));
+  cmd->add_option("--zlib", a->zlib, "PNG zlib level of frames, 0-9 (default 3)")->check(CLI::Range(0, 9));
   cmd->add_option("--threads", a->threads, "PNG encoding threads (default: one per core)");
   cmd->add_flag("--quiet", a->quiet, "No progress line or summary");
   cmd->callback([a] {

@@ -7,7 +7,6 @@
 
 #include "core/cli/run_command.h"
 #include "core/error.h"
-#include "render/cli/render_options.h"
 #include "render/live_frames.h"
 
 namespace gs::render::cli {
@@ -20,7 +19,7 @@ struct FrameArgs {
   double fps = 30.0;
   std::string size = "1280x720";
   std::string gl = "auto";
-  int zlib = 1;
+  int zlib = kFrameZlibLevel;
 };
 FrameArgs& args() {
   static FrameArgs a;
@@ -34,7 +33,7 @@ void add_options(CLI::App& run) {
   run.add_option("--size", a.size, "Frame size WxH with --frames (default 1280x720)");
   run.add_option("--gl", a.gl, "OpenGL backend for --frames: auto, osmesa or egl")
       ->check(CLI::IsMember({"auto", "osmesa", "egl"}));
-  run.add_option("--frames-zlib", a.zlib, "PNG zlib level of the frames (default 1)")->check(CLI::Range(0, 9));
+  run.add_option("--frames-zlib", a.zlib, "PNG zlib level of the frames (default 3)")->check(CLI::Range(0, 9));
 }
 
 void prepare(gs::Scenario& s) {
@@ -48,7 +47,7 @@ std::unique_ptr<gs::RunObserver> make_observer(const gs::Scenario& s, const std:
   LiveFrameOptions o;
   o.frames_dir = out_dir + "/frames";
   o.every_steps = frame_stride_steps(a.fps, s.physics.dt_s);
-  parse_size(a.size, o.view.width_px, o.view.height_px);
+  parse_image_size(a.size, o.view.width_px, o.view.height_px);
   o.backend = parse_gl_backend(a.gl);
   o.zlib_level = a.zlib;
   return std::make_unique<LiveFrameObserver>(s, o);
