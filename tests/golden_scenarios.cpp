@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: MIT
+#include "tests/golden_scenarios.h"
+
+namespace gs::tests {
+
+const std::vector<GoldenScenario>& golden_scenarios() {
+  // First contacts (n_contact > 0) at steps door 72, orientation 13, translation 19, line 33,
+  // pose-naive 22, pose 14; contact frames are 6-7 steps (0.1 s) later. Late = 10 s.
+  static const std::vector<GoldenScenario> all = {
+      {"door", 78, 600},
+      {"orientation", 20, 600},
+      {"translation", 25, 600},
+      {"line", 40, 600},
+      {"pose-naive", 28, 600},
+      {"pose", 20, 600},
+  };
+  return all;
+}
+
+const std::vector<long>& state_steps() {
+  static const std::vector<long> steps = {0, 60, 300};
+  return steps;
+}
+
+}  // namespace gs::tests
