@@ -58,7 +58,8 @@ RecordingRig read_recording_rig(const std::string& path) {
   }
   RecordingRig r;
   std::set<std::string> known = {"table_width_m", "table_height_m", "light_square_m", "light_height_m", "light_x_m",
-                                  "light_y_m",     "light_z_m",      "robot_radius_m", "camera_hz"};
+                                  "light_y_m",     "light_z_m",      "robot_radius_m", "camera_hz",
+                                  "object_length_m", "object_width_m"};
   for (auto& [k, n] : doc) {
     const std::string key(k.str());
     if (!known.count(key)) input_error(path, long(n.source().begin.line), key, "unknown key");
@@ -71,6 +72,8 @@ RecordingRig read_recording_rig(const std::string& path) {
     if (key == "light_z_m") r.rig.light_z_m = toml_list(n, path, key);
     if (key == "robot_radius_m") r.robot_radius_m = toml_number(n, path, key, 1e-3, 10);
     if (key == "camera_hz") r.camera_hz = toml_number(n, path, key, 1e-3, 1e4);
+    if (key == "object_length_m") r.object_length_m = toml_number(n, path, key, 0, 1e4);
+    if (key == "object_width_m") r.object_width_m = toml_number(n, path, key, 0, 1e4);
   }
   const auto nx = r.rig.light_x_m.size();
   if (nx != r.rig.light_y_m.size() || nx != r.rig.light_z_m.size())
@@ -182,9 +185,13 @@ void write_recording(const std::string& dir, const Recording& rec) {
                     fmt::format("# globalswarm recording rig: table frame, origin at the south-west corner, x east, y north.\n"
                                 "# Lights in order N, NE, E, SE, S, SW, W, NW (mask bits 0..7).\n"
                                 "table_width_m = {}\ntable_height_m = {}\nlight_x_m = [{}]\nlight_y_m = [{}]\n"
-                                "light_z_m = [{}]\nrobot_radius_m = {}\ncamera_hz = {}\n",
+                                "light_z_m = [{}]\nrobot_radius_m = {}\ncamera_hz = {}\n{}",
                                 num(rec.rig.rig.table_width_m), num(rec.rig.rig.table_height_m), xs, ys, zs,
-                                num(rec.rig.robot_radius_m), num(rec.rig.camera_hz)));
+                                num(rec.rig.robot_radius_m), num(rec.rig.camera_hz),
+                                rec.rig.object_length_m > 0
+                                    ? fmt::format("object_length_m = {}\nobject_width_m = {}\n",
+                                                  num(rec.rig.object_length_m), num(rec.rig.object_width_m))
+                                    : std::string()));
 }
 
 namespace {
@@ -204,6 +211,10 @@ class Recorder : public RunObserver {
     rec_.rig.robot_radius_m = s.robots.radius_m;
     rec_.rig.camera_hz = 1.0 / (double(stride_) * s.physics.dt_s);
     half_length_ = s.object.length_m / 2;
+    if (s.object.kind != ObjectKind::none) {
+      rec_.rig.object_length_m = s.object.length_m;
+      rec_.rig.object_width_m = s.object.width_m;
+    }
   }
   void on_step(const World& w) override {
     if (w.light_mask() >= 0 && unsigned(w.light_mask()) != last_mask_) {

@@ -29,6 +29,8 @@ struct RecordingRig {
   RigDef rig;                     ///< table size and lights (explicit positions or the square)
   double robot_radius_m = 0.0165; ///< 33 mm kilobots
   double camera_hz = 10.0;        ///< nominal frame rate
+  double object_length_m = 0.0;   ///< the pushed object's size (major, minor axis); 0 = not given
+  double object_width_m = 0.0;
 };
 
 struct Detection {

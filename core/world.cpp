@@ -67,16 +67,19 @@ std::vector<Vec2> robot_start_positions(const Scenario& s) {
   return p;
 }
 
-World::World(const Scenario& s)
-    : sc_(s), phys_(s, robot_start_positions(s)), rng_(s.run.seed ^ kNoiseStream),
-      heading_rng_(s.run.seed ^ kHeadingStream) {
+World::World(const Scenario& s) : World(s, robot_start_positions(s), {}) {}
+
+World::World(const Scenario& s, const std::vector<Vec2>& starts, const std::vector<Vec2>& velocities)
+    : sc_(s), phys_(s, starts), rng_(s.run.seed ^ kNoiseStream), heading_rng_(s.run.seed ^ kHeadingStream) {
+  sc_.robots.count = int(starts.size());
+  for (std::size_t i = 0; i < velocities.size() && i < starts.size(); ++i) phys_.set_robot_velocity(int(i), velocities[i]);
   if (s.physics.input == RobotInput::lights) {
     lights_ = kilobot::light_positions(s.rig);
     const double c = kilobot::box2d_damping_per_s(s.kilobot.response_time_s, s.physics.dt_s);
     drive_N_ = phys_.robot_mass_kg() * c * s.kilobot.speed_mps * kilobot::heading_noise_gain(s.kilobot.heading_noise_rad);
   }
-  pos_.resize(std::size_t(s.robots.count));
-  vel_.resize(std::size_t(s.robots.count));
+  pos_.resize(starts.size());
+  vel_.resize(starts.size());
   measure();
   control_and_apply();
 }
@@ -137,7 +140,9 @@ void World::control_and_apply() {
 void World::apply_lights() {
   const auto& prog = sc_.kilobot.program_masks;
   unsigned mask;
-  if (!prog.empty()) {
+  if (light_override_ >= 0) {
+    mask = unsigned(light_override_);
+  } else if (!prog.empty()) {
     // Step-based slot index: exact at slot boundaries, unlike floor(t / period).
     const long per = std::max(1L, std::lround(sc_.kilobot.program_period_s / sc_.physics.dt_s));
     mask = unsigned(prog[std::size_t((step_ / per) % long(prog.size()))]);

@@ -37,6 +37,13 @@ std::vector<Vec2> robot_start_positions(const Scenario& s);
 class World {
  public:
   explicit World(const Scenario& scenario);
+  /// A world whose robots start at `starts` (m) with velocities `velocities` (m/s, empty = at
+  /// rest) instead of the scenario's layout: replays of recordings (the fit).
+  World(const Scenario& scenario, const std::vector<Vec2>& starts, const std::vector<Vec2>& velocities);
+
+  /// Lights mode: from now on light `mask` (0..255) instead of the program or the controller;
+  /// -1 returns control to them. Takes effect at the end of the next step.
+  void set_light_override(int mask) { light_override_ = mask; }
 
   /// Advances one step of scenario.physics.dt_s (see the file comment).
   void step();
@@ -83,6 +90,7 @@ class World {
   double torque_input_ = 0.0, torque_contact_ = 0.0;
   // lights mode
   int light_mask_ = -1;
+  int light_override_ = -1;
   std::mt19937_64 heading_rng_;
   kilobot::Lights lights_{};
   double drive_N_ = 0.0;  ///< drive force magnitude per robot, N

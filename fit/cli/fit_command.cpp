@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: MIT
+// `globalswarm fit RECORDING --out calibration.toml [--report DIR]`.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <glog/logging.h>
+
+#include "core/atomic_file.h"
+#include "core/cli/registry.h"
+#include "core/error.h"
+#include "fit/fit.h"
+
+namespace gs::fit {
+namespace {
+
+struct FitArgs {
+  std::string recording, out, report, scenario = "kilobot";
+  bool quiet = false, no_object = false;
+  FitOptions opt;
+};
+
+void setup_fit(CLI::App& app) {
+  auto a = std::make_shared<FitArgs>();
+  auto* cmd = app.add_subcommand(
+      "fit", "Calibrate the kilobot model (speed, response time, object friction) to a recording with Ceres");
+  cmd->add_option("recording", a->recording, "Recording folder (robots.csv, lights.csv, [object.csv], [rig.toml])")
+      ->required();
+  cmd->add_option("--out", a->out, "calibration.toml to write")->required();
+  cmd->add_option("--report", a->report, "Also write plots, residual histograms and an HTML page into DIR");
+  cmd->add_option("--scenario", a->scenario,
+                  "Scenario giving robot and object masses and contacts for stage 2 (default: kilobot)");
+  cmd->add_option("--window", a->opt.window_s, "Free-motion window after each light change, s (default 4)");
+  cmd->add_option("--threads", a->opt.threads, "Ceres threads (default 1)");
+  cmd->add_flag("--no-object", a->no_object, "Skip stage 2 (object friction)");
+  cmd->add_flag("--quiet", a->quiet, "Print nothing but errors");
+  cmd->callback([a] {
+    static bool glog_ready = false;
+    if (!glog_ready) {
+      google::InitGoogleLogging("globalswarm");
+      glog_ready = true;
+    }
+    Recording rec = read_recording(a->recording);
+    Scenario base = load_scenario(a->scenario);
+    a->opt.fit_object = !a->no_object;
+    FitResult r = fit_recording(rec, base, a->opt);
+    r.calibration.recording = a->recording;
+    write_file_atomic(a->out, to_toml(r.calibration));
+    if (!a->report.empty()) write_report(a->report, r, a->recording);
+    const auto& c = r.calibration;
+    auto show = [](const char* name, const CalibratedValue& v) {
+      if (v.value) fmt::print("{:<16} {:.6g} (sd {:.2g})\n", name, *v.value, v.sd.value_or(NAN));
+      else fmt::print("{:<16} {}\n", name, v.status);
+    };
+    if (!a->quiet) {
+      show("speed_mps", c.speed_mps);
+      show("response_time_s", c.response_time_s);
+      if (c.has_object) show("ground_friction", c.ground_friction);
+      fmt::print("{} samples in {} segments, residual RMS {:.3g} mm -> {}\n", c.samples, c.segments,
+                 1e3 * c.residual_rms_m, a->out);
+    }
+    for (const auto& m : r.messages) fmt::print(stderr, "globalswarm fit: warning: {}\n", m);
+    // Exit 3: written, but a parameter could not be identified (never silently kept).
+    if (!r.messages.empty()) gs::cli::set_exit_code(3);
+  });
+}
+
+}  // namespace
+}  // namespace gs::fit
+
+GS_REGISTER_COMMAND(fit, 40, gs::fit::setup_fit);

@@ -1,0 +1,634 @@
+// SPDX-License-Identifier: MIT
+#include "fit/fit.h"
+
+#include <ceres/ceres.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+
+#include "core/error.h"
+#include "core/kilobot.h"
+#include "core/world.h"
+
+namespace gs::fit {
+namespace {
+
+struct Track {
+  std::vector<double> t, x, y;
+};
+
+// The cleaned tracks: detections per id in time order, gross outliers dropped (a detection far
+// from the median of its +-5 neighbours).
+std::map<int, Track> clean_tracks(const Recording& rec, double outlier_m, long& dropped) {
+  std::map<int, Track> raw;
+  for (const auto& d : rec.robots) {
+    auto& tr = raw[d.id];
+    tr.t.push_back(d.t_s);
+    tr.x.push_back(d.x_m);
+    tr.y.push_back(d.y_m);
+  }
+  std::map<int, Track> out;
+  std::vector<double> bx, by;
+  for (auto& [id, tr] : raw) {
+    const long n = long(tr.t.size());
+    Track& c = out[id];
+    for (long k = 0; k < n; ++k) {
+      bx.clear();
+      by.clear();
+      for (long j = std::max(0L, k - 5); j <= std::min(n - 1, k + 5); ++j)
+        if (j != k) {
+          bx.push_back(tr.x[std::size_t(j)]);
+          by.push_back(tr.y[std::size_t(j)]);
+        }
+      bool keep = true;
+      if (bx.size() >= 4) {
+        auto med = [](std::vector<double>& v) {
+          std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
+          return v[v.size() / 2];
+        };
+        const double mx = med(bx), my = med(by);
+        keep = std::hypot(tr.x[std::size_t(k)] - mx, tr.y[std::size_t(k)] - my) <= outlier_m;
+      }
+      if (!keep) {
+        ++dropped;
+        continue;
+      }
+      c.t.push_back(tr.t[std::size_t(k)]);
+      c.x.push_back(tr.x[std::size_t(k)]);
+      c.y.push_back(tr.y[std::size_t(k)]);
+    }
+  }
+  return out;
+}
+
+// Position of a track at time t by linear interpolation, if a sample lies within max_gap_s.
+bool track_at(const Track& tr, double t, double max_gap_s, Vec2& p) {
+  if (tr.t.empty()) return false;
+  auto it = std::lower_bound(tr.t.begin(), tr.t.end(), t);
+  const std::size_t k = std::size_t(it - tr.t.begin());
+  if (k == tr.t.size()) {
+    if (t - tr.t.back() > max_gap_s) return false;
+    p = {tr.x.back(), tr.y.back()};
+    return true;
+  }
+  if (k == 0 || tr.t[k] == t) {
+    if (tr.t[k] - t > max_gap_s) return false;
+    p = {tr.x[k], tr.y[k]};
+    return true;
+  }
+  const double t0 = tr.t[k - 1], t1 = tr.t[k];
+  if (std::min(t - t0, t1 - t) > max_gap_s) return false;
+  const double f = (t - t0) / (t1 - t0);
+  p = {tr.x[k - 1] + f * (tr.x[k] - tr.x[k - 1]), tr.y[k - 1] + f * (tr.y[k] - tr.y[k - 1])};
+  return true;
+}
+
+bool object_at(const std::vector<ObjectSample>& ob, double t, Pose& p) {
+  if (ob.empty()) return false;
+  auto it = std::lower_bound(ob.begin(), ob.end(), t, [](const ObjectSample& o, double v) { return o.t_s < v; });
+  std::size_t k = std::size_t(it - ob.begin());
+  if (k == ob.size()) k = ob.size() - 1;
+  if (k > 0 && it != ob.end() && it->t_s != t) {
+    const auto &a = ob[k - 1], &b = ob[k];
+    const double f = (t - a.t_s) / (b.t_s - a.t_s);
+    p = {a.x_m + f * (b.x_m - a.x_m), a.y_m + f * (b.y_m - a.y_m), a.theta_rad + f * (b.theta_rad - a.theta_rad)};
+    return true;
+  }
+  p = {ob[k].x_m, ob[k].y_m, ob[k].theta_rad};
+  return true;
+}
+
+double rect_distance(Pose o, double half_l, double half_w, Vec2 p) {
+  const Vec2 d = p - o.position();
+  const double c = std::cos(o.theta_rad), s = std::sin(o.theta_rad);
+  const double u = std::abs(c * d.x + s * d.y) - half_l, v = std::abs(-s * d.x + c * d.y) - half_w;
+  return std::hypot(std::max(u, 0.0), std::max(v, 0.0)) + std::min(std::max(u, v), 0.0);
+}
+
+unsigned mask_at(const std::vector<LightChange>& l, double t) {
+  unsigned m = 0;
+  for (const auto& c : l) {
+    if (c.t_s > t) break;
+    m = c.mask;
+  }
+  return m;
+}
+
+// ---- stage 1 ----
+
+// One segment's centred residuals (the start offset projected out), templated for autodiff.
+struct SegmentCost {
+  std::vector<double> t, ox, oy;  // t from the change; observations centred on their mean
+  Vec2 dpp, d0, d1;               // headings of the phase before the previous one, the previous, the next
+  double T0 = 0;                  // duration of the previous phase, s
+
+  template <class T>
+  void model(const T& s, const T& tau, std::size_t k, T& gx, T& gy) const {
+    using std::exp;
+    // The previous phase starts from steady motion along dpp (its own transient is modelled, so
+    // the steady-state assumption is pushed back one phase); g is 0 at the change.
+    const double tk = t[k];
+    const T a0 = exp(-T0 / tau);
+    if (tk < 0) {
+      const T e = tau * (a0 - exp(-(tk + T0) / tau));
+      gx = s * (d0.x * tk + (dpp.x - d0.x) * e);
+      gy = s * (d0.y * tk + (dpp.y - d0.y) * e);
+    } else {
+      const T e = tau * (1.0 - exp(-tk / tau));
+      const T vx = d0.x + (dpp.x - d0.x) * a0, vy = d0.y + (dpp.y - d0.y) * a0;  // velocity / s at the change
+      gx = s * (d1.x * tk + (vx - d1.x) * e);
+      gy = s * (d1.y * tk + (vy - d1.y) * e);
+    }
+  }
+  template <class T>
+  bool operator()(const T* s, const T* tau, T* r) const {
+    using std::exp;
+    const std::size_t n = t.size();
+    T mx(0.0), my(0.0);
+    for (std::size_t k = 0; k < n; ++k) {
+      T gx, gy;
+      model(s[0], tau[0], k, gx, gy);
+      r[2 * k] = gx;
+      r[2 * k + 1] = gy;
+      mx += gx;
+      my += gy;
+    }
+    mx /= double(n);
+    my /= double(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      r[2 * k] = ox[k] - (r[2 * k] - mx);
+      r[2 * k + 1] = oy[k] - (r[2 * k + 1] - my);
+    }
+    return true;
+  }
+};
+
+struct Stage1Data {
+  std::vector<SegmentCost> costs;
+  std::vector<Segment> segs;
+  std::vector<double> mean_x, mean_y;
+  long samples = 0;
+};
+
+Stage1Data select_segments(const Recording& rec, const Scenario& base, const std::map<int, Track>& tracks,
+                           const FitOptions& opt) {
+  Stage1Data d;
+  const auto& rig = rec.rig;
+  const auto lights = kilobot::light_positions(rig.rig);
+  const double r = rig.robot_radius_m, W = rig.rig.table_width_m, H = rig.rig.table_height_m;
+  const double hz = rig.camera_hz;
+  const bool has_obj = !rec.object.empty();
+  const double half_l = (rig.object_length_m > 0 ? rig.object_length_m : base.object.length_m) / 2;
+  const double half_w = (rig.object_width_m > 0 ? rig.object_width_m : base.object.width_m) / 2;
+  const double gap = 1.5 / hz;
+  const double t_last = rec.robots.empty() ? 0 : rec.robots.back().t_s;
+
+  // Spatial check of one sample: walls, other robots (interpolated), object.
+  auto is_free = [&](int id, double t, Vec2 p) {
+    const double wc = r + opt.wall_clearance_m;
+    if (p.x < wc || p.y < wc || p.x > W - wc || p.y > H - wc) return false;
+    const double rc = 2 * r + opt.robot_clearance_m;
+    for (const auto& [j, tj] : tracks) {
+      if (j == id) continue;
+      Vec2 q;
+      if (track_at(tj, t, 1.0, q) && std::hypot(q.x - p.x, q.y - p.y) < rc) return false;
+    }
+    if (has_obj) {
+      Pose o;
+      if (object_at(rec.object, t, o) && rect_distance(o, half_l, half_w, p) < r + opt.object_clearance_m) return false;
+    }
+    return true;
+  };
+
+  for (std::size_t c = 1; c < rec.lights.size(); ++c) {
+    const auto& ch = rec.lights[c];
+    const unsigned m0 = rec.lights[c - 1].mask, m1 = ch.mask;
+    if (m0 == m1) continue;
+    if (ch.t_s - rec.lights[c - 1].t_s < opt.min_prev_phase_s) continue;
+    double t_end = ch.t_s + opt.window_s;
+    if (c + 1 < rec.lights.size()) t_end = std::min(t_end, rec.lights[c + 1].t_s);
+    t_end = std::min(t_end, t_last);
+    const double t_begin = ch.t_s - opt.pre_s;
+    if (t_end - ch.t_s < 1.0) continue;
+    const double expected = (t_end - t_begin) * hz;
+    for (const auto& [id, tr] : tracks) {
+      auto lo = std::lower_bound(tr.t.begin(), tr.t.end(), t_begin);
+      auto hi = std::upper_bound(tr.t.begin(), tr.t.end(), t_end);
+      const std::size_t a = std::size_t(lo - tr.t.begin()), b = std::size_t(hi - tr.t.begin());
+      if (double(b - a) < opt.min_coverage * expected || b - a < 5) continue;
+      bool free = true;
+      for (std::size_t k = a; k < b && free; ++k) free = is_free(id, tr.t[k], {tr.x[k], tr.y[k]});
+      if (!free) continue;
+      const Vec2 pref{tr.x[a], tr.y[a]};
+      SegmentCost sc;
+      sc.dpp = c >= 2 ? kilobot::light_direction(lights, pref, rec.lights[c - 2].mask) : Vec2{};
+      sc.T0 = ch.t_s - rec.lights[c - 1].t_s;
+      sc.d0 = kilobot::light_direction(lights, pref, m0);
+      sc.d1 = kilobot::light_direction(lights, pref, m1);
+      if (norm(sc.d0 - sc.d1) < 1e-6) continue;
+      double mx = 0, my = 0;
+      for (std::size_t k = a; k < b; ++k) {
+        mx += tr.x[k];
+        my += tr.y[k];
+      }
+      mx /= double(b - a);
+      my /= double(b - a);
+      Segment sg;
+      sg.id = id;
+      sg.t_change_s = ch.t_s;
+      sg.mask_before = m0;
+      sg.mask_after = m1;
+      for (std::size_t k = a; k < b; ++k) {
+        sc.t.push_back(tr.t[k] - ch.t_s);
+        sc.ox.push_back(tr.x[k] - mx);
+        sc.oy.push_back(tr.y[k] - my);
+        sg.t_s.push_back(tr.t[k]);
+        sg.x_m.push_back(tr.x[k]);
+        sg.y_m.push_back(tr.y[k]);
+      }
+      d.samples += long(b - a);
+      d.costs.push_back(std::move(sc));
+      d.segs.push_back(std::move(sg));
+      d.mean_x.push_back(mx);
+      d.mean_y.push_back(my);
+    }
+  }
+  return d;
+}
+
+struct Stage1Fit {
+  double s = 0.01, tau = 0.5, cost = 0;
+  bool cov_ok = false;
+  double sd_s = NAN, sd_tau = NAN;
+  double jtj_s = 0, jtj_tau = 0;
+};
+
+Stage1Fit solve_stage1(const Stage1Data& d, double s0, double tau0, double huber_a_per_res, int threads,
+                       bool covariance) {
+  Stage1Fit f;
+  f.s = s0;
+  f.tau = tau0;
+  ceres::Problem::Options po;
+  po.cost_function_ownership = ceres::TAKE_OWNERSHIP;
+  ceres::Problem problem(po);
+  for (const auto& c : d.costs) {
+    const int nres = int(2 * c.t.size());
+    auto* cf = new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, 1, 1>(
+        new SegmentCost(c), nres);
+    ceres::LossFunction* loss =
+        huber_a_per_res > 0 ? new ceres::HuberLoss(huber_a_per_res * std::sqrt(double(nres))) : nullptr;
+    problem.AddResidualBlock(cf, loss, &f.s, &f.tau);
+  }
+  problem.SetParameterLowerBound(&f.s, 0, 1e-5);
+  problem.SetParameterUpperBound(&f.s, 0, 1.0);
+  problem.SetParameterLowerBound(&f.tau, 0, 0.01);
+  problem.SetParameterUpperBound(&f.tau, 0, 30.0);
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = 100;
+  so.num_threads = threads;
+  so.logging_type = ceres::SILENT;
+  ceres::Solver::Summary sum;
+  ceres::Solve(so, &problem, &sum);
+  f.cost = sum.final_cost;
+  if (!covariance) return f;
+  // Diagonal of J^T J: a zero column means that parameter has no effect on the residuals.
+  ceres::CRSMatrix J;
+  problem.Evaluate(ceres::Problem::EvaluateOptions(), nullptr, nullptr, nullptr, &J);
+  for (int i = 0; i < J.num_rows; ++i)
+    for (int k = J.rows[i]; k < J.rows[i + 1]; ++k)
+      (J.cols[k] == 0 ? f.jtj_s : f.jtj_tau) += J.values[k] * J.values[k];
+  ceres::Covariance::Options co;
+  co.algorithm_type = ceres::DENSE_SVD;
+  co.num_threads = threads;
+  ceres::Covariance cov(co);
+  std::vector<std::pair<const double*, const double*>> blocks = {{&f.s, &f.s}, {&f.tau, &f.tau}};
+  if (cov.Compute(blocks, &problem)) {
+    double vs, vt;
+    cov.GetCovarianceBlock(&f.s, &f.s, &vs);
+    cov.GetCovarianceBlock(&f.tau, &f.tau, &vt);
+    const double N = double(sum.num_residuals), P = 2.0 + 2.0 * double(d.costs.size());
+    const double scale = N > P ? 2.0 * sum.final_cost / (N - P) : NAN;
+    f.sd_s = std::sqrt(vs * scale);
+    f.sd_tau = std::sqrt(vt * scale);
+    f.cov_ok = std::isfinite(f.sd_s) && std::isfinite(f.sd_tau);
+  }
+  return f;
+}
+
+void set_status(CalibratedValue& v, double value, double sd, bool cov_ok, double jtj, double jtj_max, double lo,
+                double hi, double max_rel_sd, const char* name, std::vector<std::string>& msgs) {
+  std::string why;
+  if (jtj <= 1e-12 * jtj_max || jtj == 0) why = "the residuals do not depend on it (rank-deficient covariance)";
+  else if (!cov_ok) why = "rank-deficient covariance";
+  else if (value <= lo * 1.0001 || value >= hi * 0.9999) why = fmt::format("the fit ran to its bound ({})", value);
+  else if (sd > max_rel_sd * value) why = fmt::format("sd {:.3g} is more than {:.0f} % of the value {:.3g}", sd, 100 * max_rel_sd, value);
+  if (why.empty()) {
+    v.value = value;
+    v.sd = sd;
+    v.status = "fitted";
+  } else {
+    v.value.reset();
+    v.sd.reset();
+    v.status = "not identifiable: " + why;
+    msgs.push_back(fmt::format("{} not identifiable: {}", name, why));
+  }
+}
+
+// ---- stage 2 ----
+
+struct PushWindow {
+  double t0, t1;
+  std::vector<Vec2> starts, vels;
+  Pose obj0;
+  std::vector<double> t_rec;   // recorded object sample times after settle
+  std::vector<Pose> rec;       // recorded object poses at t_rec
+  Pose rec_settle;             // recorded pose at t0 + settle
+  std::vector<std::pair<double, unsigned>> lights;  // (t, mask) changes inside, first at t0
+};
+
+struct Replay {
+  Scenario sc;
+  double half_l = 1;
+  double settle_s = 1;
+  // Simulates one window with friction mu; writes 3 residuals per recorded sample.
+  bool run(const PushWindow& w, double mu, double* r, std::vector<Pose>* sim = nullptr) const {
+    Scenario s = sc;
+    s.physics.object_ground_friction = mu;
+    s.object.x_m = w.obj0.x_m;
+    s.object.y_m = w.obj0.y_m;
+    s.object.theta_rad = w.obj0.theta_rad;
+    World world(s, w.starts, w.vels);
+    const double dt = s.physics.dt_s;
+    std::size_t li = 0, k = 0;
+    auto apply = [&] {
+      while (li < w.lights.size() && w.lights[li].first <= w.t0 + world.time_s() + 1e-9) {
+        world.set_light_override(int(w.lights[li].second));
+        ++li;
+      }
+    };
+    apply();
+    Pose settle{};
+    bool have_settle = false;
+    const long steps = std::lround((w.t1 - w.t0) / dt);
+    for (long st = 0; st <= steps; ++st) {
+      const double t = w.t0 + world.time_s();
+      if (!have_settle && t >= w.t0 + settle_s - 0.5 * dt) {
+        settle = world.measurement().object;
+        have_settle = true;
+      }
+      while (k < w.t_rec.size() && w.t_rec[k] <= t + 0.5 * dt) {
+        const Pose p = world.measurement().object;
+        r[3 * k] = (p.x_m - settle.x_m) - (w.rec[k].x_m - w.rec_settle.x_m);
+        r[3 * k + 1] = (p.y_m - settle.y_m) - (w.rec[k].y_m - w.rec_settle.y_m);
+        r[3 * k + 2] = half_l * ((p.theta_rad - settle.theta_rad) - (w.rec[k].theta_rad - w.rec_settle.theta_rad));
+        if (sim) sim->push_back(p);
+        ++k;
+      }
+      if (st == steps) break;
+      world.step();
+      apply();
+    }
+    for (; k < w.t_rec.size(); ++k) r[3 * k] = r[3 * k + 1] = r[3 * k + 2] = 0;
+    return true;
+  }
+};
+
+struct WindowCost {
+  const Replay* replay;
+  const PushWindow* w;
+  bool operator()(const double* mu, double* r) const { return replay->run(*w, mu[0], r); }
+};
+
+// Velocity by a least-squares line through the samples within +-half_s of t.
+Vec2 track_velocity(const Track& tr, double t, double half_s) {
+  auto lo = std::lower_bound(tr.t.begin(), tr.t.end(), t - half_s);
+  auto hi = std::upper_bound(tr.t.begin(), tr.t.end(), t + half_s);
+  const std::size_t a = std::size_t(lo - tr.t.begin()), b = std::size_t(hi - tr.t.begin());
+  if (b < a + 3) return {};
+  double mt = 0, mx = 0, my = 0;
+  for (std::size_t k = a; k < b; ++k) mt += tr.t[k], mx += tr.x[k], my += tr.y[k];
+  const double n = double(b - a);
+  mt /= n, mx /= n, my /= n;
+  double stt = 0, stx = 0, sty = 0;
+  for (std::size_t k = a; k < b; ++k) {
+    stt += (tr.t[k] - mt) * (tr.t[k] - mt);
+    stx += (tr.t[k] - mt) * (tr.x[k] - mx);
+    sty += (tr.t[k] - mt) * (tr.y[k] - my);
+  }
+  return stt > 0 ? Vec2{stx / stt, sty / stt} : Vec2{};
+}
+
+void stage2(const Recording& rec, const Scenario& base, const std::map<int, Track>& tracks, const FitOptions& opt,
+            FitResult& res) {
+  auto& cal = res.calibration;
+  auto fail = [&](const std::string& why) {
+    cal.ground_friction.status = "not identifiable: " + why;
+    res.messages.push_back("ground_friction not identifiable: " + why);
+  };
+  if (!cal.speed_mps.value || !cal.response_time_s.value) return fail("the robot parameters were not identified");
+  if (base.object.kind != ObjectKind::rectangle)
+    return fail("stage 2 replays a free rectangle; the base scenario's object is not one (pass --scenario)");
+  Replay rp;
+  rp.sc = base;
+  auto& s = rp.sc;
+  s.workspace.width_m = rec.rig.rig.table_width_m;
+  s.workspace.height_m = rec.rig.rig.table_height_m;
+  s.workspace.wall_inset_m = 0;
+  s.rig = rec.rig.rig;
+  s.robots.radius_m = rec.rig.robot_radius_m;
+  if (rec.rig.object_length_m > 0) {
+    s.object.length_m = rec.rig.object_length_m;
+    s.object.width_m = rec.rig.object_width_m;
+  }
+  s.physics.input = RobotInput::lights;
+  s.physics.robot_dynamics = RobotDynamics::damped;
+  s.physics.object_contact = ObjectContact::coulomb;
+  s.kilobot.speed_mps = *cal.speed_mps.value;
+  s.kilobot.response_time_s = *cal.response_time_s.value;
+  s.kilobot.heading_noise_rad = 0;
+  s.kilobot.program_masks.clear();
+  s.noise.brownian_force_N = 0;
+  rp.half_l = s.object.length_m / 2;
+  rp.settle_s = opt.settle_s;
+
+  // Pushing windows: consecutive windows of push_window_s in which the object moves.
+  std::vector<PushWindow> wins;
+  const double t_first = rec.object.front().t_s, t_last = rec.object.back().t_s;
+  for (double t0 = t_first; t0 + opt.push_window_s <= t_last + 1e-9; t0 += opt.push_window_s) {
+    PushWindow w;
+    w.t0 = t0;
+    w.t1 = t0 + opt.push_window_s;
+    Pose a, b;
+    object_at(rec.object, w.t0, a);
+    object_at(rec.object, w.t1, b);
+    if (std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) + rp.half_l * std::abs(b.theta_rad - a.theta_rad) < opt.min_push_m)
+      continue;
+    w.obj0 = a;
+    object_at(rec.object, w.t0 + opt.settle_s, w.rec_settle);
+    for (const auto& o : rec.object)
+      if (o.t_s > w.t0 + opt.settle_s + 1e-9 && o.t_s <= w.t1 + 1e-9) {
+        w.t_rec.push_back(o.t_s);
+        w.rec.push_back({o.x_m, o.y_m, o.theta_rad});
+      }
+    for (const auto& [id, tr] : tracks) {
+      Vec2 p;
+      if (!track_at(tr, w.t0, 0.5, p)) continue;
+      w.starts.push_back(p);
+      w.vels.push_back(track_velocity(tr, w.t0, 0.5));
+    }
+    w.lights.push_back({w.t0, mask_at(rec.lights, w.t0)});
+    for (const auto& l : rec.lights)
+      if (l.t_s > w.t0 && l.t_s < w.t1) w.lights.push_back({l.t_s, l.mask});
+    if (w.t_rec.size() < 3 || w.starts.empty()) continue;
+    wins.push_back(std::move(w));
+  }
+  if (wins.empty()) return fail(fmt::format("the object never moved more than {} m in a {} s window (no pushing segments)",
+                                            opt.min_push_m, opt.push_window_s));
+
+  auto total_cost = [&](double mu) {
+    double c = 0;
+    for (const auto& w : wins) {
+      std::vector<double> r(3 * w.t_rec.size());
+      rp.run(w, mu, r.data());
+      for (double v : r) c += v * v;
+    }
+    return c;
+  };
+  // Coarse grid first: contacts make the objective non-smooth (engineering notes §5).
+  double best_mu = 0.3, best = INFINITY;
+  for (double mu = 0.02; mu < 5; mu *= 2) {
+    const double c = total_cost(mu);
+    if (c < best) best = c, best_mu = mu;
+  }
+  double mu = best_mu;
+  ceres::Problem problem;
+  ceres::NumericDiffOptions nd;
+  nd.relative_step_size = opt.step_rel;
+  long nres = 0;
+  for (const auto& w : wins) {
+    const int n = int(3 * w.t_rec.size());
+    nres += n;
+    problem.AddResidualBlock(new ceres::NumericDiffCostFunction<WindowCost, ceres::CENTRAL, ceres::DYNAMIC, 1>(
+                                 new WindowCost{&rp, &w}, ceres::TAKE_OWNERSHIP, n, nd),
+                             nullptr, &mu);
+  }
+  problem.SetParameterLowerBound(&mu, 0, 1e-3);
+  problem.SetParameterUpperBound(&mu, 0, 10.0);
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = 10;
+  so.function_tolerance = 1e-5;
+  so.num_threads = opt.threads;
+  so.logging_type = ceres::SILENT;
+  ceres::Solver::Summary sum;
+  ceres::Solve(so, &problem, &sum);
+  if (sum.final_cost * 2 > best) mu = best_mu;  // never worse than the grid
+
+  ceres::Covariance::Options co;
+  co.algorithm_type = ceres::DENSE_SVD;
+  ceres::Covariance cov(co);
+  double sd = NAN;
+  std::vector<std::pair<const double*, const double*>> blocks = {{&mu, &mu}};
+  bool ok = cov.Compute(blocks, &problem);
+  const double cost = 0.5 * total_cost(mu);
+  if (ok) {
+    double v;
+    cov.GetCovarianceBlock(&mu, &mu, &v);
+    // The displacement residuals of one window are correlated in time (a model error accumulates),
+    // so the white-noise covariance is too optimistic: inflate it by the AR(1) factor
+    // (1 + rho) / (1 - rho), rho = lag-1 autocorrelation of the residuals within windows.
+    double num = 0, den = 0;
+    for (const auto& w : wins) {
+      std::vector<double> r(3 * w.t_rec.size());
+      rp.run(w, mu, r.data());
+      for (std::size_t k = 0; k < r.size(); ++k) {
+        den += r[k] * r[k];
+        if (k >= 3) num += r[k] * r[k - 3];
+      }
+    }
+    const double rho = den > 0 ? std::clamp(num / den, 0.0, 0.98) : 0.0;
+    sd = std::sqrt(v * 2 * cost / double(nres - 1) * (1 + rho) / (1 - rho));
+    ok = std::isfinite(sd);
+  }
+  set_status(cal.ground_friction, mu, sd, ok, ok ? 1.0 : 0.0, 1.0, 1e-3, 10.0, opt.max_rel_sd, "ground_friction",
+             res.messages);
+  cal.object_samples = long(nres / 3);
+  cal.object_residual_rms_m = std::sqrt(2 * cost / double(nres));
+  for (const auto& w : wins) {
+    std::vector<double> r(3 * w.t_rec.size());
+    std::vector<Pose> sim;
+    rp.run(w, mu, r.data(), &sim);
+    for (std::size_t k = 0; k < w.t_rec.size(); ++k) {
+      res.object_t_s.push_back(w.t_rec[k]);
+      res.object_x_m.push_back(w.rec[k].x_m - w.rec_settle.x_m);
+      res.object_y_m.push_back(w.rec[k].y_m - w.rec_settle.y_m);
+      res.sim_x_m.push_back(k < sim.size() ? sim[k].x_m - sim[0].x_m + (w.rec[0].x_m - w.rec_settle.x_m) : NAN);
+      res.sim_y_m.push_back(k < sim.size() ? sim[k].y_m - sim[0].y_m + (w.rec[0].y_m - w.rec_settle.y_m) : NAN);
+      res.object_residuals_m.push_back(r[3 * k]);
+      res.object_residuals_m.push_back(r[3 * k + 1]);
+    }
+  }
+}
+
+}  // namespace
+
+FitResult fit_recording(const Recording& rec, const Scenario& base, const FitOptions& opt) {
+  FitResult res;
+  auto& cal = res.calibration;
+  long dropped = 0;
+  const auto tracks = clean_tracks(rec, opt.outlier_m, dropped);
+  if (!rec.robots.empty()) cal.time_span_s = rec.robots.back().t_s - rec.robots.front().t_s;
+  Stage1Data d = select_segments(rec, base, tracks, opt);
+  cal.samples = d.samples;
+  cal.segments = long(d.costs.size());
+  if (d.samples < opt.min_samples || long(d.costs.size()) < opt.min_segments)
+    throw Error(fmt::format(
+        "too few free-motion samples to identify speed_mps and response_time_s: {} samples in {} segments (need at "
+        "least {} samples in {} segments). Free motion is a robot away from the walls, the other robots and the "
+        "object, from {} s before to {} s after a light change that follows a light phase of at least {} s.",
+        d.samples, d.costs.size(), opt.min_samples, opt.min_segments, opt.pre_s, opt.window_s, opt.min_prev_phase_s));
+
+  // Multi-start over tau, no loss; then Huber at huber_k residual sds.
+  Stage1Fit best;
+  best.cost = INFINITY;
+  for (double tau0 : {0.1, 0.4, 1.5, 5.0}) {
+    Stage1Fit f = solve_stage1(d, 0.01, tau0, 0, opt.threads, false);
+    if (f.cost < best.cost) best = f;
+  }
+  const double N = 2.0 * double(d.samples), P = 2.0 + 2.0 * double(d.costs.size());
+  const double sigma = std::sqrt(2 * best.cost / std::max(1.0, N - P));
+  Stage1Fit f = solve_stage1(d, best.s, best.tau, opt.huber_k * sigma, opt.threads, true);
+  const double jmax = std::max(f.jtj_s, f.jtj_tau);
+  set_status(cal.speed_mps, f.s, f.sd_s, f.cov_ok, f.jtj_s, jmax, 1e-5, 1.0, opt.max_rel_sd, "speed_mps", res.messages);
+  set_status(cal.response_time_s, f.tau, f.sd_tau, f.cov_ok, f.jtj_tau, jmax, 0.01, 30.0, opt.max_rel_sd,
+             "response_time_s", res.messages);
+
+  // Residuals and model curves for the report.
+  double ss = 0;
+  for (std::size_t i = 0; i < d.costs.size(); ++i) {
+    const auto& c = d.costs[i];
+    std::vector<double> r(2 * c.t.size());
+    c(&f.s, &f.tau, r.data());
+    auto& sg = d.segs[i];
+    for (std::size_t k = 0; k < c.t.size(); ++k) {
+      res.residuals_m.push_back(r[2 * k]);
+      res.residuals_m.push_back(r[2 * k + 1]);
+      ss += r[2 * k] * r[2 * k] + r[2 * k + 1] * r[2 * k + 1];
+      sg.model_x_m.push_back(sg.x_m[k] - r[2 * k]);
+      sg.model_y_m.push_back(sg.y_m[k] - r[2 * k + 1]);
+    }
+  }
+  cal.residual_rms_m = std::sqrt(ss / std::max(1.0, N));
+  res.segments = std::move(d.segs);
+
+  cal.has_object = !rec.object.empty();
+  if (cal.has_object && opt.fit_object) stage2(rec, base, tracks, opt, res);
+  else if (cal.has_object) cal.ground_friction.status = "not fitted";
+  return res;
+}
+
+}  // namespace gs::fit

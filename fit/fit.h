@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: MIT
+// gs::fit: calibrating the kilobot model to a recording, in two stages (engineering notes §5).
+//
+// Stage 1 (robots, smooth): free-motion segments, i.e. windows around each light change in which
+// a robot stays away from the walls, the other robots and the object. Within a segment the model
+// (core/kilobot.h) is closed form: before the change the robot moves at speed along the old
+// heading d0; after it, x(t) = x0 + s [d1 t + (d0 - d1) tau (1 - exp(-t / tau))], t from the
+// change. The segment's unknown start position is projected out (residuals are centred per
+// segment), leaving speed s and response time tau for Ceres (autodiff, Huber loss, bounds).
+// Covariance: DENSE_SVD, scaled by 2 final_cost / (N - P) with P counting the projected offsets.
+//
+// Stage 2 (object, non-smooth): pushing segments are replayed in the Box2D simulator from the
+// recorded robot and object states with the recorded lights, robot parameters fixed; the
+// object's ground friction mu is fitted by a coarse grid and then Ceres with central numeric
+// differences at a relative step of 1e-2 (a float32 simulator: 1e-6 gives zero derivatives).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/calibration.h"
+#include "core/recording.h"
+#include "core/scenario.h"
+
+namespace gs::fit {
+
+struct FitOptions {
+  // stage 1: segment selection
+  double window_s = 4.0;          ///< after each light change
+  double pre_s = 1.0;             ///< steady motion before the change included in the segment
+  double min_prev_phase_s = 2.5;  ///< the previous light phase must last this long (steady state)
+  double wall_clearance_m = 0.03; ///< beyond the robot's radius
+  double robot_clearance_m = 0.03;///< between robots' rims
+  double object_clearance_m = 0.05;
+  double outlier_m = 0.02;        ///< detections this far from their neighbours' median are dropped
+  double min_coverage = 0.6;      ///< fraction of the segment's frames that must be present
+  long min_samples = 40;          ///< stage 1 needs at least this many position samples
+  int min_segments = 4;
+  double huber_k = 3.0;           ///< Huber threshold, in residual sds
+  double max_rel_sd = 0.25;       ///< larger relative sd: "not identifiable"
+  // stage 2
+  bool fit_object = true;
+  double push_window_s = 5.0;
+  double settle_s = 1.0;          ///< replay time before residuals count (velocities settle)
+  double min_push_m = 0.005;      ///< the object must move this far in a pushing window
+  double step_rel = 1e-2;         ///< numeric differentiation relative step
+  int threads = 1;
+};
+
+/// One stage-1 segment, for reports.
+struct Segment {
+  int id = 0;
+  double t_change_s = 0;
+  unsigned mask_before = 0, mask_after = 0;
+  std::vector<double> t_s, x_m, y_m;       ///< recorded
+  std::vector<double> model_x_m, model_y_m;///< fitted model, offset projected
+};
+
+struct FitResult {
+  Calibration calibration;
+  std::vector<Segment> segments;
+  std::vector<double> residuals_m;         ///< stage 1 per-axis residuals
+  // stage 2: recorded and replayed object positions of the pushing windows
+  std::vector<double> object_t_s, object_x_m, object_y_m, sim_x_m, sim_y_m;
+  std::vector<double> object_residuals_m;
+  std::vector<std::string> messages;       ///< what could not be identified, and why
+};
+
+/// Fits a recording. `base` supplies what a recording does not hold: robot and object masses,
+/// contact coefficients and the object's kind (the built-in "kilobot" scenario by default).
+/// Throws gs::Error when stage 1 has too few free-motion samples.
+FitResult fit_recording(const Recording& rec, const Scenario& base, const FitOptions& opt = {});
+
+/// Writes plots (SVG in an HTML page) and CSVs of recorded vs fitted motion and residuals.
+void write_report(const std::string& dir, const FitResult& r, const std::string& recording_name);
+
+}  // namespace gs::fit
