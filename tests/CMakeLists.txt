@@ -22,7 +22,7 @@ gs_add_test(golden_sim_test
 
 # The comparison and the measurement behind the trajectory tolerances (CPU, no baseline).
 gs_add_test(golden_tolerance_test
-  SOURCES trajectory_tolerance_test.cpp
+  SOURCES trajectory_tolerance_test.cpp golden_state_test.cpp
   LIBS gs_golden_support)
 
 # Frames and contact sheets (GL): one ctest per scenario / sheet, each exits 77 (skipped) when no
@@ -45,3 +45,4 @@ foreach(fig Fig6LineFollowing Fig7NaiveVersusPerpendicular Fig9PoseStages)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(golden_sheets.${fig} PROPERTIES LABELS "gl;golden" SKIP_RETURN_CODE 77)
 endforeach()
+
