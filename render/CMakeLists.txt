@@ -20,20 +20,17 @@ add_library(gs_render STATIC
   png_pool.cpp
   video.cpp
   sheet.cpp
+  # from a run (live World or saved folder) to scenes
+  run_source.cpp
+  run_reader.cpp
+  live_frames.cpp
 )
 target_link_libraries(gs_render PUBLIC gs_core gs_image Threads::Threads PRIVATE PkgConfig::CAIRO PNG::PNG ${CMAKE_DL_LIBS})
 
-# From a run (live World or saved folder) to scenes; needs core's simulator (core/run.h).
-# Transitional guard while core's simulator is being committed.
-if(EXISTS ${GS_SOURCE_DIR}/core/run.h AND EXISTS ${GS_SOURCE_DIR}/core/cli/run_command.h)
-  set(GS_RENDER_RUNS ON)
-  target_sources(gs_render PRIVATE run_source.cpp run_reader.cpp live_frames.cpp)
-
-  # `globalswarm render` and the `run --frames` extension.
-  add_library(gs_render_cli OBJECT cli/render_command.cpp cli/run_frames.cpp)
-  target_link_libraries(gs_render_cli PRIVATE gs_render)
-  target_link_libraries(gs_render_cli INTERFACE gs_render)
-endif()
+# `globalswarm render` and the `run --frames` extension.
+add_library(gs_render_cli OBJECT cli/render_command.cpp cli/run_frames.cpp)
+target_link_libraries(gs_render_cli PRIVATE gs_render)
+target_link_libraries(gs_render_cli INTERFACE gs_render)
 
 gs_add_test(render_cpu_test
   SOURCES frame_png_test.cpp
@@ -45,15 +42,21 @@ gs_add_test(render_gl_test
   LIBS gs_render
   LABELS gl)
 
-if(GS_RENDER_RUNS)
-  gs_add_test(render_run_test
-    SOURCES run_reader_test.cpp
-    LIBS gs_render)
-  gs_add_test(render_live_replay_test
-    SOURCES live_replay_test.cpp
-    LIBS gs_render
-    LABELS gl)
-endif()
+gs_add_test(render_run_test
+  SOURCES run_reader_test.cpp
+  LIBS gs_render)
+gs_add_test(render_live_replay_test
+  SOURCES live_replay_test.cpp
+  LIBS gs_render
+  LABELS gl)
+
+# The command test runs the real binary.
+gs_add_test(render_cli_test
+  SOURCES cli/render_command_test.cpp
+  LIBS gs_render
+  LABELS gl)
+target_compile_definitions(render_cli_test PRIVATE GS_GLOBALSWARM_EXE="$<TARGET_FILE:globalswarm>")
+add_dependencies(render_cli_test globalswarm)
 
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/render_bench.cpp)
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_render)
