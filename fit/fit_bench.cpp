@@ -15,10 +15,10 @@ const gs::Recording& big_recording() {
     gs::Scenario s = gs::load_scenario("kilobot");
     s.robots.count = 100;
     s.robots.layout = gs::Layout::grid;
-    s.robots.grid_x0_m = 0.15;
-    s.robots.grid_y0_m = 0.15;
-    s.robots.grid_columns = 10;
-    s.robots.grid_pitch_m = 0.12;
+    s.robots.grid_x0_m = 0.12;
+    s.robots.grid_y0_m = 0.12;
+    s.robots.grid_columns = 13;  // 13 x 8 cells, 11 cm apart, over the 1.5 x 1.2 m table
+    s.robots.grid_pitch_m = 0.11;
     s.kilobot.program_masks = {1, 4, 16, 64, 2, 32, 8, 128};
     s.kilobot.program_period_s = 5.0;
     s.kilobot.heading_noise_rad = 0.1;

@@ -61,7 +61,7 @@ Scenario pushing(double mu) {
   s.kilobot.heading_noise_rad = 0.1;
   s.kilobot.program_masks = {4, 4, 4, 1, 16};
   s.kilobot.program_period_s = 3.0;
-  s.run.duration_s = 45;
+  s.run.duration_s = 30;
   return s;
 }
 
