@@ -21,10 +21,24 @@ add_library(gs_reports STATIC
 )
 target_link_libraries(gs_reports PUBLIC gs_plot gs_core)
 
-# The `figure` and `figures` commands of the globalswarm binary.
-add_library(gs_reports_cli OBJECT cli/figure_command.cpp)
-# PUBLIC: the binary that links the objects also needs gs_reports itself.
-target_link_libraries(gs_reports_cli PUBLIC gs_reports)
+# The report (`globalswarm report`): all figures, the claims table, contact sheets, videos and
+# index.html. The discrepancies table is embedded at configure time.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/discrepancies.toml)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/discrepancies.toml GS_DISCREPANCIES_TOML)
+configure_file(discrepancies.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/discrepancies.cpp @ONLY)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GS_REPORT_CAIRO REQUIRED IMPORTED_TARGET cairo)
+add_library(gs_report STATIC
+  claims.cpp
+  report.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/discrepancies.cpp
+)
+target_link_libraries(gs_report PUBLIC gs_reports gs_render PRIVATE box2d::box2d PkgConfig::GS_REPORT_CAIRO)
+
+# The `figure`, `figures` and `report` commands of the globalswarm binary.
+add_library(gs_reports_cli OBJECT cli/figure_command.cpp cli/report_command.cpp)
+# PUBLIC: the binary that links the objects also needs the libraries themselves.
+target_link_libraries(gs_reports_cli PUBLIC gs_reports gs_report)
 
 gs_add_test(reports_test
   SOURCES figure_def_test.cpp figure_build_test.cpp figure_run_test.cpp
@@ -35,3 +49,25 @@ add_test(NAME reports_figure_cli
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/figure_cli_test.sh $<TARGET_FILE:globalswarm>
           ${CMAKE_CURRENT_BINARY_DIR}/figure_cli_test)
 set_tests_properties(reports_figure_cli PROPERTIES LABELS cpu)
+
+# The report, once, in quick mode (a fixture); the tests below check that one output: the HTML
+# refers only to files that exist, the claims equal those recomputed from the written runs and
+# change when a run does, and (label browser) headless Chromium loads every image without a
+# console error.
+set(GS_REPORT_TEST_DIR ${CMAKE_CURRENT_BINARY_DIR}/report_quick_out)
+add_test(NAME reports_report_quick
+  COMMAND $<TARGET_FILE:globalswarm> report --quick --quiet --out ${GS_REPORT_TEST_DIR})
+set_tests_properties(reports_report_quick PROPERTIES LABELS cpu FIXTURES_SETUP gs_report_quick TIMEOUT 300)
+
+add_executable(report_test report_test.cpp)
+target_link_libraries(report_test PRIVATE gs_report GTest::gtest GTest::gtest_main)
+gtest_discover_tests(report_test
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  PROPERTIES LABELS cpu SKIP_RETURN_CODE 77 FIXTURES_REQUIRED gs_report_quick
+             ENVIRONMENT GS_REPORT_DIR=${GS_REPORT_TEST_DIR}
+  DISCOVERY_TIMEOUT 60)
+
+add_test(NAME reports_report_browser
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh ${GS_REPORT_TEST_DIR})
+set_tests_properties(reports_report_browser PROPERTIES
+  LABELS browser SKIP_RETURN_CODE 77 FIXTURES_REQUIRED gs_report_quick TIMEOUT 120)

@@ -107,6 +107,8 @@ RunTables run_figure_jobs(const std::vector<FigureJob>& jobs, const FigureRunOpt
         RunOptions ro;
         ro.quiet = true;
         ro.keep_rows = true;
+        ro.out_dir = jobs[i].out_dir;
+        if (!ro.out_dir.empty()) make_dirs(ro.out_dir);
         RunResult r = run_scenario(jobs[i].scenario, ro);
         RunTable t = table_from_rows(r.rows);
         std::lock_guard<std::mutex> lock(mu);

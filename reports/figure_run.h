@@ -30,6 +30,7 @@ struct FigureJob {
   std::string run_id;
   std::size_t seed_index = 0;
   Scenario scenario;
+  std::string out_dir;  ///< empty: in memory only; else the run's files are also written there
 };
 
 /// The simulations of a figure, scenarios loaded and overridden (seed, --quick duration).

@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: MIT
+// The claims table of the report: each claim of the paper beside what our runs measured.
+//
+// Why it exists: issue 4 asks for a table whose every cell is computed from the runs, never
+// written by hand. The report writes its claim runs to RUNS_DIR/<name>/ (trajectory.csv,
+// summary.json, ...), and compute_claims() reads them back from disk, so the table can be
+// recomputed from a report's folder alone (the test does that, and changes a run to see a
+// verdict change). claim_runs() says which runs the claims need; the report runs them.
+//
+// Also compares the runs with the reference's re-run of the original code
+// (../shared/reference/original-simulations.md §7.2, §7.3): the door angle at 5 s and 10 s for
+// each C against the ensemble band [min, max], and the translation's object x at 20 s against
+// the spread of the five original start angles.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/scenario.h"
+
+namespace gs::reports {
+
+struct ClaimOptions {
+  bool quick = false;  ///< fewer seeds and shorter runs (the verdicts may then differ)
+};
+
+/// One run the claims need: written to RUNS_DIR/name/.
+struct ClaimRun {
+  std::string name;      ///< folder name, e.g. "door_noise_c0.625_s1"
+  Scenario scenario;     ///< resolved (overrides, duration and seed applied)
+  std::string summary;   ///< for the report: "door, C = 0.625 L, Brownian 20 N, seed 1"
+  std::vector<std::string> overrides;  ///< what was applied to the preset
+  bool video = false;    ///< the report renders this run's video (one per task)
+};
+
+/// The runs the claims (and the report's contact sheets and videos) need. Throws gs::Error if
+/// a preset is missing.
+std::vector<ClaimRun> claim_runs(const ClaimOptions& options);
+
+/// The claims and the reference comparisons, computed from the run folders under runs_dir
+/// (trajectory.csv and summary.json of each ClaimRun). Throws gs::Error naming the file when a
+/// run is missing or malformed. Layout:
+///   {"quick": bool,
+///    "claims": [{"id", "section", "claim", "measured", "values": {...}, "seeds": [...],
+///                "runs": [...], "verdict": "agree" | "disagree"}],
+///    "reference": [{"id", "quantity", "original_median", "original_min", "original_max",
+///                   "source", "measured", "run", "verdict": "within" | "outside"}]}
+nlohmann::json compute_claims(const std::string& runs_dir, const ClaimOptions& options);
+
+}  // namespace gs::reports

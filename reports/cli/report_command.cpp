@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: MIT
+// `globalswarm report --out DIR [--quick] [--jobs N] [--quiet]`: every figure, the claims table,
+// contact sheets, videos and DIR/index.html (reports/report.h).
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <memory>
+
+#include "core/cli/registry.h"
+#include "reports/report.h"
+
+namespace {
+
+void setup_report(CLI::App& app) {
+  auto a = std::make_shared<gs::reports::ReportOptions>();
+  auto* cmd = app.add_subcommand("report", "Render the whole figure report (HTML) from fresh simulations");
+  cmd->add_option("--out", a->out_dir, "Output directory (created): index.html, figures/, runs/, videos/, claims.json")
+      ->required();
+  cmd->add_flag("--quick", a->quick, "Fewer seeds, shorter runs and videos (under a minute; for CI)");
+  cmd->add_option("--jobs", a->jobs, "Parallel simulations (default: all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--quiet", a->quiet, "No progress line or summary");
+  cmd->callback([a] {
+    const gs::reports::ReportResult r = gs::reports::write_report(*a);
+    if (!a->quiet) {
+      for (const auto& n : r.notes) fmt::print("note: {}\n", n);
+      fmt::print("{} ({} files, {:.1f} s)\n", r.index_html, r.files.size(), r.wall_s);
+    }
+  });
+}
+
+}  // namespace
+
+GS_REGISTER_COMMAND(report, 62, setup_report);

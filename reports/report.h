@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: MIT
+// `globalswarm report`: every figure of the paper from fresh simulations, in one HTML page.
+//
+// Why it exists: issue 4's main deliverable. write_report() runs all the simulations the figures
+// and the claims need in one thread pool (figure runs in memory; claim runs written to
+// DIR/runs/<name>/ so that the claims, contact sheets and videos are computed from files), then
+// writes
+//   DIR/figures/NAME.{png,svg,pdf,csv}   every built-in figure definition (reports/figures/)
+//   DIR/figures/fig6.png, fig7.png, fig9.png   contact sheets (need a GL context)
+//   DIR/videos/NAME.mp4                  one short video per task (GL context and ffmpeg)
+//   DIR/claims.json                      compute_claims() of reports/claims.h
+//   DIR/index.html                       figures, captions, claims, parameters, discrepancies,
+//                                        software versions and seeds
+// Without a GL context (or ffmpeg) the sheets and videos are left out and the page says why.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace gs::reports {
+
+struct ReportOptions {
+  std::string out_dir;
+  bool quick = false;  ///< fewer seeds, shorter runs and videos (CI: under a minute)
+  int jobs = 0;        ///< parallel simulations; 0 = all cores
+  bool quiet = false;  ///< no progress line
+};
+
+struct ReportResult {
+  std::string index_html;          ///< path of DIR/index.html
+  std::vector<std::string> files;  ///< every file written, relative to DIR
+  std::vector<std::string> notes;  ///< what was skipped and why (also in the HTML)
+  double wall_s = 0;
+};
+
+/// Writes the report. Throws gs::Error when a simulation or a figure fails.
+ReportResult write_report(const ReportOptions& options);
+
+/// The built-in figure definitions on the page, in its order (the paper's, then the ones
+/// beyond it). A new definition in reports/figures/ goes on the page when added to this list
+/// (kPage in report.cpp); `globalswarm figure NAME` renders any of them.
+std::vector<std::string> report_figure_names();
+
+/// The values of every src="..." and href="..." attribute of an HTML text, in order
+/// (for the test that every referenced file exists).
+std::vector<std::string> html_references(const std::string& html);
+
+/// `&`, `<`, `>` and `"` as HTML entities.
+std::string html_escape(const std::string& text);
+
+/// The embedded reports/discrepancies.toml.
+const char* discrepancies_toml();
+
+}  // namespace gs::reports

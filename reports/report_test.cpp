@@ -1,0 +1,191 @@
+// SPDX-License-Identifier: MIT
+// Tests of the report on one quick report: made by the ctest fixture reports_report_quick
+// (GS_REPORT_DIR), or here when the variable is unset.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <functional>
+#include <filesystem>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "reports/claims.h"
+#include "reports/figure_def.h"
+#include "reports/report.h"
+
+namespace fs = std::filesystem;
+using gs::reports::compute_claims;
+
+namespace {
+
+const std::string& report_dir() {
+  static const std::string dir = [] {
+    if (const char* d = std::getenv("GS_REPORT_DIR"); d && *d) return std::string(d);
+    const std::string tmp = (fs::temp_directory_path() / "gs_report_test_own").string();
+    gs::reports::ReportOptions o;
+    o.out_dir = tmp;
+    o.quick = true;
+    o.quiet = true;
+    gs::reports::write_report(o);
+    return tmp;
+  }();
+  return dir;
+}
+
+gs::reports::ClaimOptions quick() {
+  gs::reports::ClaimOptions o;
+  o.quick = true;
+  return o;
+}
+
+const nlohmann::json& claim(const nlohmann::json& claims, const std::string& id) {
+  for (const auto& c : claims["claims"])
+    if (c["id"] == id) return c;
+  throw std::runtime_error("no claim " + id);
+}
+
+/// A copy of the report's run folders with only their trajectory.csv and summary.json.
+std::string copy_runs(const std::string& name) {
+  const fs::path dst = fs::temp_directory_path() / name;
+  fs::remove_all(dst);
+  for (const auto& e : fs::directory_iterator(report_dir() + "/runs")) {
+    if (!e.is_directory()) continue;
+    fs::create_directories(dst / e.path().filename());
+    for (const char* f : {"trajectory.csv", "summary.json"}) fs::copy_file(e.path() / f, dst / e.path().filename() / f);
+  }
+  return dst.string();
+}
+
+void edit_summary(const std::string& path, const std::function<void(nlohmann::json&)>& edit) {
+  nlohmann::json j = nlohmann::json::parse(gs::read_file(path));
+  edit(j);
+  gs::write_file_atomic(path, j.dump(2));
+}
+
+}  // namespace
+
+TEST(HtmlReferences, FindsSrcAndHrefAttributesOnly) {
+  const auto refs = gs::reports::html_references(
+      R"(<img src="a.png"><a href="b/c.csv">x</a><p data-src="no.png">src="nope"</p><video controls src="v.mp4"></video>)");
+  ASSERT_EQ(refs.size(), 3u);
+  EXPECT_EQ(refs[0], "a.png");
+  EXPECT_EQ(refs[1], "v.mp4");
+  EXPECT_EQ(refs[2], "b/c.csv");
+}
+
+TEST(Report, HtmlRefersOnlyToFilesThatExist) {
+  const std::string html = gs::read_file(report_dir() + "/index.html");
+  const auto refs = gs::reports::html_references(html);
+  std::size_t files = 0;
+  std::set<std::string> seen;
+  for (std::string r : refs) {
+    if (r.empty() || r[0] == '#') continue;
+    ASSERT_EQ(r.find("://"), std::string::npos) << "external reference " << r;
+    if (const auto h = r.find('#'); h != std::string::npos) r.resize(h);
+    EXPECT_TRUE(fs::exists(report_dir() + "/" + r)) << "index.html refers to a missing file: " << r;
+    ++files;
+    seen.insert(r);
+  }
+  EXPECT_GT(files, 30u);
+  // Every figure definition is on the page, with its four files.
+  for (const std::string& name : gs::reports::report_figure_names())
+    for (const char* ext : {".png", ".svg", ".pdf", ".csv"})
+      EXPECT_TRUE(seen.count("figures/" + name + ext)) << name << ext << " is not on the page";
+  EXPECT_TRUE(seen.count("claims.json"));
+}
+
+TEST(Report, WritesEveryFigureAndTheSheetsOrSaysWhyNot) {
+  for (const std::string& name : gs::reports::report_figure_names())
+    for (const char* ext : {".png", ".svg", ".pdf", ".csv"}) {
+      const fs::path p = fs::path(report_dir()) / "figures" / (name + ext);
+      ASSERT_TRUE(fs::exists(p)) << p;
+      EXPECT_GT(fs::file_size(p), 100u) << p;
+    }
+  const std::string html = gs::read_file(report_dir() + "/index.html");
+  const bool gl = html.find("no OpenGL context could be made") == std::string::npos;
+  for (const char* sheet : {"fig6", "fig7", "fig9"}) {
+    const fs::path p = fs::path(report_dir()) / "figures" / (std::string(sheet) + ".png");
+    EXPECT_EQ(fs::exists(p), gl) << p;
+  }
+  if (gl && html.find("ffmpeg command is not available") == std::string::npos)
+    for (const char* v : {"door_c0.625", "orientation", "translation_p30", "line", "pose-naive", "pose"}) {
+      const fs::path p = fs::path(report_dir()) / "videos" / (std::string(v) + ".mp4");
+      ASSERT_TRUE(fs::exists(p)) << p;
+      EXPECT_GT(fs::file_size(p), 1000u) << p;
+    }
+}
+
+TEST(Report, PageHasClaimsDiscrepanciesVersionsAndSeeds) {
+  const std::string html = gs::read_file(report_dir() + "/index.html");
+  for (const char* s : {"fastest when the swarm pushes at C = 5L/8", "Pose control (Alg. 2) brings", "reference §7.2",
+                        "eq. (9) line law", "Box2D</th><td>2.4", "GL_RENDERER", "cairo</th><td>1.", "ffmpeg</th>",
+                        "runs/door_noise_c1_s2/scenario.toml", "<th>seed</th>"})
+    EXPECT_NE(html.find(s), std::string::npos) << "index.html lacks: " << s;
+  // The discrepancies table holds every row of the embedded file.
+  std::size_t rows = 0;
+  for (std::size_t p = 0; (p = std::string(gs::reports::discrepancies_toml()).find("[[discrepancy]]", p)) != std::string::npos; ++p)
+    ++rows;
+  EXPECT_GE(rows, 16u);
+}
+
+TEST(Claims, EqualThoseRecomputedFromTheWrittenRuns) {
+  const nlohmann::json written = nlohmann::json::parse(gs::read_file(report_dir() + "/claims.json"));
+  const nlohmann::json again = compute_claims(report_dir() + "/runs", quick());
+  EXPECT_EQ(written, again);
+  ASSERT_EQ(written["claims"].size(), 6u);
+  for (const auto& c : written["claims"]) {
+    EXPECT_TRUE(c["verdict"] == "agree" || c["verdict"] == "disagree") << c.dump();
+    EXPECT_FALSE(c["seeds"].empty()) << c["id"];
+    EXPECT_FALSE(c["measured"].get<std::string>().empty());
+  }
+  // 4 C values x 2 reference times, 5 translation start angles.
+  EXPECT_EQ(written["reference"].size(), 13u);
+}
+
+TEST(Claims, VerdictsFollowTheRuns) {
+  const std::string runs = copy_runs("gs_report_claims_edit");
+  const nlohmann::json before = compute_claims(runs, quick());
+
+  // The pose outcome decides the pose claim (today it is "not reached": "disagree").
+  const bool reached = claim(before, "pose_reached")["values"]["reached"];
+  edit_summary(runs + "/pose/summary.json", [&](nlohmann::json& j) {
+    j["outcome"]["reached"] = !reached;
+    j["outcome"]["reached_s"] = 12.5;
+  });
+  // A translation run that ends 25° off makes the Δθ claim fail.
+  edit_summary(runs + "/translation_p15/summary.json",
+               [](nlohmann::json& j) { j["outcome"]["final_abs_dtheta_deg"] = 25.0; });
+  const nlohmann::json after = compute_claims(runs, quick());
+  EXPECT_EQ(claim(after, "pose_reached")["verdict"], reached ? "disagree" : "agree");
+  EXPECT_EQ(claim(after, "pose_reached")["values"]["reached"], !reached);
+  EXPECT_EQ(claim(after, "dtheta_converges")["verdict"], "disagree");
+  EXPECT_EQ(claim(after, "dtheta_converges")["values"]["15"]["final_abs_dtheta_deg"], 25.0);
+
+  // Swapping the naive and the perpendicular runs swaps the measured split fractions.
+  fs::rename(runs + "/pose", runs + "/tmp");
+  fs::rename(runs + "/pose-naive", runs + "/pose");
+  fs::rename(runs + "/tmp", runs + "/pose-naive");
+  const nlohmann::json swapped = compute_claims(runs, quick());
+  const auto& b = claim(before, "perpendicular_splits_less")["values"];
+  const auto& s = claim(swapped, "perpendicular_splits_less")["values"];
+  EXPECT_EQ(s["regather_fraction_naive"], b["regather_fraction_perpendicular"]);
+  EXPECT_EQ(s["regather_fraction_perpendicular"], b["regather_fraction_naive"]);
+  if (b["regather_fraction_naive"] != b["regather_fraction_perpendicular"])
+    EXPECT_NE(claim(swapped, "perpendicular_splits_less")["verdict"], claim(before, "perpendicular_splits_less")["verdict"]);
+  fs::remove_all(runs);
+}
+
+TEST(Claims, AMissingRunIsAnErrorNamingTheFile) {
+  const std::string runs = copy_runs("gs_report_claims_missing");
+  fs::remove(runs + "/line/summary.json");
+  try {
+    compute_claims(runs, quick());
+    FAIL() << "no error";
+  } catch (const gs::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("line/summary.json"), std::string::npos) << e.what();
+  }
+  fs::remove_all(runs);
+}
