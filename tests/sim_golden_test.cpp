@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/scenario.h"
 #include "core/world.h"
@@ -41,8 +42,10 @@ TEST_P(SimGolden, StateHashes) {
     EXPECT_EQ(first[i].fnv1a64, second[i].fnv1a64)
         << name << " is not deterministic within one process at step " << first[i].step;
   }
-  // The states do change: the hashes of different steps differ (the swarm moves from step 0).
-  EXPECT_NE(first.front().fnv1a64, first.back().fnv1a64);
+  // The run does something by the last step: the swarm mean has moved by more than a robot radius.
+  EXPECT_GT(std::hypot(first.back().mean_x_m - first.front().mean_x_m, first.back().mean_y_m - first.front().mean_y_m),
+            0.2)
+      << name;
   const auto r = check_states(golden_dir() + "/sim/states.toml", first, update_golden_requested());
   EXPECT_TRUE(r.passed) << r.message;
 }
