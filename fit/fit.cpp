@@ -361,16 +361,19 @@ struct Replay {
     s.object.x_m = w.obj0.x_m;
     s.object.y_m = w.obj0.y_m;
     s.object.theta_rad = w.obj0.theta_rad;
+    // The lights at t0 from the first control step on (a one-mask program), later changes by
+    // override, set before the step whose control applies them (as in the recorded run).
+    s.kilobot.program_masks = {double(w.lights.front().second)};
+    s.kilobot.program_period_s = 1e6;
     World world(s, w.starts, w.vels);
     const double dt = s.physics.dt_s;
-    std::size_t li = 0, k = 0;
+    std::size_t li = 1, k = 0;
     auto apply = [&] {
-      while (li < w.lights.size() && w.lights[li].first <= w.t0 + world.time_s() + 1e-9) {
+      while (li < w.lights.size() && w.lights[li].first <= w.t0 + world.time_s() + dt + 1e-9) {
         world.set_light_override(int(w.lights[li].second));
         ++li;
       }
     };
-    apply();
     Pose settle{};
     bool have_settle = false;
     const long steps = std::lround((w.t1 - w.t0) / dt);
@@ -389,8 +392,8 @@ struct Replay {
         ++k;
       }
       if (st == steps) break;
-      world.step();
       apply();
+      world.step();
     }
     for (; k < w.t_rec.size(); ++k) r[3 * k] = r[3 * k + 1] = r[3 * k + 2] = 0;
     return true;
