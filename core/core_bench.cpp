@@ -21,10 +21,10 @@ namespace {
 Scenario door_with(int n) {
   if (n == 144) return load_scenario("door");
   const int cols = int(std::ceil(std::sqrt(double(n))));
-  const double side = 0.4 * cols + 1.0;
+  const double side = 0.4 * cols + 2.0;
   const double width = std::max(37.333333333333336, side + 25.0), height = std::max(21.0, side + 1.0);
   return load_scenario("door", {"robots.count=" + std::to_string(n), "robots.grid_columns=" + std::to_string(cols),
-                                "robots.grid_x0_m=0.4", "robots.grid_y0_m=0.4",
+                                "robots.grid_x0_m=1.0", "robots.grid_y0_m=1.0",
                                 "workspace.width_m=" + std::to_string(width),
                                 "workspace.height_m=" + std::to_string(height),
                                 "object.pivot_x_m=" + std::to_string(side + 12.0),

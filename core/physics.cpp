@@ -63,6 +63,7 @@ Physics::Physics(const Scenario& s, const std::vector<Vec2>& starts) : impl_(std
   auto& m = *impl_;
   m.sc = s;
   m.world.SetContactListener(&m.listener);
+  m.world.SetContinuousPhysics(s.physics.continuous);
   m.listener.inv_dt = 1.0 / s.physics.dt_s;
   const bool lights = s.physics.input == RobotInput::lights;
   // Kilobots crawl at about 1 cm/s, Box2D's sleep tolerance: never let them or the object sleep.

@@ -76,6 +76,10 @@ struct PhysicsDef {
   double dt_s = 1.0 / 60.0;
   int velocity_iterations = 10;
   int position_iterations = 10;
+  /// Box2D continuous collision (time of impact) against static bodies, on in the original.
+  /// Off is several times faster when many fast robots press against the walls; robots move at
+  /// most 0.3 m per step against 4 m thick walls, so they cannot tunnel through them.
+  bool continuous = true;
   /// overdamped: every robot's velocity is reset before each force (the original's semantics);
   /// damped: velocities carry over, with robot_damping_per_s as Box2D linear damping.
   RobotDynamics robot_dynamics = RobotDynamics::overdamped;

@@ -95,6 +95,7 @@ void visit_fields(V& v, Scenario& s) {
   v.num("dt_s", p.dt_s, "s per step (Box2D misbehaves above 0.1 s)", 1e-5, 0.1);
   v.integer("velocity_iterations", p.velocity_iterations, "", 1, 1000);
   v.integer("position_iterations", p.position_iterations, "", 1, 1000);
+  v.boolean("continuous", p.continuous, "Box2D continuous collision against static bodies");
   v.enumeration("robot_dynamics", p.robot_dynamics, kDynamics, "");
   v.num("robot_damping_per_s", p.robot_damping_per_s, "1/s, Box2D 2.4 linear damping", 0.0, 1e4);
   v.enumeration("object_contact", p.object_contact, kContact, "object-ground contact model");
