@@ -396,6 +396,14 @@ struct Replay {
       world.step();
     }
     for (; k < w.t_rec.size(); ++k) r[3 * k] = r[3 * k + 1] = r[3 * k + 2] = 0;
+    // Project out each component's offset: the recorded reference pose is one noisy sample.
+    const std::size_t n = w.t_rec.size();
+    for (int c = 0; c < 3; ++c) {
+      double m = 0;
+      for (std::size_t j = 0; j < n; ++j) m += r[3 * j + c];
+      m /= double(n);
+      for (std::size_t j = 0; j < n; ++j) r[3 * j + c] -= m;
+    }
     return true;
   }
 };
@@ -554,7 +562,28 @@ void stage2(const Recording& rec, const Scenario& base, const std::map<int, Trac
       }
     }
     const double rho = den > 0 ? std::clamp(num / den, 0.0, 0.98) : 0.0;
-    sd = std::sqrt(v * 2 * cost / double(nres - 1) * (1 + rho) / (1 - rho));
+    const double dof = double(nres) - 1.0 - 3.0 * double(wins.size());  // offsets projected out
+    sd = std::sqrt(v * 2 * cost / std::max(1.0, dof) * (1 + rho) / (1 - rho));
+    // Cluster-robust (sandwich) variance with the windows as clusters: the residuals of one
+    // window share the replay's start state, so they are not independent. The larger sd is kept.
+    const double h = opt.step_rel * mu;
+    double jj = 0, gg = 0;
+    for (const auto& w : wins) {
+      const std::size_t n = 3 * w.t_rec.size();
+      std::vector<double> r0(n), rp1(n), rm1(n);
+      rp.run(w, mu, r0.data());
+      rp.run(w, mu + h, rp1.data());
+      rp.run(w, mu - h, rm1.data());
+      double g = 0;
+      for (std::size_t k = 0; k < n; ++k) {
+        const double j = (rp1[k] - rm1[k]) / (2 * h);
+        jj += j * j;
+        g += j * r0[k];
+      }
+      gg += g * g;
+    }
+    const double G = double(wins.size());
+    if (jj > 0 && G > 1) sd = std::max(sd, std::sqrt(G / (G - 1) * gg) / jj);
     ok = std::isfinite(sd);
   }
   set_status(cal.ground_friction, mu, sd, ok, ok ? 1.0 : 0.0, 1.0, 1e-3, 10.0, opt.max_rel_sd, "ground_friction",

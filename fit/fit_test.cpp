@@ -107,7 +107,7 @@ TEST(Fit, RecoversSpeedAndResponseTimeFromNoisyRecordings) {
 }
 
 TEST(Fit, RecoversObjectFrictionWithRobotParametersFixed) {
-  const double mu = 0.3;
+  for (const double mu : {0.2, 0.45}) {
   Scenario s = pushing(mu);
   Recording rec = simulate(s, "push", 0.002, 0.05, 0.01);
   // Stage 1 data: 6 free robots along the south edge under the same lights (simulated apart,
@@ -127,7 +127,7 @@ TEST(Fit, RecoversObjectFrictionWithRobotParametersFixed) {
   }
   std::stable_sort(rec.robots.begin(), rec.robots.end(), [](const Detection& a, const Detection& b) { return a.t_s < b.t_s; });
   ASSERT_FALSE(rec.object.empty());
-  EXPECT_GT(std::hypot(rec.object.back().x_m - rec.object.front().x_m, 0.0), 0.03);  // it was pushed
+  EXPECT_GT(rec.object.back().x_m - rec.object.front().x_m, 0.015);  // it was pushed east
   FitOptions opt;
   opt.min_samples = 20;
   opt.min_segments = 2;
@@ -140,6 +140,7 @@ TEST(Fit, RecoversObjectFrictionWithRobotParametersFixed) {
   write_report(rep, r, "push");
   EXPECT_NE(read_file(rep + "/index.html").find("<svg"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(rep + "/object.csv"));
+  }
 }
 
 TEST(Fit, TooFewFreeMotionSamplesIsAnError) {
