@@ -46,3 +46,10 @@ foreach(fig Fig6LineFollowing Fig7NaiveVersusPerpendicular Fig9PoseStages)
   set_tests_properties(golden_sheets.${fig} PROPERTIES LABELS "gl;golden" SKIP_RETURN_CODE 77)
 endforeach()
 
+# Plots of Figs. 2, 3, 4, 5 and 8 from --quick runs with the definitions' fixed seeds (CPU, cairo).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GS_GOLDEN_CAIRO REQUIRED IMPORTED_TARGET cairo)
+gs_add_test(golden_plots_test
+  SOURCES plot_golden_test.cpp
+  LIBS gs_reports gs_image PkgConfig::GS_GOLDEN_CAIRO
+  LABELS golden)
