@@ -9,12 +9,14 @@ add_library(gs_hardware STATIC
   fake_firmware.cpp
   signal_guard.cpp
   tracker.cpp
-  tracker_server.cpp)
+  tracker_server.cpp
+  virtual_table.cpp
+  validate.cpp)
 target_include_directories(gs_hardware PUBLIC ${GS_SOURCE_DIR})
 target_link_libraries(gs_hardware PUBLIC gs_core gs_hardware_protocol Threads::Threads PRIVATE util)
 
 # `globalswarm lights`
-add_library(gs_hardware_cli OBJECT cli/lights_command.cpp)
+add_library(gs_hardware_cli OBJECT cli/lights_command.cpp cli/validate_command.cpp cli/virtual_rig_command.cpp)
 target_link_libraries(gs_hardware_cli PRIVATE gs_hardware gs_core)
 # The OBJECT library's users (the globalswarm binary) need gs_hardware too.
 target_link_libraries(gs_hardware_cli INTERFACE gs_hardware)
@@ -53,3 +55,10 @@ else()
   add_test(NAME hardware_firmware_sim COMMAND sh -c "echo 'simavr (libsimavr-dev) not installed: skipped'; exit 77")
   set_tests_properties(hardware_firmware_sim PROPERTIES SKIP_RETURN_CODE 77 LABELS "simavr;hardware")
 endif()
+
+# `globalswarm validate` and `globalswarm virtual-rig` as processes (the closed loop end to end).
+gs_add_test(hardware_validate_test
+  SOURCES cli/validate_command_test.cpp
+  LIBS gs_hardware)
+target_compile_definitions(hardware_validate_test PRIVATE GS_BINARY="$<TARGET_FILE:globalswarm>")
+add_dependencies(hardware_validate_test globalswarm)
