@@ -23,6 +23,7 @@ target_link_libraries(gs_hardware_cli INTERFACE gs_hardware)
 
 gs_add_test(hardware_test
   SOURCES light_mask_test.cpp light_rig_test.cpp tracker_test.cpp tracker_server_test.cpp signal_guard_test.cpp
+          virtual_table_test.cpp
   LIBS gs_hardware)
 
 # The command line, run as a process against the fake firmware.
