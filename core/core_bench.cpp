@@ -29,9 +29,10 @@ Scenario door_with(int n) {
                                 "workspace.height_m=" + std::to_string(height),
                                 "object.pivot_x_m=" + std::to_string(side + 12.0),
                                 "controller.hysteresis.corner_y_m=" + std::to_string(height),
-                                // Box2D 2.4.1's time-of-impact pass takes ~230 ms per step with
-                                // 1,000 fast robots (20x the rest of the step): measured off.
-                                "physics.continuous=false"});
+                                // A large grid starts above V_max = 9 m^2: without this it would
+                                // regather at once, and 1,000 robots piled into a corner make
+                                // Box2D's time-of-impact pass take ~230 ms per step.
+                                "controller.hysteresis.enabled=false"});
 }
 
 long steps_for(int n) { return n <= 144 ? 1200 : (n <= 1000 ? 300 : 40); }

@@ -77,8 +77,8 @@ struct PhysicsDef {
   int velocity_iterations = 10;
   int position_iterations = 10;
   /// Box2D continuous collision (time of impact) against static bodies, on in the original.
-  /// Off is several times faster when many fast robots press against the walls; robots move at
-  /// most 0.3 m per step against 4 m thick walls, so they cannot tunnel through them.
+  /// Off is faster (17 % for `door`, 20x for 1,000 robots piled into a corner), but in such
+  /// dense pile-ups robots can then be pushed through the walls (the run stops with an error).
   bool continuous = true;
   /// overdamped: every robot's velocity is reset before each force (the original's semantics);
   /// damped: velocities carry over, with robot_damping_per_s as Box2D linear damping.
