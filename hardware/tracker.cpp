@@ -262,6 +262,14 @@ TrackerSource::Status TrackerSource::next(TrackerFrame& out, double timeout_s) {
     }
     const double t = steady_s();
     if (have_current_ && t - last_line_wall_ >= opt_.frame_flush_s) {
+      // Silence is judged on the stream, not on the caller: lines that arrived while the caller
+      // was busy (or descheduled) are read first, so a frame is not cut in two.
+      const double before = last_line_wall_;
+      if (!read_some(0)) {
+        eof_ = true;
+        continue;
+      }
+      if (last_line_wall_ != before) continue;
       complete_current();
       continue;
     }

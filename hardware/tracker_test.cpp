@@ -161,6 +161,33 @@ TEST(Tracker, ReadsAFifoLiveAndFlushesTheLastFrameOnSilence) {
   EXPECT_EQ(src.next(f, 2.0), TrackerSource::Status::kEnd);
 }
 
+// A caller that was busy longer than frame_flush_s must not cut a frame whose rest is already
+// waiting in the pipe (the closed loop is away while it sends a light command).
+TEST(Tracker, ABusyCallerDoesNotCutAFrameInTwo) {
+  TempDir d;
+  const std::string fifo = d.path + "/cam";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  TrackerOptions o;
+  o.frame_flush_s = 0.03;
+  TrackerSource src(fifo, o);
+  std::ofstream w;
+  std::thread opener([&] { w.open(fifo); });
+  TrackerFrame f;
+  for (int i = 0; i < 50 && !w.is_open(); ++i) src.next(f, 0.002);
+  opener.join();
+  ASSERT_TRUE(w.is_open());
+  w << "5.0,1,0.5,0.5\n" << std::flush;
+  EXPECT_EQ(src.next(f, 0.01), TrackerSource::Status::kTimeout);  // robot 1 read; the frame is open
+  w << "5.0,2,0.6,0.5\n" << std::flush;
+  std::this_thread::sleep_for(80ms);  // the caller is away for longer than frame_flush_s
+  ASSERT_EQ(src.next(f, 1.0), TrackerSource::Status::kFrame);
+  EXPECT_DOUBLE_EQ(f.t_s, 5.0);
+  EXPECT_EQ(f.robots.size(), 2u);
+  EXPECT_EQ(src.stats().late, 0);
+  w.close();
+  EXPECT_EQ(src.next(f, 1.0), TrackerSource::Status::kEnd);
+}
+
 TEST(Tracker, ReadsFromTcpOnLocalhost) {
   int srv = ::socket(AF_INET, SOCK_STREAM, 0);
   ASSERT_GE(srv, 0);
