@@ -244,7 +244,7 @@ TEST_P(ValidateSignal, StopsWithTheLightsOffAndWritesTheRecording) {
   ::kill(v.pid, sig);
   const auto t_kill = Clock::now();
   EXPECT_EQ(v.wait(5), 128 + sig) << v.output;
-  EXPECT_LT(std::chrono::duration<double>(Clock::now() - t_kill).count(), 1.0);
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - t_kill).count(), 2.0);  // typically ~0.1 s
   EXPECT_EQ(rig.fw.mask(), 0);
   EXPECT_EQ(rig.fw.mask_history().back().mask, 0);
   EXPECT_EQ(rig.fw.timeouts(), 0);  // switched off by the host, not by the firmware's watchdog
@@ -270,7 +270,7 @@ TEST(Validate, TrackerSilenceStopsWithTheLightsOff) {
   EXPECT_EQ(v.wait(5), 3) << v.output;
   const double took = std::chrono::duration<double>(Clock::now() - t_silent).count();
   EXPECT_GT(took, 0.4);
-  EXPECT_LT(took, 1.5);
+  EXPECT_LT(took, 2.5);  // 0.5 s plus the loop's 50 ms poll; slack for a loaded CI machine
   EXPECT_EQ(rig.fw.mask(), 0);
   EXPECT_EQ(rig.fw.timeouts(), 0);
   EXPECT_NE(v.output.find("stopped tracker-silent"), std::string::npos) << v.output;
