@@ -359,7 +359,7 @@ nlohmann::json compute_claims(const std::string& runs_dir, const ClaimOptions& o
     const std::string measured = fmt::format(
         "Over the first {:.0f} s: fraction of time regathering (the swarm split, variance above the threshold): naive {:.2f}, "
         "perpendicular {:.2f}; mean swarm variance σ²_x + σ²_y: naive {:.1f} m², perpendicular {:.1f} m²; mean engaged robots: "
-        "naive {:.1f}, perpendicular {:.1f} (seeds {} and {}).",
+        "naive {:.1f}, perpendicular {:.1f} (seeds {} and {}). Verdict by the fraction of time regathering.",
         t_end, a[0], b[0], a[1], b[1], a[2], b[2], sn.value("seed", 0ULL), sp.value("seed", 0ULL));
     claims.push_back({{"id", "perpendicular_splits_less"},
                       {"section", "§IV.e, Fig. 7"},

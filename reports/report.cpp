@@ -226,7 +226,7 @@ std::string list_overrides(const std::vector<std::string>& v) {
 
 std::string seeds_text(const FigureSpec& spec, const RunSpec& run, bool quick) {
   std::vector<unsigned long long> seeds = run.seeds;
-  if (seeds.empty()) return "the scenario's";
+  if (seeds.empty()) return std::to_string(load_scenario(run.scenario, run.overrides).run.seed) + " (the scenario's)";
   if (quick && seeds.size() > static_cast<std::size_t>(spec.quick_seeds)) seeds.resize(static_cast<std::size_t>(spec.quick_seeds));
   std::string s;
   for (auto x : seeds) s += (s.empty() ? "" : ", ") + std::to_string(x);
@@ -310,9 +310,14 @@ ReportResult write_report(const ReportOptions& o) {
   fo.quick = o.quick;
   fo.jobs = o.jobs;
   fo.quiet = o.quiet;
-  RunTables tables = run_figure_jobs(jobs, fo);
-
   ReportResult result;
+  auto lap = [&, last = t0](const char* stage) mutable {
+    const auto now = std::chrono::steady_clock::now();
+    result.stages_s.emplace_back(stage, std::chrono::duration<double>(now - last).count());
+    last = now;
+  };
+  RunTables tables = run_figure_jobs(jobs, fo);
+  lap("simulations");
   std::vector<RunTables> per(specs.size());
   for (auto& [key, v] : tables) {
     if (key.rfind("f", 0) != 0) continue;
@@ -328,16 +333,19 @@ ReportResult write_report(const ReportOptions& o) {
     by_name[specs[i].name] = &specs[i];
   }
   per.clear();
+  lap("figures");
 
   // ---- claims, from the written runs ----
   const nlohmann::json claims = compute_claims(runs_dir, co);
   write_file_atomic(root + "/claims.json", claims.dump(2) + "\n");
   result.files.push_back("claims.json");
+  lap("claims");
 
   // ---- contact sheets and videos ----
   GlOutputs gl = render_gl_outputs(o, claim_list);
   for (const auto& f : gl.files) result.files.push_back(rel(f, root));
   result.notes = gl.notes;
+  lap("sheets and videos");
 
   // ---- the page ----
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -346,8 +354,12 @@ ReportResult write_report(const ReportOptions& o) {
   add("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>globalswarm: figure report</title>\n<style>");
   add(kStyle);
   add("</style></head><body>\n<h1>globalswarm: the figures of Shahrokhi &amp; Becker (CASE 2016) from fresh simulations</h1>\n");
-  add(fmt::format("<p>globalswarm {}{}. Simulations and pictures took {:.0f} s of wall time. Time axes are simulated seconds (the paper's are the browser's wall clock, about 3.3–3.9 × simulated time).</p>\n",
-                  html_escape(kVersion), o.quick ? ", <b>quick mode</b> (fewer seeds, shorter runs and videos: numbers differ from a full report)" : "", wall_s));
+  std::string stages;
+  for (const auto& [name, sec] : result.stages_s) stages += fmt::format("{}{} {:.1f} s", stages.empty() ? "" : ", ", name, sec);
+  add(fmt::format("<p>globalswarm {}{}. {} simulations ({} jobs in parallel) and the pictures took {:.0f} s of wall time ({}). "
+                  "Time axes are simulated seconds (the paper's are the browser's wall clock, about 3.3–3.9 × simulated time).</p>\n",
+                  html_escape(kVersion), o.quick ? ", <b>quick mode</b> (fewer seeds, shorter runs and videos: numbers differ from a full report)" : "",
+                  jobs.size(), o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())), wall_s, stages));
   for (const auto& n : result.notes) add("<p class=\"note\">" + html_escape(n) + "</p>\n");
   add("<p>Contents: <a href=\"#figures\">figures</a> · <a href=\"#claims\">claims</a> · <a href=\"#videos\">videos</a> · "
       "<a href=\"#parameters\">parameters and seeds</a> · <a href=\"#discrepancies\">paper, original code and globalswarm</a> · "

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gs::reports {
@@ -31,6 +32,8 @@ struct ReportResult {
   std::vector<std::string> files;  ///< every file written, relative to DIR
   std::vector<std::string> notes;  ///< what was skipped and why (also in the HTML)
   double wall_s = 0;
+  /// Wall seconds of each stage: simulations, figures, claims, sheets and videos.
+  std::vector<std::pair<std::string, double>> stages_s;
 };
 
 /// Writes the report. Throws gs::Error when a simulation or a figure fails.

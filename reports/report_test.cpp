@@ -173,8 +173,9 @@ TEST(Claims, VerdictsFollowTheRuns) {
   const auto& s = claim(swapped, "perpendicular_splits_less")["values"];
   EXPECT_EQ(s["regather_fraction_naive"], b["regather_fraction_perpendicular"]);
   EXPECT_EQ(s["regather_fraction_perpendicular"], b["regather_fraction_naive"]);
-  if (b["regather_fraction_naive"] != b["regather_fraction_perpendicular"])
+  if (b["regather_fraction_naive"] != b["regather_fraction_perpendicular"]) {
     EXPECT_NE(claim(swapped, "perpendicular_splits_less")["verdict"], claim(before, "perpendicular_splits_less")["verdict"]);
+  }
   fs::remove_all(runs);
 }
 

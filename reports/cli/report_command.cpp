@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 
 #include <memory>
+#include <string>
 
 #include "core/cli/registry.h"
 #include "reports/report.h"
@@ -23,7 +24,9 @@ void setup_report(CLI::App& app) {
     const gs::reports::ReportResult r = gs::reports::write_report(*a);
     if (!a->quiet) {
       for (const auto& n : r.notes) fmt::print("note: {}\n", n);
-      fmt::print("{} ({} files, {:.1f} s)\n", r.index_html, r.files.size(), r.wall_s);
+      std::string stages;
+      for (const auto& [name, sec] : r.stages_s) stages += fmt::format("{}{} {:.1f} s", stages.empty() ? "" : ", ", name, sec);
+      fmt::print("{} ({} files, {:.1f} s: {})\n", r.index_html, r.files.size(), r.wall_s, stages);
     }
   });
 }
