@@ -9,30 +9,16 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/toml_text.h"
 
 namespace gs {
 namespace {
 
-std::string num(double x) {
-  std::string t = fmt::format("{}", x);
-  if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
-  return t;
-}
-
-std::string quote(const std::string& s) {
-  std::string o = "\"";
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') o += '\\';
-    if (ch == '\n') { o += "\\n"; continue; }
-    o += ch;
-  }
-  return o + "\"";
-}
 
 void write_value(std::string& out, const char* key, const CalibratedValue& v, const char* unit) {
-  if (v.value) out += fmt::format("{} = {}  # {}\n", key, num(*v.value), unit);
-  if (v.sd) out += fmt::format("{}_sd = {}  # standard deviation, {}\n", key, num(*v.sd), unit);
-  out += fmt::format("{}_status = {}\n", key, quote(v.status));
+  if (v.value) out += fmt::format("{} = {}  # {}\n", key, toml_double(*v.value), unit);
+  if (v.sd) out += fmt::format("{}_sd = {}  # standard deviation, {}\n", key, toml_double(*v.sd), unit);
+  out += fmt::format("{}_status = {}\n", key, toml_string(v.status));
 }
 
 }  // namespace
@@ -47,12 +33,12 @@ std::string to_toml(const Calibration& c) {
     write_value(o, "ground_friction", c.ground_friction, "Coulomb coefficient of the object on the table");
   }
   o += "\n[fit]\n";
-  o += fmt::format("residual_rms_m = {}  # stage 1 free-motion position residual RMS\n", num(c.residual_rms_m));
+  o += fmt::format("residual_rms_m = {}  # stage 1 free-motion position residual RMS\n", toml_double(c.residual_rms_m));
   o += fmt::format("samples = {}  # stage 1 position samples used\n", c.samples);
   o += fmt::format("segments = {}  # stage 1 free-motion segments\n", c.segments);
-  o += fmt::format("time_span_s = {}  # of the recorded robot data\n", num(c.time_span_s));
+  o += fmt::format("time_span_s = {}  # of the recorded robot data\n", toml_double(c.time_span_s));
   if (c.has_object) {
-    o += fmt::format("object_residual_rms_m = {}  # stage 2 object position residual RMS\n", num(c.object_residual_rms_m));
+    o += fmt::format("object_residual_rms_m = {}  # stage 2 object position residual RMS\n", toml_double(c.object_residual_rms_m));
     o += fmt::format("object_samples = {}\n", c.object_samples);
   }
   return o;

@@ -12,6 +12,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/toml_text.h"
 #include "core/scenario.h"
 
 namespace gs {
@@ -194,21 +195,6 @@ void visit_fields(V& v, Scenario& s) {
   v.str("file", s.calibration_file, "calibration loaded with --calibration (provenance)");
 }
 
-std::string fmt_double(double x) {
-  std::string t = fmt::format("{}", x);
-  if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
-  return t;
-}
-
-std::string quote(const std::string& s) {
-  std::string o = "\"";
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') o += '\\';
-    if (ch == '\n') { o += "\\n"; continue; }
-    o += ch;
-  }
-  return o + "\"";
-}
 
 // ---- writer ----
 struct Writer {
@@ -223,20 +209,20 @@ struct Writer {
     if (!comment.empty()) l = fmt::format("{:<40} # {}", l, comment);
     out << l << "\n";
   }
-  void num(const char* k, double& x, const char* unit, double, double) { line(k, fmt_double(x), unit); }
+  void num(const char* k, double& x, const char* unit, double, double) { line(k, toml_double(x), unit); }
   void integer(const char* k, int& x, const char* c, long, long) { line(k, std::to_string(x), c); }
   void u64(const char* k, unsigned long long& x, const char* c) { line(k, std::to_string(x), c); }
   void boolean(const char* k, bool& x, const char* c) { line(k, x ? "true" : "false", c); }
-  void str(const char* k, std::string& x, const char* c) { line(k, quote(x), c); }
+  void str(const char* k, std::string& x, const char* c) { line(k, toml_string(x), c); }
   void list(const char* k, std::vector<double>& x, const char* c) {
     std::string v = "[";
-    for (std::size_t i = 0; i < x.size(); ++i) v += (i ? ", " : "") + fmt_double(x[i]);
+    for (std::size_t i = 0; i < x.size(); ++i) v += (i ? ", " : "") + toml_double(x[i]);
     line(k, v + "]", c);
   }
   template <class E>
   void enumeration(const char* k, E& x, const EnumNames<E>& names, const char* c) {
     for (auto& [e, n] : names.names)
-      if (e == x) line(k, quote(n), c);
+      if (e == x) line(k, toml_string(n), c);
   }
 };
 
@@ -275,7 +261,7 @@ struct Reader {
     else if (auto i = n->as_integer()) v = static_cast<double>(i->get());
     else fail(*n, k, fmt::format("expected a number, found {}", type_name(*n)));
     if (!std::isfinite(v)) fail(*n, k, "must be finite (found nan or inf)");
-    if (v < lo || v > hi) fail(*n, k, fmt::format("{} is out of range [{}, {}]", fmt_double(v), lo, hi));
+    if (v < lo || v > hi) fail(*n, k, fmt::format("{} is out of range [{}, {}]", toml_double(v), lo, hi));
     x = v;
   }
   void integer(const char* k, int& x, const char*, long lo, long hi) {
@@ -426,7 +412,7 @@ Scenario load_scenario_text(const std::string& text, const std::string& source,
     try {
       doc = toml::parse(key + " = " + value, src);
     } catch (const toml::parse_error&) {
-      doc = parse_toml(key + " = " + quote(value), src);  // a bare word is a string
+      doc = parse_toml(key + " = " + toml_string(value), src);  // a bare word is a string
     }
     apply(doc, src, s);
   }
