@@ -39,6 +39,9 @@ target_link_libraries(gs_core
 add_library(gs_core_cli OBJECT cli/run_command.cpp cli/version_command.cpp)
 target_link_libraries(gs_core_cli PRIVATE gs_core)
 
+# `globalswarm sweep` (core/sweep): gs_sweep and the sweep command in gs_core_cli.
+add_subdirectory(sweep)
+
 gs_add_test(core_test
   SOURCES csv_test.cpp scenario_test.cpp stats_test.cpp world_test.cpp controllers/controllers_test.cpp
   LIBS gs_core)

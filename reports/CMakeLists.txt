@@ -19,7 +19,7 @@ add_library(gs_reports STATIC
   figure_run.cpp
   ${GS_BUILTIN_FIGURES_CPP}
 )
-target_link_libraries(gs_reports PUBLIC gs_plot gs_core)
+target_link_libraries(gs_reports PUBLIC gs_plot gs_core gs_sweep)
 
 # The report (`globalswarm report`): all figures, the claims table, contact sheets, videos and
 # index.html. The discrepancies table is embedded at configure time.
@@ -36,7 +36,8 @@ add_library(gs_report STATIC
 target_link_libraries(gs_report PUBLIC gs_reports gs_render PRIVATE box2d::box2d PkgConfig::GS_REPORT_CAIRO)
 
 # The `figure`, `figures` and `report` commands of the globalswarm binary.
-add_library(gs_reports_cli OBJECT cli/figure_command.cpp cli/report_command.cpp)
+# sweep_plots.cpp: the plots of `globalswarm sweep` (a core/sweep ResultWriter).
+add_library(gs_reports_cli OBJECT cli/figure_command.cpp cli/report_command.cpp sweep_plots.cpp)
 # PUBLIC: the binary that links the objects also needs the libraries themselves.
 target_link_libraries(gs_reports_cli PUBLIC gs_reports gs_report)
 
