@@ -10,6 +10,7 @@ add_library(gs_hardware STATIC
   signal_guard.cpp
   tracker.cpp
   tracker_server.cpp
+  tracker_fifo.cpp
   virtual_table.cpp
   validate.cpp)
 target_include_directories(gs_hardware PUBLIC ${GS_SOURCE_DIR})
@@ -22,13 +23,14 @@ target_link_libraries(gs_hardware_cli PRIVATE gs_hardware gs_core)
 target_link_libraries(gs_hardware_cli INTERFACE gs_hardware)
 
 gs_add_test(hardware_test
-  SOURCES light_mask_test.cpp light_rig_test.cpp tracker_test.cpp tracker_server_test.cpp signal_guard_test.cpp
+  SOURCES light_mask_test.cpp light_rig_test.cpp tracker_test.cpp tracker_server_test.cpp tracker_fifo_test.cpp
+          signal_guard_test.cpp
           virtual_table_test.cpp
   LIBS gs_hardware)
 
 # The command line, run as a process against the fake firmware.
 gs_add_test(hardware_cli_test
-  SOURCES cli/lights_command_test.cpp
+  SOURCES cli/lights_command_test.cpp cli/test_process.cpp
   LIBS gs_hardware)
 target_compile_definitions(hardware_cli_test PRIVATE GS_BINARY="$<TARGET_FILE:globalswarm>")
 add_dependencies(hardware_cli_test globalswarm)
@@ -59,7 +61,7 @@ endif()
 
 # `globalswarm validate` and `globalswarm virtual-rig` as processes (the closed loop end to end).
 gs_add_test(hardware_validate_test
-  SOURCES cli/validate_command_test.cpp
+  SOURCES cli/validate_command_test.cpp cli/test_process.cpp
   LIBS gs_hardware)
 target_compile_definitions(hardware_validate_test PRIVATE GS_BINARY="$<TARGET_FILE:globalswarm>")
 add_dependencies(hardware_validate_test globalswarm)

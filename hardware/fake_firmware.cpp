@@ -195,6 +195,7 @@ void FakeFirmware::run() {
           gsl_parse_line(lb.buf, lb.len, &cmd);
           received_.emplace_back(lb.buf, lb.len);
         }
+        if (cmd.kind == GSL_CMD_LIGHTS && ignore_lights_.load()) continue;
         std::uint8_t m = mask_.load();
         std::size_t len = gsl_respond(&cmd, &m, out, sizeof out);
         if (cmd.kind == GSL_CMD_INVALID) {

@@ -10,7 +10,7 @@
 //  * with reset_on_open (the default), every open of the slave "resets" it: the mask goes to 0,
 //    pending bytes are discarded and READY is sent after boot_delay_s; without it, it is a board
 //    whose auto-reset is disabled (the host has to ping);
-//  * faults can be injected: drop the next N replies, delay every reply, or go mute.
+//  * faults can be injected: drop the next N replies, delay every reply, go mute, or ignore `L`.
 // Every mask change is kept (with time) and reported through on_mask, for the virtual rig.
 #pragma once
 
@@ -57,6 +57,9 @@ class FakeFirmware {
   /// While mute, nothing is read or answered (a hung board); the timeout still runs.
   void set_mute(bool mute) { mute_ = mute; }
   void set_reply_delay(double s) { reply_delay_us_ = long(s * 1e6); }
+  /// While set, `L` lines are read but neither applied nor answered, and do not count as valid
+  /// (P and Q still are): a board running some other sketch that happens to answer pings.
+  void set_ignore_lights(bool ignore) { ignore_lights_ = ignore; }
 
   struct Change {
     double t_s;
@@ -86,6 +89,7 @@ class FakeFirmware {
   std::atomic<std::uint8_t> mask_{0};
   std::atomic<int> drop_replies_{0};
   std::atomic<bool> mute_{false};
+  std::atomic<bool> ignore_lights_{false};
   std::atomic<bool> reset_requested_{false};
   std::atomic<long> reply_delay_us_{0};
   std::atomic<long> timeouts_{0}, valid_{0}, invalid_{0}, opens_{0};

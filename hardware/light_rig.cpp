@@ -164,6 +164,13 @@ bool LightRig::restore_mask() {
   return r == Result::kOk;
 }
 
+bool LightRig::answers_ping() {
+  const std::uint32_t seq = ++seq_;
+  return transact_once("P " + std::to_string(seq), seq,
+                       [](const std::string& l, std::uint32_t s) { return l == "PONG " + std::to_string(s); },
+                       nullptr) == Result::kOk;
+}
+
 void LightRig::mark_lost(const std::string& why) {
   port_.reset();
   if (connected_.exchange(false)) emit(RigEvent::Kind::kDisconnected, why);
@@ -196,12 +203,32 @@ void LightRig::command(char what, const Make& make, const Match& match, std::str
   for (int round = 0; round < 2; ++round) {
     if (!port_ && !reconnect(opt_.reconnect_timeout_s)) break;
     auto r = transact_retrying(make, match, reply);
+    if (r == Result::kFailed && what == 'L' && answers_ping()) {
+      // In sync (it answers pings) yet no OK: one more attempt, then it refuses L. Re-opening
+      // would only repeat this for reconnect_timeout_s, so fail now, naming the port.
+      const std::uint32_t seq = ++seq_;
+      r = transact_once(make(seq), seq, match, reply);
+      if (r == Result::kFailed) {
+        refuses_l_ = true;
+        const std::string msg = "light rig on '" + path_ +
+                                "': the firmware answers pings (PONG) but does not acknowledge light commands (no "
+                                "OK to 'L' after " +
+                                std::to_string(opt_.retries + 2) +
+                                " attempts): not the globalswarm-lights firmware, or a damaged one";
+        emit(RigEvent::Kind::kError, msg);
+        throw gs::Error(msg);
+      }
+    }
     if (r == Result::kOk) {
       last_ack_ = Clock::now();
       ++stats_.commands;
       if (keepalive) ++stats_.keepalives;
-      if (what == 'L') need_restore_ = false;
-      else if (need_restore_) restore_mask();
+      if (what == 'L') {
+        need_restore_ = false;
+        refuses_l_ = false;
+      } else if (need_restore_) {
+        restore_mask();
+      }
       return;
     }
     mark_lost(r == Result::kLost ? "port closed (unplugged?)"
@@ -263,7 +290,10 @@ void LightRig::keepalive_loop() {
       due = last_ack_ + period;
       continue;
     }
-    if (!port_) {
+    if (refuses_l_) {
+      // The board answers pings but refuses L (see command()): re-sending would only hold the
+      // callers off the port. The next set_mask() tries again and reports it.
+    } else if (!port_) {
       // Lost earlier and not back yet: one attempt per period, without blocking callers long.
       reconnect(0);
     } else {
@@ -277,12 +307,15 @@ void LightRig::keepalive_loop() {
         last_ack_ = Clock::now();
         need_restore_ = false;
         ++stats_.keepalives;
+      } else if (r == Result::kFailed && answers_ping()) {
+        refuses_l_ = true;  // in sync but no OK: not a lost port (see command())
+        emit(RigEvent::Kind::kError, "keep-alive: the firmware answers pings but does not acknowledge 'L'");
       } else {
         mark_lost(r == Result::kLost ? "port closed (unplugged?)" : "keep-alive not acknowledged");
         reconnect(0);
       }
     }
-    due = port_ ? last_ack_ + period : Clock::now() + period;
+    due = port_ && !refuses_l_ ? last_ack_ + period : Clock::now() + period;
   }
 }
 
@@ -302,7 +335,13 @@ void LightRig::close() noexcept {
   if (port_ && opt_.lights_off_on_close) {
     mask_ = 0;
     try {
-      restore_mask();  // L 0, with retries
+      if (refuses_l_) {  // one try only: it has not acknowledged an L so far
+        const std::uint32_t seq = ++seq_;
+        transact_once("L 0 " + std::to_string(seq), seq,
+                      [](const std::string& l, std::uint32_t s) { return l == "OK 0 " + std::to_string(s); }, nullptr);
+      } else {
+        restore_mask();  // L 0, with retries
+      }
     } catch (...) {
     }
   }

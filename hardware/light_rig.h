@@ -14,6 +14,10 @@
 //    reconnect_timeout_s, while the keep-alive thread keeps trying;
 //  * after every open it waits up to ready_wait_s for `READY` (opening resets an Uno), and if
 //    none comes it pings; an unsolicited READY or TIMEOUT later restores the mask at once;
+//  * a board that answers `P` with `PONG` but never acknowledges `L` (another sketch, a damaged
+//    firmware) is not a lost port: re-opening would not help, so set_mask() throws at once (after
+//    its retries, one ping and one more `L`: about 0.6 s at the defaults) naming the port, and the
+//    keep-alive stops sending until an `L` is acknowledged again;
 //  * the destructor switches the lights off (best effort) - so do exceptions that unwind past
 //    it; SignalGuard (signal_guard.h) turns SIGINT/SIGTERM into an orderly stop.
 // Every line sent and received is reported, timestamped by options.clock_s, through
@@ -117,6 +121,7 @@ class LightRig {
   Result transact_once(const std::string& command, std::uint32_t seq, const Match& match, std::string* reply);
   Result transact_retrying(const Make& make, const Match& match, std::string* reply);
   bool restore_mask();
+  bool answers_ping();
   void mark_lost(const std::string& why);
   bool reconnect(double timeout_s);
   void command(char what, const Make& make, const Match& match, std::string* reply, bool keepalive);
@@ -131,6 +136,7 @@ class LightRig {
   std::string ready_line_;
   std::uint32_t seq_ = 0;
   bool need_restore_ = false;
+  bool refuses_l_ = false;  // the board answered PONG but not L: no reconnect, no keep-alive
   std::chrono::steady_clock::time_point last_ack_;
   RigStats stats_;
   std::atomic<std::uint8_t> mask_{0};

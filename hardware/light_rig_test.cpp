@@ -274,6 +274,43 @@ TEST(LightRig, MissingAndSilentPortsFailWithAClearMessage) {
   EXPECT_LT(since(t0), 1.0);  // 0.3 s + 4 pings x 0.05 s
 }
 
+TEST(LightRig, ABoardThatAnswersPingsButNeverAcksLightsFailsFastWithoutReconnecting) {
+  TempDir dir;
+  FakeFirmware fw(fake_at(dir.path + "/rig"));
+  EventLog log;
+  auto o = fast_options(&log);
+  o.reconnect_timeout_s = 5.0;  // re-opening would take this long; it must not be tried
+  LightRig rig(fw.path(), o);
+  rig.set_mask(0x01);  // a good board first
+  fw.set_ignore_lights(true);
+  const auto t0 = Clock::now();
+  try {
+    rig.set_mask(0x10);
+    FAIL() << "no error";
+  } catch (const gs::Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("'" + fw.path() + "'"), std::string::npos) << m;
+    EXPECT_NE(m.find("answers pings (PONG) but does not acknowledge light commands"), std::string::npos) << m;
+  }
+  // 4 attempts x 0.05 s, a ping, one more attempt (plus a keep-alive that may hold the port).
+  EXPECT_LT(since(t0), 1.0);
+  EXPECT_EQ(rig.stats().reconnects, 0);
+  EXPECT_EQ(fw.opens(), 1);
+  EXPECT_GE(log.count(RigEvent::Kind::kError), 1);
+  // The keep-alive stops sending L to it; the board still answers pings.
+  std::this_thread::sleep_for(300ms);
+  const auto n = fw.received_lines().size();
+  std::this_thread::sleep_for(300ms);
+  EXPECT_EQ(fw.received_lines().size(), n);
+  EXPECT_NO_THROW(rig.ping());
+  // It comes good again: the next L is acknowledged and the keep-alive resumes.
+  fw.set_ignore_lights(false);
+  rig.set_mask(0x10);
+  EXPECT_EQ(fw.mask(), 0x10);
+  std::this_thread::sleep_for(300ms);
+  EXPECT_GT(fw.received_lines().size(), n + 2);
+}
+
 TEST(LightRig, RestoresTheMaskAfterAFirmwareReset) {
   TempDir dir;
   FakeFirmware fw(fake_at(dir.path + "/rig"));

@@ -19,24 +19,37 @@ namespace gs::hardware {
 /// "t_s,NAME,x_m,y_m,theta_rad"; 6 decimals for time, 5 for metres and radians.
 std::string format_tracker_frame(const TrackerFrame& frame);
 
-class TrackerServer {
+/// Where the virtual rig's camera writes: a TCP port (TrackerServer) or a FIFO (TrackerFifo,
+/// tracker_fifo.h). Both never block, send whole frames and drop frames a slow reader cannot take.
+class TrackerPublisher {
+ public:
+  virtual ~TrackerPublisher() = default;
+  /// What to give TrackerSource (and to print): "tcp://127.0.0.1:PORT" or the FIFO's path.
+  virtual std::string spec() const = 0;
+  /// Sends the frame to every reader (accepting new ones first). Never blocks.
+  virtual void publish(const TrackerFrame& frame) = 0;
+  /// Readers connected after the last publish()/poll_accept().
+  virtual int readers() const = 0;
+  /// Accepts waiting readers (also done by publish()).
+  virtual void poll_accept() = 0;
+  virtual long frames_dropped() const = 0;
+};
+
+class TrackerServer : public TrackerPublisher {
  public:
   /// Listens on 127.0.0.1:port (0 = a free port). Throws gs::Error.
   explicit TrackerServer(int port = 0);
-  ~TrackerServer();
+  ~TrackerServer() override;
   TrackerServer(const TrackerServer&) = delete;
   TrackerServer& operator=(const TrackerServer&) = delete;
 
   int port() const { return port_; }
   /// "tcp://127.0.0.1:PORT", for TrackerSource and for printing.
-  std::string spec() const;
-  /// Accepts waiting readers, then sends the frame to every reader. Never blocks.
-  void publish(const TrackerFrame& frame);
-  /// Readers connected after the last publish()/poll_accept().
-  int readers() const { return int(clients_.size()); }
-  /// Accepts waiting readers (also done by publish()).
-  void poll_accept();
-  long frames_dropped() const { return dropped_; }
+  std::string spec() const override;
+  void publish(const TrackerFrame& frame) override;
+  int readers() const override { return int(clients_.size()); }
+  void poll_accept() override;
+  long frames_dropped() const override { return dropped_; }
 
  private:
   struct Client {

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/scenario.h"
+#include "core/world.h"
 
 namespace gs::hardware {
 namespace {
@@ -34,6 +35,33 @@ TEST(VirtualTable, RobotsDriveTowardTheLitLightAtTheKilobotSpeed) {
   EXPECT_LT(std::hypot(mean_of(t.frame()).x - m2.x, mean_of(t.frame()).y - m2.y), 1e-3);
   EXPECT_EQ(t.frame().robots.size(), 24u);
   EXPECT_TRUE(t.frame().objects.empty());
+}
+
+TEST(VirtualTable, IsCoresLightsModeWorldOneStepBehind) {
+  // The same motion rule, not a copy of it: with the lights held at E, the table after k + 1
+  // steps (it starts dark, and a mask acts from the end of its step) is bit for bit the World
+  // whose program lights E from the start, after k steps.
+  Scenario s = load_scenario("kilobot");
+  s.kilobot.heading_noise_rad = 0;
+  Scenario w = s;
+  w.kilobot.program_masks = {4};
+  w.kilobot.program_period_s = 1000;
+  World world(w);
+  VirtualTable t(s);
+  t.step(0x04);
+  for (int k = 0; k < 300; ++k) {
+    t.step(0x04);
+    world.step();
+  }
+  const auto f = t.frame();
+  const auto p = world.robot_positions();
+  ASSERT_EQ(f.robots.size(), p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_EQ(f.robots[i].x_m, p[i].x) << i;
+    EXPECT_EQ(f.robots[i].y_m, p[i].y) << i;
+  }
+  EXPECT_GT(f.robots[0].x_m - robot_start_positions(s)[0].x, 0.04);  // they did move east
+  EXPECT_EQ(t.light_mask(), 0x04);
 }
 
 TEST(VirtualTable, ReportsTheDoorAndRefusesForceScenarios) {

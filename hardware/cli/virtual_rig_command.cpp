@@ -3,10 +3,11 @@
 //
 // Simulated kilobots (hardware/virtual_table.h) under the lights, a pseudo-terminal that speaks
 // the firmware's protocol (FakeFirmware: the firmware's own parser, its 1 s timeout), and the
-// overhead camera's lines on 127.0.0.1 (TrackerServer). The mask a host switches on over the
-// pty drives the simulated lights. Its first two stdout lines, flushed, are
+// overhead camera's lines on 127.0.0.1 (TrackerServer) or, with --tracker-fifo PATH, into a
+// FIFO (TrackerFifo). The mask a host switches on over the pty drives the simulated lights. Its
+// first two stdout lines, flushed, are
 //     serial /dev/pts/N
-//     tracker tcp://127.0.0.1:PORT
+//     tracker tcp://127.0.0.1:PORT        (or: tracker PATH)
 // so that `globalswarm validate --port ... --tracker ...` can run end to end. The simulation
 // starts when the first tracker reader connects (or after --wait s) and steps at the wall-clock
 // rate times --speed (0 = as fast as it can). At the end it closes the tracker stream, waits
@@ -27,6 +28,7 @@
 #include "core/scenario.h"
 #include "hardware/fake_firmware.h"
 #include "hardware/signal_guard.h"
+#include "hardware/tracker_fifo.h"
 #include "hardware/tracker_server.h"
 #include "hardware/virtual_table.h"
 
@@ -41,6 +43,7 @@ struct Args {
   double wait_s = 30.0;
   double linger_s = 3.0;
   int tcp_port = 0;
+  std::string fifo;
   std::string link;
   long seed = -1;
 };
@@ -61,7 +64,10 @@ void run(const Args& a) {
 
   gs::hardware::SignalGuard guard;  // before any other thread
   gs::hardware::VirtualTable table(sc);
-  auto server_ptr = std::make_unique<gs::hardware::TrackerServer>(a.tcp_port);
+  if (!a.fifo.empty() && a.tcp_port != 0) throw gs::Error("virtual-rig: give --tracker-fifo or --tcp-port, not both");
+  std::unique_ptr<gs::hardware::TrackerPublisher> server_ptr;
+  if (a.fifo.empty()) server_ptr = std::make_unique<gs::hardware::TrackerServer>(a.tcp_port);
+  else server_ptr = std::make_unique<gs::hardware::TrackerFifo>(a.fifo);
   auto& server = *server_ptr;
   std::atomic<std::uint8_t> lit{0};
   gs::hardware::FakeFirmwareOptions fo;
@@ -131,6 +137,8 @@ void setup(CLI::App& app) {
   cmd->add_option("--wait", args->wait_s, "Seconds to wait for a tracker reader before starting (default 30)");
   cmd->add_option("--linger", args->linger_s, "Seconds to keep the pty up after the end for the host to switch off (3)");
   cmd->add_option("--tcp-port", args->tcp_port, "Tracker port on 127.0.0.1 (default: a free one)");
+  cmd->add_option("--tracker-fifo", args->fifo,
+                  "Write the tracker lines into this FIFO instead of TCP (made if absent, removed at the end)");
   cmd->add_option("--link", args->link, "Also reach the pty through this symlink (like /dev/serial/by-id/...)");
   cmd->add_option("--seed", args->seed, "Random seed (overrides run.seed)");
   cmd->add_option("--set", args->sets, "Override a scenario field: KEY=VALUE (repeatable)");
