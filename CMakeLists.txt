@@ -11,10 +11,25 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# `make sanitize` (build-asan/): AddressSanitizer + UndefinedBehaviorSanitizer, no recovery, so the
+# first finding fails the test. -O1 -g after the build type's flags: fast enough, exact stack traces.
 option(GS_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 if(GS_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      -O1 -g)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
+# `make fuzz` (build-fuzz/, clang only): libFuzzer targets in tests/fuzz/, one per parser.
+option(GS_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+if(GS_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "GS_FUZZ needs clang (libFuzzer): configure with CC=clang CXX=clang++")
+endif()
+if(GS_FUZZ)
+  # Everything the targets link is instrumented for coverage; only the targets link libFuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -O1 -g)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
 find_package(box2d 2.4 REQUIRED)
@@ -73,4 +88,8 @@ if(bench_sources)
   add_executable(globalswarm-bench ${bench_sources})
   target_link_libraries(globalswarm-bench PRIVATE ${bench_libs} benchmark::benchmark benchmark::benchmark_main)
   set_target_properties(globalswarm-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+  if(GS_SANITIZE OR GS_FUZZ)
+    # Not run by `make sanitize` / `make fuzz`: leave it out of their builds.
+    set_target_properties(globalswarm-bench PROPERTIES EXCLUDE_FROM_ALL ON)
+  endif()
 endif()
