@@ -27,6 +27,8 @@ add_library(gs_core STATIC
   world.cpp
   outcome.cpp
   run.cpp
+  sanity.cpp
+  input_limits.cpp
   recording.cpp
   calibration.cpp
 )
@@ -54,3 +56,16 @@ set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_core box2d::box2d)
 gs_add_test(core_kilobot_test
   SOURCES kilobot_test.cpp recording_test.cpp
   LIBS gs_core)
+
+# The bad-input catalogue (issue 9): one table-driven test per input kind, beside its parser,
+# and the simulation's watch on itself.
+gs_add_test(core_bad_input_test
+  SOURCES scenario_bad_input_test.cpp recording_bad_input_test.cpp calibration_bad_input_test.cpp sanity_test.cpp
+  LIBS gs_core)
+
+# Interrupted work (issue 9): run and report killed with SIGKILL leave no half-written file.
+gs_add_test(core_kill_test
+  SOURCES cli/kill_test.cpp
+  LIBS gs_core gs_image)
+target_compile_definitions(core_kill_test PRIVATE GS_GLOBALSWARM="$<TARGET_FILE:globalswarm>")
+add_dependencies(core_kill_test globalswarm)

@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/input_limits.h"
 #include "core/toml_text.h"
 
 namespace gs {
@@ -47,7 +48,7 @@ std::string to_toml(const Calibration& c) {
 Calibration read_calibration(const std::string& path) {
   toml::table doc;
   try {
-    doc = toml::parse(read_file(path), path);
+    doc = toml::parse(read_text_file(path), path);
   } catch (const toml::parse_error& e) {
     throw Error(fmt::format("{}:{}: {}", path, e.source().begin.line, e.description()));
   }
@@ -61,6 +62,13 @@ Calibration read_calibration(const std::string& path) {
     if (!std::isfinite(v)) input_error(path, line(n), key, "must be finite");
     return v;
   };
+  // A count: a whole number 0..1e15 (a double outside long's range would be undefined).
+  auto count = [&](const toml::node& n, const std::string& key) {
+    const double v = number(n, key);
+    if (v < 0 || v > 1e15 || v != std::floor(v))
+      input_error(path, line(n), key, fmt::format("{} is not a count (a whole number 0..1e15)", v));
+    return long(v);
+  };
   auto read_value = [&](const toml::table& t, const std::string& sec, const std::string& key, CalibratedValue& v,
                         double lo, double hi) {
     if (auto* n = t.get(key)) {
@@ -68,7 +76,10 @@ Calibration read_calibration(const std::string& path) {
       if (*v.value < lo || *v.value > hi)
         input_error(path, line(*n), sec + "." + key, fmt::format("{} is out of range [{}, {}]", *v.value, lo, hi));
     }
-    if (auto* n = t.get(key + "_sd")) v.sd = number(*n, sec + "." + key + "_sd");
+    if (auto* n = t.get(key + "_sd")) {
+      v.sd = number(*n, sec + "." + key + "_sd");
+      if (*v.sd < 0) input_error(path, line(*n), sec + "." + key + "_sd", "a standard deviation cannot be negative");
+    }
     if (auto* n = t.get(key + "_status")) {
       if (!n->as_string()) input_error(path, line(*n), sec + "." + key + "_status", "expected a string");
       v.status = n->as_string()->get();
@@ -98,11 +109,11 @@ Calibration read_calibration(const std::string& path) {
   }
   if (auto* t = doc["fit"].as_table()) {
     if (auto* n = t->get("residual_rms_m")) c.residual_rms_m = number(*n, "fit.residual_rms_m");
-    if (auto* n = t->get("samples")) c.samples = long(number(*n, "fit.samples"));
-    if (auto* n = t->get("segments")) c.segments = long(number(*n, "fit.segments"));
+    if (auto* n = t->get("samples")) c.samples = count(*n, "fit.samples");
+    if (auto* n = t->get("segments")) c.segments = count(*n, "fit.segments");
     if (auto* n = t->get("time_span_s")) c.time_span_s = number(*n, "fit.time_span_s");
     if (auto* n = t->get("object_residual_rms_m")) c.object_residual_rms_m = number(*n, "fit.object_residual_rms_m");
-    if (auto* n = t->get("object_samples")) c.object_samples = long(number(*n, "fit.object_samples"));
+    if (auto* n = t->get("object_samples")) c.object_samples = count(*n, "fit.object_samples");
   }
   if (!c.speed_mps.value && !c.response_time_s.value && !c.ground_friction.value)
     throw Error(fmt::format("{}: no identified value to apply ([robot] speed_mps, response_time_s, [object] "

@@ -48,9 +48,13 @@ bool CsvReader::read_line(std::string& out) {
   out.clear();
   char ch;
   bool any = false;
+  last_had_lf_ = false;
   while (in_.get(ch)) {
     any = true;
-    if (ch == '\n') break;
+    if (ch == '\n') {
+      last_had_lf_ = true;
+      break;
+    }
     if (ch == '\0') throw Error(input_location(path_, line_ + 1, "") + " binary data (NUL byte) in a text file");
     out.push_back(ch);
     if (out.size() > max_line_)
@@ -89,6 +93,9 @@ int CsvReader::require(std::string_view name) const {
 bool CsvReader::next() {
   while (read_line(buf_)) {
     if (buf_.empty() || buf_[0] == '#') continue;
+    if (require_lf_ && !last_had_lf_)
+      throw Error(input_location(path_, line_, "") + " the last line is cut off (no line feed at its end): "
+                  "the file is truncated");
     split(buf_);
     if (cells_.size() != header_.size())
       throw Error(input_location(path_, line_, "") + " expected " + std::to_string(header_.size()) +

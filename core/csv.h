@@ -26,6 +26,10 @@ class CsvReader {
   /// anywhere in the file. Throws gs::Error when the file cannot be opened or has no header.
   explicit CsvReader(const std::string& path, std::size_t max_line_bytes = 1 << 20);
 
+  /// With true, a last data line without its line feed is an error ("cut off: the file is
+  /// truncated") instead of a row: for files that writers always end with '\n' (recordings).
+  void require_final_newline(bool on) { require_lf_ = on; }
+
   /// Index of a column, or throws gs::Error "FILE:1: missing column 'NAME'".
   int require(std::string_view name) const;
   /// Index of a column, or -1.
@@ -57,6 +61,7 @@ class CsvReader {
   std::string buf_;
   std::vector<std::string_view> cells_;
   long line_ = 0;
+  bool last_had_lf_ = true, require_lf_ = false;
 };
 
 /// Strictly parses a finite double; returns false on garbage, NaN or infinity.

@@ -12,6 +12,7 @@
 #include "core/atomic_file.h"
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/input_limits.h"
 #include "core/kilobot.h"
 
 namespace gs {
@@ -52,7 +53,10 @@ double normal01(std::mt19937_64& g) {
 RecordingRig read_recording_rig(const std::string& path) {
   toml::table doc;
   try {
-    doc = toml::parse(read_file(path), path);
+    const std::string text = read_text_file(path);
+    if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+      throw Error(path + ": empty file (delete it to use the default rig, or give its keys)");
+    doc = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     throw Error(fmt::format("{}:{}: {}", path, e.source().begin.line, e.description()));
   }
@@ -90,6 +94,7 @@ Recording read_recording(const std::string& dir) {
 
   {
     CsvReader csv(dir + "/robots.csv");
+    csv.require_final_newline(true);
     const int ct = csv.require("t_s"), ci = csv.require("id"), cx = csv.require("x_m"), cy = csv.require("y_m");
     const int cth = csv.find("theta_rad");
     rec.has_theta = cth >= 0;
@@ -109,13 +114,19 @@ Recording read_recording(const std::string& dir) {
         input_error(csv.path(), csv.line(), "id", fmt::format("id {} is out of range", id));
       if (!frame_ids.insert(id).second)
         input_error(csv.path(), csv.line(), "id", fmt::format("duplicate id {} in the frame at t_s = {}", id, num(d.t_s)));
+      if (frame_ids.size() > std::size_t(kMaxRobots))
+        input_error(csv.path(), csv.line(), "id",
+                    fmt::format("more than {} robots in the frame at t_s = {} (the limit of robots in a scenario; "
+                                "README, \"Input limits\")", kMaxRobots, num(d.t_s)));
       d.id = int(id);
       last_t = d.t_s;
       rec.robots.push_back(d);
     }
+    if (rec.robots.empty()) input_error(csv.path(), 2, "", "no detections: the file has a header but no rows");
   }
   {
     CsvReader csv(dir + "/lights.csv");
+    csv.require_final_newline(true);
     const int ct = csv.require("t_s"), cm = csv.require("mask");
     double last_t = -std::numeric_limits<double>::infinity();
     while (csv.next()) {
@@ -135,6 +146,7 @@ Recording read_recording(const std::string& dir) {
   }
   if (exists(dir + "/object.csv")) {
     CsvReader csv(dir + "/object.csv");
+    csv.require_final_newline(true);
     const int ct = csv.require("t_s"), cx = csv.require("x_m"), cy = csv.require("y_m"), cth = csv.require("theta_rad");
     double last_t = -std::numeric_limits<double>::infinity();
     while (csv.next()) {

@@ -4,12 +4,14 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <optional>
 
 #include "core/atomic_file.h"
 #include "core/outcome.h"
 #include "core/progress.h"
+#include "core/sanity.h"
 
 namespace gs {
 
@@ -56,6 +58,9 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
   std::optional<AtomicFile> traj, robots;
   if (!opt.out_dir.empty()) {
     make_dirs(opt.out_dir);
+    // summary.json is committed last: while it is absent the folder holds no finished run, so a
+    // stale one from an earlier run must not vouch for the files this run replaces.
+    std::remove((opt.out_dir + "/summary.json").c_str());
     traj.emplace(opt.out_dir + "/trajectory.csv");
     robots.emplace(opt.out_dir + "/robots.csv");
     fmt::print(traj->stream(), "{},light_mask\n", kTrajectoryColumns);
@@ -67,6 +72,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
 
   World w(s);
   auto record = [&] {
+    check_world(w);  // NaN or escaped bodies stop the run before anything is committed
     const TrajectoryRow row = trajectory_row(w);
     outcome.observe(row);
     if (w.step_index() % s.run.log_every == 0) {
@@ -107,7 +113,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
     traj->commit();
     robots->commit();
     write_file_atomic(opt.out_dir + "/scenario.toml", to_toml(s));
-    write_file_atomic(opt.out_dir + "/summary.json", j.dump(2) + "\n");
+    write_file_atomic(opt.out_dir + "/summary.json", j.dump(2) + "\n");  // last: the run is complete
   }
   return res;
 }

@@ -3,6 +3,7 @@
 // that one list, so a field cannot be readable but not written, or written with another unit.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -12,6 +13,8 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/geometry.h"
+#include "core/input_limits.h"
 #include "core/toml_text.h"
 #include "core/scenario.h"
 
@@ -19,6 +22,39 @@ namespace gs {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Why a range is what it is, appended to an out-of-range message. The project maps 1 m to one
+// Box2D length unit (core/physics.cpp passes metres straight to Box2D), so Box2D's own guidance,
+// stated in its units, applies to the metre values here.
+const std::map<std::string, std::string>& range_reasons() {
+  static const std::map<std::string, std::string> m = {
+      {"robots.count",
+       fmt::format("a scenario needs at least one robot, and at most {} (README, \"Input limits\": Box2D keeps "
+                   "every body and contact in memory and a larger swarm does not finish in useful time); refused "
+                   "before anything is allocated",
+                   kMaxRobots)},
+      {"robots.radius_m",
+       "Box2D (1 m = 1 unit here) resolves moving bodies of 0.01 to 10 units: smaller discs are below its "
+       "contact slop (0.005) and tunnel and jitter, larger ones respond sluggishly and lose float precision"},
+      {"robots.density_kg_m2", "a density <= 0 gives Box2D a massless body that it cannot accelerate with a force"},
+      {"object.density_kg_m2", "a density <= 0 gives Box2D a massless body that it cannot accelerate with a force"},
+      {"object.length_m",
+       "Box2D (1 m = 1 unit) handles moving boxes of 0.01 to 50 units; thinner ones are below its polygon skin "
+       "(0.01) and longer ones lose float precision"},
+      {"object.width_m",
+       "Box2D (1 m = 1 unit) handles moving boxes of 0.01 to 50 units; thinner ones are below its polygon skin "
+       "(0.01) and longer ones lose float precision"},
+      {"object.pivot_radius_m", "Box2D (1 m = 1 unit) handles discs of 0.01 to 100 units"},
+      {"physics.dt_s",
+       "the step must be > 0, and Box2D's solver misbehaves above 0.1 s per step: contacts are resolved "
+       "once per step, so bodies overlap and explode"},
+      {"physics.velocity_iterations",
+       "Box2D needs at least 1 solver iteration (8 is its default); more than 1000 only costs time"},
+      {"physics.position_iterations",
+       "Box2D needs at least 1 solver iteration (3 is its default); more than 1000 only costs time"},
+  };
+  return m;
+}
 
 template <class E>
 struct EnumNames {
@@ -61,9 +97,9 @@ void visit_fields(V& v, Scenario& s) {
 
   auto& r = s.robots;
   v.section("robots", "disc robots; all receive the same global input");
-  v.integer("count", r.count, "robots", 1, 200000);
+  v.integer("count", r.count, "robots", 1, kMaxRobots);
   v.num("radius_m", r.radius_m, "m (Box2D is tuned for 0.01-10 m bodies)", 0.01, 10.0);
-  v.num("density_kg_m2", r.density_kg_m2, "kg/m^2", 1e-6, 1e6);
+  v.num("density_kg_m2", r.density_kg_m2, "kg/m^2 (must be > 0)", 1e-6, 1e6);
   v.num("friction", r.friction, "Box2D friction coefficient", 0.0, 100.0);
   v.num("restitution", r.restitution, "", 0.0, 1.0);
   v.enumeration("layout", r.layout, kLayout, "start layout");
@@ -79,12 +115,12 @@ void visit_fields(V& v, Scenario& s) {
   auto& o = s.object;
   v.section("object", "the manipulated object: a free rectangle or a hinged door");
   v.enumeration("kind", o.kind, kObjectKind, "");
-  v.num("length_m", o.length_m, "m, along the major axis", 0.01, 1e4);
-  v.num("width_m", o.width_m, "m, along the minor axis", 0.01, 1e4);
+  v.num("length_m", o.length_m, "m, along the major axis", 0.01, 50.0);
+  v.num("width_m", o.width_m, "m, along the minor axis", 0.01, 50.0);
   v.num("x_m", o.x_m, "m, centre of mass at start (rectangle)", -kInf, kInf);
   v.num("y_m", o.y_m, "m", -kInf, kInf);
   v.num("theta_rad", o.theta_rad, "rad, major-axis angle from +x at start", -100.0, 100.0);
-  v.num("density_kg_m2", o.density_kg_m2, "kg/m^2", 1e-6, 1e6);
+  v.num("density_kg_m2", o.density_kg_m2, "kg/m^2 (must be > 0)", 1e-6, 1e6);
   v.num("friction", o.friction, "Box2D friction coefficient", 0.0, 100.0);
   v.num("restitution", o.restitution, "", 0.0, 1.0);
   v.num("pivot_x_m", o.pivot_x_m, "m, door hinge point", -kInf, kInf);
@@ -234,6 +270,10 @@ struct Reader {
   const toml::table* table = nullptr;
   std::set<std::string> known;  // "section.key" and section names
 
+  std::string why(const char* key) const {
+    auto it = range_reasons().find(sec + "." + key);
+    return it == range_reasons().end() ? std::string() : ": " + it->second;
+  }
   long line_of(const toml::node& n) const { return static_cast<long>(n.source().begin.line); }
   [[noreturn]] void fail(const toml::node& n, const std::string& key, const std::string& msg) const {
     input_error(source, line_of(n), sec + "." + key, msg);
@@ -261,7 +301,7 @@ struct Reader {
     else if (auto i = n->as_integer()) v = static_cast<double>(i->get());
     else fail(*n, k, fmt::format("expected a number, found {}", type_name(*n)));
     if (!std::isfinite(v)) fail(*n, k, "must be finite (found nan or inf)");
-    if (v < lo || v > hi) fail(*n, k, fmt::format("{} is out of range [{}, {}]", toml_double(v), lo, hi));
+    if (v < lo || v > hi) fail(*n, k, fmt::format("{} is out of range [{}, {}]{}", toml_double(v), lo, hi, why(k)));
     x = v;
   }
   void integer(const char* k, int& x, const char*, long lo, long hi) {
@@ -270,7 +310,7 @@ struct Reader {
     auto i = n->as_integer();
     if (!i) fail(*n, k, fmt::format("expected an integer, found {}", type_name(*n)));
     long long v = i->get();
-    if (v < lo || v > hi) fail(*n, k, fmt::format("{} is out of range [{}, {}]", v, lo, hi));
+    if (v < lo || v > hi) fail(*n, k, fmt::format("{} is out of range [{}, {}]{}", v, lo, hi, why(k)));
     x = static_cast<int>(v);
   }
   void u64(const char* k, unsigned long long& x, const char*) {
@@ -361,6 +401,75 @@ void apply(const toml::table& doc, const std::string& source, Scenario& s) {
   r.check_unknown(doc, "");
 }
 
+// Start layouts and sizes that Box2D cannot resolve. `bad(field, message)` throws.
+template <class Bad>
+void validate_bodies(const Scenario& s, Bad&& bad) {
+  const auto& w = s.workspace;
+  const auto& r = s.robots;
+  const double x_lo = w.wall_inset_m, x_hi = w.width_m - w.wall_inset_m;
+  const double y_lo = w.wall_inset_m, y_hi = w.height_m - w.wall_inset_m;
+  const double free_w = x_hi - x_lo, free_h = y_hi - y_lo;
+  // Box2D stores positions as 32-bit floats: at coordinate X the resolution is X * 1.2e-7 units.
+  const double extent = std::max(w.width_m, w.height_m);
+  if (r.radius_m < 1e-4 * extent)
+    bad("robots.radius_m", fmt::format("{} m is too small for a {} m workspace: Box2D stores positions as 32-bit "
+                                       "floats (1 m = 1 unit), whose resolution there is {:.2g} m; the radius "
+                                       "must be at least 1e-4 of the workspace's largest side ({} m)",
+                                       r.radius_m, extent, extent * 1.2e-7, 1e-4 * extent));
+  // No layout can place more discs than the densest packing (hexagonal, pi / sqrt(12) of the area).
+  const double disc_m2 = kPi * r.radius_m * r.radius_m;
+  const double max_fit = 0.9069 * free_w * free_h / disc_m2;
+  if (double(r.count) > max_fit)
+    bad("robots.count", fmt::format("{} robots of radius {} m cannot fit in the {} x {} m free region: even the "
+                                    "densest packing holds at most {:.0f}",
+                                    r.count, r.radius_m, free_w, free_h, std::floor(max_fit)));
+  // Box2D's position solver removes 20 % of an overlap per iteration (Baumgarte 0.2), at most
+  // 0.2 units (b2_maxLinearCorrection), leaving 0.005 units (b2_linearSlop). An overlap of 5 % of
+  // a diameter is gone within the first step; deeper start overlaps pack the grid under pressure
+  // and throw the robots apart.
+  const double slop_m = std::max(0.005, 0.05 * 2 * r.radius_m);
+  if (r.layout == Layout::grid) {
+    if (r.count > 1 && r.grid_pitch_m < 2 * r.radius_m - slop_m)
+      bad("robots.grid_pitch_m",
+          fmt::format("{} m is less than a robot diameter ({} m) minus the overlap Box2D's solver resolves at "
+                      "the start ({:.3g} m, 5 % of a diameter): the robots would be thrown apart",
+                      r.grid_pitch_m, 2 * r.radius_m, slop_m));
+    // Grids reaching into a wall are refused when the world is built (robot_start_positions),
+    // which names the robot; sweeps may set robots.count first and the workspace after.
+  } else {
+    if (r.count > kMaxRandomLayoutRobots)
+      bad("robots.count", fmt::format("{} robots in a random layout: at most {} (each robot is placed by rejection "
+                                      "against all placed ones, O(n^2)); use layout = \"grid\" for more",
+                                      r.count, kMaxRandomLayoutRobots));
+    const double bw = r.box_x1_m - r.box_x0_m, bh = r.box_y1_m - r.box_y0_m;
+    if (bw < 2 * r.radius_m || bh < 2 * r.radius_m)
+      bad("robots.box_x1_m", fmt::format("the random box is {} x {} m, smaller than one robot (diameter {} m)", bw, bh,
+                                         2 * r.radius_m));
+    if (r.box_x0_m < x_lo - 1e-9 || r.box_x1_m > x_hi + 1e-9 || r.box_y0_m < y_lo - 1e-9 || r.box_y1_m > y_hi + 1e-9)
+      bad("robots.box_x0_m", fmt::format("the random box [{}, {}] x [{}, {}] m is not inside the free region "
+                                         "[{}, {}] x [{}, {}] m", r.box_x0_m, r.box_x1_m, r.box_y0_m, r.box_y1_m,
+                                         x_lo, x_hi, y_lo, y_hi));
+    // Random sequential placement jams at 54.7 % of the area covered; this bound (47 %, count * (2r)^2
+    // <= 0.6 * area) leaves it room to finish.
+    if (r.count * 4 * r.radius_m * r.radius_m > 0.6 * bw * bh)
+      bad("robots.count", fmt::format("{} robots of radius {} m do not fit in the {} x {} m random box: random "
+                                      "placement needs count * (2 r)^2 <= 0.6 * box area, at most {:.0f} robots",
+                                      r.count, r.radius_m, bw, bh, std::floor(0.6 * bw * bh / (4 * r.radius_m * r.radius_m))));
+  }
+  const auto& o = s.object;
+  if (o.kind == ObjectKind::rectangle &&
+      (o.x_m < x_lo || o.x_m > x_hi || o.y_m < y_lo || o.y_m > y_hi))
+    bad("object.x_m", fmt::format("the object's centre ({}, {}) m is outside the free region [{}, {}] x [{}, {}] m "
+                                  "(Box2D would start it inside a wall)", o.x_m, o.y_m, x_lo, x_hi, y_lo, y_hi));
+  if (o.kind == ObjectKind::door &&
+      (o.pivot_x_m < 0 || o.pivot_x_m > w.width_m || o.pivot_y_m < 0 || o.pivot_y_m > w.height_m))
+    bad("object.pivot_x_m", fmt::format("the door's pivot ({}, {}) m is outside the workspace [0, {}] x [0, {}] m",
+                                        o.pivot_x_m, o.pivot_y_m, w.width_m, w.height_m));
+  if (o.kind != ObjectKind::none && o.length_m > std::hypot(free_w, free_h))
+    bad("object.length_m", fmt::format("{} m is longer than the free region's diagonal ({} m)", o.length_m,
+                                       std::hypot(free_w, free_h)));
+}
+
 void validate(const Scenario& s, const std::string& source) {
   auto bad = [&](const std::string& field, const std::string& msg) { input_error(source, 0, field, msg); };
   const auto& w = s.workspace;
@@ -376,17 +485,7 @@ void validate(const Scenario& s, const std::string& source) {
     bad("controller.orientation_law", "expected \"eq6\" or \"fixed-point\", found \"" + c.orientation_law + "\"");
   if (c.line_law != "paper" && c.line_law != "original")
     bad("controller.line_law", "expected \"paper\" or \"original\", found \"" + c.line_law + "\"");
-  const auto& r = s.robots;
-  if (r.layout == Layout::grid && r.grid_pitch_m < 2 * r.radius_m * 0.9)
-    bad("robots.grid_pitch_m", fmt::format("{} m packs discs of radius {} m into each other by more than "
-                                           "the solver resolves (pitch must be at least 1.8 r)",
-                                           r.grid_pitch_m, r.radius_m));
-  if (r.layout == Layout::random) {
-    double area = (r.box_x1_m - r.box_x0_m) * (r.box_y1_m - r.box_y0_m);
-    if (r.box_x1_m <= r.box_x0_m || r.box_y1_m <= r.box_y0_m) bad("robots.box_x1_m", "empty random box");
-    if (r.count * 4 * r.radius_m * r.radius_m > 0.6 * area)
-      bad("robots.count", fmt::format("{} robots of radius {} m do not fit in the random box", r.count, r.radius_m));
-  }
+  validate_bodies(s, bad);
   const auto& rig = s.rig;
   const std::size_t nl = rig.light_x_m.size();
   if (nl != rig.light_y_m.size() || nl != rig.light_z_m.size() || (nl != 0 && nl != 8))
@@ -394,7 +493,8 @@ void validate(const Scenario& s, const std::string& source) {
   for (double m : s.kilobot.program_masks)
     if (m != std::floor(m) || m < 0 || m > 255)
       bad("kilobot.program_masks", fmt::format("{} is not a light mask (an integer 0..255)", m));
-  if (s.run.duration_s / s.physics.dt_s > 1e9) bad("run.duration_s", "more than 1e9 steps");
+  if (s.run.duration_s / s.physics.dt_s > 1e9)
+    bad("run.duration_s", fmt::format("{} s at {} s per step is more than 1e9 steps", s.run.duration_s, s.physics.dt_s));
 }
 
 }  // namespace
@@ -421,7 +521,11 @@ Scenario load_scenario_text(const std::string& text, const std::string& source,
 }
 
 Scenario load_scenario_file(const std::string& path, const std::vector<std::string>& overrides) {
-  return load_scenario_text(read_file(path), path, overrides);
+  const std::string text = read_text_file(path);
+  // An empty file is most likely a truncated one: do not run the defaults in its name.
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw Error(path + ": empty file (no settings at all; a truncated or unsaved scenario?)");
+  return load_scenario_text(text, path, overrides);
 }
 
 Scenario load_scenario(const std::string& name_or_path, const std::vector<std::string>& overrides) {

@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: MIT
+// The bad-input catalogue for calibration.toml (issue 9): every malformed file is refused by
+// read_calibration() with gs::Error naming the file, the line, the key and the reason.
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/calibration.h"
+#include "core/error.h"
+
+namespace gs {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kGood =
+    "[robot]\nspeed_mps = 0.01\nspeed_mps_sd = 0.001\nresponse_time_s = 0.5\n"
+    "[object]\nground_friction = 0.3\n[fit]\nresidual_rms_m = 0.002\nsamples = 100\nsegments = 4\n";
+
+struct Case {
+  const char* name;
+  std::string text;
+  std::vector<std::string> expected;  // "@" = the file's path
+};
+
+std::string write(const std::string& name, const std::string& text) {
+  const auto dir = fs::path(testing::TempDir()) / ("gs_calbad_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / (name + std::string(".toml"))).string();
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+std::string garbage(std::size_t n, bool with_nul, unsigned seed) {
+  std::mt19937 g(seed);
+  std::string s(n, ' ');
+  for (auto& c : s) {
+    c = char(g() & 0xff);
+    if (!with_nul && c == 0) c = char(0xfe);
+  }
+  if (with_nul) s[7] = '\0';
+  return s;
+}
+
+void expect_refused(const std::string& path, const std::vector<std::string>& expected, const char* name) {
+  try {
+    read_calibration(path);
+    ADD_FAILURE() << name << ": accepted";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    for (std::string f : expected) {
+      if (f.rfind("@", 0) == 0) f = path + f.substr(1);
+      EXPECT_NE(what.find(f), std::string::npos) << name << ": '" << f << "' not in: " << what;
+    }
+  }
+}
+
+TEST(CalibrationBadInput, Catalogue) {
+  {
+    Calibration c = read_calibration(write("good", kGood));
+    ASSERT_TRUE(c.speed_mps.value);
+    EXPECT_EQ(*c.speed_mps.value, 0.01);
+    EXPECT_EQ(c.samples, 100);
+  }
+  const std::string good(kGood);
+  const std::vector<Case> cases = {
+      // truncated
+      {"truncated_value", "[robot]\nspeed_mps = 0.01\nresponse_time_s = ", {"@:3:"}},
+      {"truncated_header", "[robot]\nspeed_mps = 0.01\n[obj", {"@:3:"}},
+      {"truncated_string", "[robot]\nspeed_mps = 0.01\nspeed_mps_status = \"fitt", {"@:3:"}},
+      // wrong types
+      {"speed_text", "[robot]\nspeed_mps = \"fast\"\n", {"@:2:", "field 'robot.speed_mps'", "expected a number"}},
+      {"status_number", "[robot]\nspeed_mps = 0.01\nspeed_mps_status = 1\n", {"@:3:", "field 'robot.speed_mps_status'", "expected a string"}},
+      {"section_value", "robot = 0.01\n", {"@:1:", "field 'robot'", "unknown section"}},
+      {"unknown_section", "[robots]\nspeed_mps = 0.01\n", {"@:1:", "field 'robots'", "unknown section"}},
+      {"unknown_key", "[robot]\nspeed_mps = 0.01\nspeed = 1\n", {"@:3:", "field 'robot.speed'", "unknown key"}},
+      {"samples_text", good + "object_samples = \"many\"\n", {"@:11:", "field 'fit.object_samples'", "expected a number"}},
+      {"samples_fraction", "[robot]\nspeed_mps = 0.01\n[fit]\nsamples = 10.5\n", {"@:4:", "field 'fit.samples'", "not a count"}},
+      // NaN and infinity
+      {"speed_nan", "[robot]\nspeed_mps = nan\n", {"@:2:", "field 'robot.speed_mps'", "must be finite"}},
+      {"tau_inf", "[robot]\nresponse_time_s = inf\n", {"@:2:", "field 'robot.response_time_s'", "must be finite"}},
+      {"sd_nan", "[robot]\nspeed_mps = 0.01\nspeed_mps_sd = nan\n", {"@:3:", "field 'robot.speed_mps_sd'", "must be finite"}},
+      {"rms_inf", "[robot]\nspeed_mps = 0.01\n[fit]\nresidual_rms_m = -inf\n", {"@:4:", "field 'fit.residual_rms_m'", "must be finite"}},
+      // negative sizes and out-of-range values
+      {"speed_negative", "[robot]\nspeed_mps = -0.01\n", {"@:2:", "field 'robot.speed_mps'", "out of range"}},
+      {"tau_zero", "[robot]\nresponse_time_s = 0\n", {"@:2:", "field 'robot.response_time_s'", "out of range"}},
+      {"sd_negative", "[robot]\nspeed_mps = 0.01\nspeed_mps_sd = -0.001\n", {"@:3:", "field 'robot.speed_mps_sd'", "cannot be negative"}},
+      {"friction_negative", "[object]\nground_friction = -0.3\n", {"@:2:", "field 'object.ground_friction'", "out of range"}},
+      {"samples_negative", "[robot]\nspeed_mps = 0.01\n[fit]\nsamples = -3\n", {"@:4:", "field 'fit.samples'", "not a count"}},
+      {"samples_huge", "[robot]\nspeed_mps = 0.01\n[fit]\nsegments = 1e300\n", {"@:4:", "field 'fit.segments'", "not a count"}},
+      // duplicates
+      {"duplicate_key", "[robot]\nspeed_mps = 0.01\nspeed_mps = 0.02\n", {"@:3:", "speed_mps"}},
+      // binary garbage, nothing to apply, empty
+      {"garbage_nul", garbage(3000, true, 7), {"@:1:", "NUL byte"}},
+      {"garbage", garbage(3000, false, 8), {"@:"}},
+      {"nothing_identified", "[robot]\nspeed_mps_status = \"not identifiable: no free motion\"\n", {"@:", "no identified value"}},
+      {"empty", "", {"@:", "no identified value"}},
+  };
+  for (const auto& c : cases) expect_refused(write(c.name, c.text), c.expected, c.name);
+}
+
+TEST(CalibrationBadInput, HugeFileIsRefusedBeforeReading) {
+  const std::string path = write("sparse_1gb", "[robot]\nspeed_mps = 0.01\n# ");
+  ASSERT_EQ(::truncate(path.c_str(), off_t(1) << 30), 0);  // 1 GB, sparse
+  expect_refused(path, {"@", "larger than the 4194304 byte limit"}, "sparse_1gb");
+  fs::remove(path);
+  const std::string line = write("long_line", "[robot]\nspeed_mps = 0.01\nspeed_mps_status = \"" + std::string(5 << 20, 's') + "\"\n");
+  expect_refused(line, {"@", "larger than the 4194304 byte limit"}, "long_line");
+}
+
+}  // namespace
+}  // namespace gs
