@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "core/atomic_file.h"
@@ -39,29 +41,50 @@ Scenario free_motion(double speed, double tau, double duration_s) {
   return s;
 }
 
-// 12 robots pushing a light rectangle east, and 6 free robots along the south edge; lights E for
-// 9 s, then N and S for 3 s each.
-Scenario pushing(double mu) {
+// A rectangle standing north-south in the middle of the table with a grid of robots just west
+// of it; lights E for 9 s, then N and S for 3 s each, twice. The geometries differ in robot count,
+// object size and mass (density) and friction, so stage 2 is tested away from one tuned case.
+struct PushCase {
+  const char* name;
+  int robots, columns;
+  double grid_x0_m, grid_y0_m;
+  double length_m, width_m, x_m, density_kg_m2;
+  double mu;
+  double duration_s;
+};
+
+// 12 robots, a 30 x 4 cm slat of 0.6 g (the first geometry, at two frictions); 20 robots and a
+// 20 x 8 cm block of 1.6 g; 6 robots and a 12 x 4 cm bar of 0.7 g. The block moves slowly (2 cm
+// in 30 s): from 30 s the fit gives -11 % with an sd of 11 % (it covers the truth but is not
+// within 10 %), so that case records 60 s (4 cm).
+const PushCase kPushCases[] = {
+    {"slat12_mu020", 12, 3, 0.55, 0.52, 0.30, 0.04, 0.70, 0.05, 0.20, 30},
+    {"slat12_mu045", 12, 3, 0.55, 0.52, 0.30, 0.04, 0.70, 0.05, 0.45, 30},
+    {"block20_mu025", 20, 4, 0.53, 0.52, 0.20, 0.08, 0.75, 0.10, 0.25, 60},
+    {"bar6_mu012", 6, 2, 0.59, 0.56, 0.12, 0.04, 0.70, 0.15, 0.12, 30},
+};
+
+Scenario pushing(const PushCase& c) {
   Scenario s = load_scenario("kilobot");
-  s.robots.count = 12;
+  s.robots.count = c.robots;
   s.robots.layout = Layout::grid;
-  s.robots.grid_x0_m = 0.55;
-  s.robots.grid_y0_m = 0.52;
-  s.robots.grid_columns = 3;
+  s.robots.grid_x0_m = c.grid_x0_m;
+  s.robots.grid_y0_m = c.grid_y0_m;
+  s.robots.grid_columns = c.columns;
   s.robots.grid_pitch_m = 0.04;
   s.object.kind = ObjectKind::rectangle;
-  s.object.length_m = 0.3;
-  s.object.width_m = 0.04;
-  s.object.x_m = 0.70;
+  s.object.length_m = c.length_m;
+  s.object.width_m = c.width_m;
+  s.object.x_m = c.x_m;
   s.object.y_m = 0.6;
   s.object.theta_rad = kPi / 2;
-  s.object.density_kg_m2 = 0.05;
+  s.object.density_kg_m2 = c.density_kg_m2;
   s.physics.object_contact = ObjectContact::coulomb;
-  s.physics.object_ground_friction = mu;
+  s.physics.object_ground_friction = c.mu;
   s.kilobot.heading_noise_rad = 0.1;
   s.kilobot.program_masks = {4, 4, 4, 1, 16};
   s.kilobot.program_period_s = 3.0;
-  s.run.duration_s = 30;
+  s.run.duration_s = c.duration_s;
   return s;
 }
 
@@ -106,10 +129,12 @@ TEST(Fit, RecoversSpeedAndResponseTimeFromNoisyRecordings) {
   }
 }
 
-TEST(Fit, RecoversObjectFrictionWithRobotParametersFixed) {
-  for (const double mu : {0.2, 0.45}) {
-  Scenario s = pushing(mu);
-  Recording rec = simulate(s, "push", 0.002, 0.05, 0.01);
+class FitPush : public ::testing::TestWithParam<PushCase> {};
+
+TEST_P(FitPush, RecoversObjectFrictionWithRobotParametersFixed) {
+  const PushCase& pc = GetParam();
+  Scenario s = pushing(pc);
+  Recording rec = simulate(s, std::string("push_") + pc.name, 0.002, 0.05, 0.01);
   // Stage 1 data: 6 free robots along the south edge under the same lights (simulated apart,
   // merged as ids 100..105).
   Scenario f = free_motion(0.01, 0.5, s.run.duration_s);
@@ -120,7 +145,7 @@ TEST(Fit, RecoversObjectFrictionWithRobotParametersFixed) {
   f.robots.grid_pitch_m = 0.15;
   f.kilobot.program_masks = s.kilobot.program_masks;
   f.kilobot.program_period_s = s.kilobot.program_period_s;
-  Recording free = simulate(f, "push_free", 0.002, 0.05, 0.01);
+  Recording free = simulate(f, std::string("push_free_") + pc.name, 0.002, 0.05, 0.01);
   for (auto d : free.robots) {
     d.id += 100;
     rec.robots.push_back(d);
@@ -134,14 +159,24 @@ TEST(Fit, RecoversObjectFrictionWithRobotParametersFixed) {
   FitResult r = fit_recording(rec, s, opt);
   const auto& c = r.calibration;
   ASSERT_TRUE(c.has_object);
-  expect_recovered(c.ground_friction, mu, 0.10, "ground_friction");
+  if (c.ground_friction.value)
+    std::printf("%s: ground_friction truth %.3f fitted %.4f sd %.4f (%+.1f %%, %.2f sd); object pushed %.3f m; "
+                "speed %.5f (sd %.5f) tau %.3f (sd %.3f)\n",
+                pc.name, pc.mu, *c.ground_friction.value, c.ground_friction.sd.value_or(NAN),
+                100 * (*c.ground_friction.value - pc.mu) / pc.mu,
+                (*c.ground_friction.value - pc.mu) / c.ground_friction.sd.value_or(NAN),
+                rec.object.back().x_m - rec.object.front().x_m, c.speed_mps.value.value_or(NAN),
+                c.speed_mps.sd.value_or(NAN), c.response_time_s.value.value_or(NAN), c.response_time_s.sd.value_or(NAN));
+  expect_recovered(c.ground_friction, pc.mu, 0.10, "ground_friction");
   EXPECT_GT(c.object_samples, 50);
-  const std::string rep = tmp_dir("report");
+  const std::string rep = tmp_dir(std::string("report_") + pc.name);
   write_report(rep, r, "push");
   EXPECT_NE(read_file(rep + "/index.html").find("<svg"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(rep + "/object.csv"));
-  }
 }
+
+INSTANTIATE_TEST_SUITE_P(Geometries, FitPush, ::testing::ValuesIn(kPushCases),
+                         [](const ::testing::TestParamInfo<PushCase>& i) { return std::string(i.param.name); });
 
 TEST(Fit, TooFewFreeMotionSamplesIsAnError) {
   Scenario s = free_motion(0.01, 0.5, 4.5);  // no light change
