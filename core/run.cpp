@@ -18,7 +18,7 @@ namespace gs {
 const char* const kTrajectoryColumns =
     "step,t_s,mode,object_x_m,object_y_m,object_theta_rad,mean_x_m,mean_y_m,var_x_m2,var_y_m2,cov_xy_m2,"
     "goal_x_m,goal_y_m,u_x_N,u_y_N,n_contact,torque_input_Nm,torque_contact_Nm,target_theta_rad,"
-    "line_a,line_b,line_c,vmean_x_mps,vmean_y_mps";
+    "line_a,line_b,line_c,vmean_x_mps,vmean_y_mps,light_mask";
 
 TrajectoryRow trajectory_row(const World& w) {
   const auto& m = w.measurement();
@@ -63,7 +63,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
     std::remove((opt.out_dir + "/summary.json").c_str());
     traj.emplace(opt.out_dir + "/trajectory.csv");
     robots.emplace(opt.out_dir + "/robots.csv");
-    fmt::print(traj->stream(), "{},light_mask\n", kTrajectoryColumns);
+    fmt::print(traj->stream(), "{}\n", kTrajectoryColumns);
     fmt::print(robots->stream(), "step,t_s,id,x_m,y_m,rho\n");
   }
   RunResult res;

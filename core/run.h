@@ -25,8 +25,9 @@
 
 namespace gs {
 
-/// The trajectory.csv header, in order, without the last column `light_mask` (written after
-/// these: the light mask in lights mode, empty in force mode).
+/// The trajectory.csv header, in order. The last column, `light_mask`, holds the mask of lights
+/// applied at the step in lights mode and is empty in force mode (files written before it was
+/// added lack it; readers treat it as optional).
 extern const char* const kTrajectoryColumns;
 
 /// Watches a run. on_step() is called for the start state (step 0) and after every step.

@@ -42,7 +42,7 @@ add_library(gs_reports_cli OBJECT cli/figure_command.cpp cli/report_command.cpp 
 target_link_libraries(gs_reports_cli PUBLIC gs_reports gs_report)
 
 gs_add_test(reports_test
-  SOURCES figure_def_test.cpp figure_build_test.cpp figure_run_test.cpp
+  SOURCES figure_def_test.cpp figure_build_test.cpp figure_run_test.cpp run_table_test.cpp
   LIBS gs_reports gs_image)
 
 # Broken figure definitions fail the command with a message naming the file, line and key.
@@ -72,3 +72,7 @@ add_test(NAME reports_report_browser
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh ${GS_REPORT_TEST_DIR})
 set_tests_properties(reports_report_browser PROPERTIES
   LABELS browser SKIP_RETURN_CODE 77 FIXTURES_REQUIRED gs_report_quick TIMEOUT 120)
+
+# The report's wall time, full and --quick, against issue 4's targets (180 s, 60 s).
+set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/report_bench.cpp)
+set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_report)

@@ -43,6 +43,18 @@ constexpr double kBrownian_N = 20.0;
 
 int noisy_seed_count(const ClaimOptions& o) { return o.quick ? 2 : 6; }
 
+// The §V hardware trial on the simulated kilobot rig (rig-door): C = L and C = L/2 over seeds,
+// the trials' full 150 s also in quick mode (at 60 s the order of the two is still reversed).
+struct RigC {
+  double c;
+  const char* label;
+  const char* key;
+};
+constexpr RigC kRigC[] = {{1.0, "L", "1"}, {0.5, "L/2", "0.5"}};
+constexpr double kRigDuration_s = 150.0;
+int rig_seed_count(const ClaimOptions& o) { return o.quick ? 2 : 4; }
+std::string rig_name(const RigC& c, int seed) { return fmt::format("rig_door_c{}_s{}", c.key, seed); }
+
 std::string door_noise_name(const CValue& c, int seed) { return fmt::format("door_noise_c{}_s{}", c.key, seed); }
 std::string door_name(const CValue& c) { return fmt::format("door_c{}", c.key); }
 std::string translation_name(const StartAngle& a) { return fmt::format("translation_{}", a.key); }
@@ -194,6 +206,17 @@ std::vector<ClaimRun> claim_runs(const ClaimOptions& o) {
                             {fmt::format("object.theta_rad={:.17g}", theta), "run.duration_s=25"},
                             fmt::format("translation, start θ = {}°", a.tilt_deg), a.tilt_deg == 30));
   }
+  // The kilobot rig's door (§V): how far the door turns in 150 s at C = L and at C = L/2. The
+  // robots are saved at 10 Hz for the video run only.
+  for (const RigC& c : kRigC)
+    for (int s = 1; s <= rig_seed_count(o); ++s) {
+      const bool video = c.c == 0.5 && s == 1;
+      std::vector<std::string> ov = {fmt::format("controller.C={}", c.c), fmt::format("run.duration_s={}", kRigDuration_s),
+                                     fmt::format("run.seed={}", s)};
+      if (!video) ov.push_back("run.robots_every=1500");
+      runs.push_back(make_run(rig_name(c, s), "rig-door", std::move(ov),
+                              fmt::format("kilobot rig door (simulated), C = {}, seed {}", c.label, s), video));
+    }
   // Orientation: only for its video (the claims of Fig. 3 are covered by the figure).
   runs.push_back(make_run("orientation", "orientation", {o.quick ? "run.duration_s=12" : "run.duration_s=40"},
                           "orientation, first targets", true));
@@ -376,6 +399,53 @@ nlohmann::json compute_claims(const std::string& runs_dir, const ClaimOptions& o
                       {"seeds", {sn.value("seed", 0ULL), sp.value("seed", 0ULL)}},
                       {"runs", {"pose-naive", "pose"}},
                       {"verdict", verdict(b[0] < a[0])}});
+  }
+
+  // ---- §V: the kilobot rig's door, C = L/2 against C = L ----
+  {
+    std::map<std::string, std::vector<double>> turned, engaged;
+    nlohmann::json runs = nlohmann::json::array(), rseeds = nlohmann::json::array();
+    double t_end = 0;
+    for (const RigC& c : kRigC)
+      for (int s = 1; s <= rig_seed_count(o); ++s) {
+        const std::string name = rig_name(c, s), d = dir(name);
+        const Trajectory tr = read_trajectory(d);
+        const nlohmann::json sum = read_summary(d);
+        turned[c.key].push_back(std::abs(deg(tr.theta_rad.back() - tr.theta_rad.front())));
+        engaged[c.key].push_back(mean_over(tr, 0, 1e300, [&](std::size_t i) { return tr.n_contact[i]; }));
+        t_end = tr.t_s.back();
+        runs.push_back(name);
+        if (c.c == 0.5) rseeds.push_back(sum.value("seed", 0ULL));
+      }
+    const auto& half = turned["0.5"];
+    const auto& tip = turned["1"];
+    const MeanSd mh = mean_sd(half), mt = mean_sd(tip), eh = mean_sd(engaged["0.5"]), et = mean_sd(engaged["1"]);
+    const double half_min = *std::min_element(half.begin(), half.end()), half_max = *std::max_element(half.begin(), half.end());
+    const double tip_min = *std::min_element(tip.begin(), tip.end()), tip_max = *std::max_element(tip.begin(), tip.end());
+    const bool agree = half_min > tip_max;
+    std::string seed_list;
+    for (const auto& x : rseeds) seed_list += (seed_list.empty() ? "" : ", ") + std::to_string(x.get<unsigned long long>());
+    const std::string measured = fmt::format(
+        "How far the door turned in {:.0f} s, mean ± sd [min, max] over {} seeds ({}) each: C = L/2: {}° [{:.1f}, {:.1f}]; "
+        "C = L: {}° [{:.1f}, {:.1f}]. Robots touching the door (mean over the run): C = L/2: {}; C = L: {}. "
+        "Verdict: agree when every C = L/2 trial turned the door further than every C = L trial.",
+        t_end, half.size(), seed_list, fmt_ms(mh, 1), half_min, half_max, fmt_ms(mt, 1), tip_min, tip_max, fmt_ms(eh, 1),
+        fmt_ms(et, 1));
+    claims.push_back({{"id", "rig_half_turns_door"},
+                      {"section", "§V, Figs. 10–11 (simulated rig)"},
+                      {"claim",
+                       "On the 97-kilobot rig, pushing the 91 cm door at C = L/2 turns it; at C = L the robots spread and flow "
+                       "past its end, and the door barely moves."},
+                      {"measured", measured},
+                      {"values",
+                       {{"duration_s", t_end},
+                        {"turned_deg_C_L2", json_ms(mh, half)},
+                        {"turned_deg_C_L", json_ms(mt, tip)},
+                        {"engaged_C_L2", json_ms(eh, engaged["0.5"])},
+                        {"engaged_C_L", json_ms(et, engaged["1"])}}},
+                      {"seeds", rseeds},
+                      {"runs", runs},
+                      {"verdict", verdict(agree)}});
   }
 
   // ---- reference §7.2: door angle at 5 s and 10 s, ensemble median [min, max] ----

@@ -153,7 +153,9 @@ FigureSpec parse_figure_spec(const std::string& text, const std::string& source)
   const toml::node* fig_node = doc.get("figure");
   if (!fig_node || !fig_node->is_table()) r.fail(&doc, "figure", "a [figure] table is required");
   const toml::table& ft = *fig_node->as_table();
-  r.known(ft, {"name", "title", "caption", "width_pt", "height_pt", "share_x", "quick_duration_s", "quick_seeds"}, "figure.");
+  r.known(ft, {"name", "title", "caption", "width_pt", "height_pt", "share_x", "quick_duration_s", "quick_seeds", "section",
+              "order"},
+          "figure.");
   f.name = r.str(ft, "name", "figure.", {}, true);
   if (f.name.empty() || f.name.find_first_of("/\\ ") != std::string::npos)
     r.fail(ft.get("name"), "figure.name", "must be a non-empty file name without '/', '\\' or spaces");
@@ -170,6 +172,10 @@ FigureSpec parse_figure_spec(const std::string& text, const std::string& source)
   double qs = r.num(ft, "quick_seeds", "figure.", f.quick_seeds);
   if (qs < 1 || qs != std::floor(qs)) r.fail(ft.get("quick_seeds"), "figure.quick_seeds", "must be a positive integer");
   f.quick_seeds = static_cast<int>(qs);
+  f.section = r.str(ft, "section", "figure.", f.section);
+  if (f.section != "paper" && f.section != "beyond")
+    r.fail(ft.get("section"), "figure.section", fmt::format("'{}' is neither \"paper\" nor \"beyond\"", f.section));
+  f.order = r.num(ft, "order", "figure.", f.order);
 
   // Runs, and the runs of sweeps.
   std::set<std::string> ids;

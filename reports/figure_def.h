@@ -17,6 +17,9 @@
 //   share_x = true                # stacked panels share the x axis
 //   quick_duration_s = 8          # --quick: runs last at most this long (default 10 s)
 //   quick_seeds = 2               # --quick: at most this many seeds per run (default 2)
+//   section = "paper"             # the report page's section: "paper" or "beyond" (default)
+//   order = 2                     # place within the section (then by name); the paper's
+//                                 # figure number for its figures (default 0)
 //
 //   [[run]]
 //   id = "c58"                    # referenced by series and spans
@@ -132,6 +135,8 @@ struct FigureSpec {
   bool share_x = true;
   double quick_duration_s = 10;
   int quick_seeds = 2;
+  std::string section = "beyond";  ///< report page section: "paper" or "beyond"
+  double order = 0;                ///< place within the section (the paper's figure number)
   std::vector<RunSpec> runs;      ///< [[run]]s and the runs that [[sweep]]s expand into
   std::vector<SweepSpec> sweeps;
   std::vector<PanelSpec> panels;

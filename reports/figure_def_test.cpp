@@ -114,6 +114,27 @@ TEST(FigureSpec, ErrorsNameFileLineAndKey) {
             "fig.toml:3: field 'figure.name': must be a non-empty file name without '/', '\\' or spaces");
 }
 
+TEST(FigureSpec, PageSectionAndOrder) {
+  const FigureSpec plain = parse_figure_spec(kGood, "fig.toml");
+  EXPECT_EQ(plain.section, "beyond");  // the default: a new definition lands beyond the paper
+  EXPECT_EQ(plain.order, 0);
+  const FigureSpec f = parse_figure_spec(replaced(kGood, "title = \"Door\"", "title = \"Door\"\nsection = \"paper\"\norder = 11"),
+                                         "fig.toml");
+  EXPECT_EQ(f.section, "paper");
+  EXPECT_EQ(f.order, 11);
+  EXPECT_EQ(error_of(replaced(kGood, "title = \"Door\"", "title = \"Door\"\nsection = \"appendix\"")),
+            "fig.toml:5: field 'figure.section': 'appendix' is neither \"paper\" nor \"beyond\"");
+  EXPECT_EQ(error_of(replaced(kGood, "title = \"Door\"", "title = \"Door\"\norder = \"first\"")),
+            "fig.toml:5: field 'figure.order': must be a number");
+  // The paper's figures carry their figure numbers.
+  for (const auto& [name, order] : std::vector<std::pair<const char*, double>>{
+           {"fig2", 2}, {"fig3", 3}, {"fig4", 4}, {"fig5", 5}, {"fig8", 8}, {"rig_door", 11}}) {
+    const FigureSpec b = load_figure_spec(name);
+    EXPECT_EQ(b.section, "paper") << name;
+    EXPECT_EQ(b.order, order) << name;
+  }
+}
+
 TEST(FigureSpec, StructuralErrors) {
   std::string e = error_of("[figure\nname = 1");
   EXPECT_EQ(e.substr(0, 11), "fig.toml:1:") << e;

@@ -40,16 +40,37 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The order of the page: the paper's figures, then the ones beyond it. Sheets are marked.
-struct PageFigure {
+// The contact sheets are made by this file (from the claim runs), not by figure definitions;
+// on the page they go among the paper's figures by their figure number.
+struct PageSheet {
   const char* name;
-  bool sheet;
-  bool extra;
+  double order;
+  const char* title;
+  const char* caption;
 };
-constexpr PageFigure kPage[] = {{"fig2", false, false}, {"fig3", false, false}, {"fig4", false, false},
-                                {"fig5", false, false}, {"fig6", true, false},  {"fig7", true, false},
-                                {"fig8", false, false}, {"fig9", true, false},  {"fig2_seeds", false, true},
-                                {"c_sweep", false, true}, {"c_torque", false, true}};
+constexpr PageSheet kPageSheets[] = {
+    {"fig6", 6, "Fig. 6: line following (contact sheet)",
+     "The swarm, its mean and covariance ellipse, the object and the line at four times of the run runs/line."},
+    {"fig7", 7, "Fig. 7: naive (top) against perpendicular pushing (bottom)",
+     "Top: Alg. 1 (runs/pose-naive) pushes along the goal frame's axes; bottom: Alg. 2 (runs/pose) pushes perpendicular "
+     "to the long axis; the same times in both rows."},
+    {"fig9", 9, "Fig. 9: stages of pose control (Alg. 2)",
+     "The start, the first switches of the controller's target angle (the phases of Alg. 2) and later times of runs/pose."},
+};
+
+/// Every built-in figure definition, in the page's order: section "paper" first, then
+/// "beyond"; within a section by order, then name.
+std::vector<FigureSpec> page_specs() {
+  std::vector<FigureSpec> specs;
+  for (const BuiltinFigure& b : builtin_figures()) specs.push_back(load_figure_spec(b.name));
+  std::stable_sort(specs.begin(), specs.end(), [](const FigureSpec& a, const FigureSpec& b) {
+    const bool pa = a.section == "paper", pb = b.section == "paper";
+    if (pa != pb) return pa;
+    if (a.order != b.order) return a.order < b.order;
+    return a.name < b.name;
+  });
+  return specs;
+}
 
 struct SheetDef {
   std::string name, title, caption;
@@ -244,8 +265,7 @@ video{max-width:100%})";
 
 std::vector<std::string> report_figure_names() {
   std::vector<std::string> v;
-  for (const PageFigure& p : kPage)
-    if (!p.sheet) v.push_back(p.name);
+  for (const FigureSpec& s : page_specs()) v.push_back(s.name);
   return v;
 }
 
@@ -286,8 +306,7 @@ ReportResult write_report(const ReportOptions& o) {
   make_dirs(runs_dir);
 
   // ---- every simulation in one pool: figure runs in memory, claim runs to DIR/runs ----
-  std::vector<FigureSpec> specs;
-  for (const std::string& name : report_figure_names()) specs.push_back(load_figure_spec(name));
+  const std::vector<FigureSpec> specs = page_specs();
   ClaimOptions co;
   co.quick = o.quick;
   const std::vector<ClaimRun> claim_list = claim_runs(co);
@@ -325,12 +344,10 @@ ReportResult write_report(const ReportOptions& o) {
     per[std::stoul(key.substr(1, slash - 1))][key.substr(slash + 1)] = std::move(v);
   }
   tables.clear();
-  std::map<std::string, const FigureSpec*> by_name;
   for (std::size_t i = 0; i < specs.size(); ++i) {
     plot::Figure fig = build_figure(specs[i], per[i]);
     plot::validate(fig);
     for (std::string& p : write_figure_files(fig, fig_dir, specs[i].name)) result.files.push_back(rel(p, root));
-    by_name[specs[i].name] = &specs[i];
   }
   per.clear();
   lap("figures");
@@ -366,41 +383,45 @@ ReportResult write_report(const ReportOptions& o) {
       "<a href=\"#versions\">software</a> · <a href=\"claims.json\">claims.json</a></p>\n");
 
   add("<h2 id=\"figures\">Figures</h2>\n");
-  bool extra_heading = false;
-  for (const PageFigure& pf : kPage) {
-    if (pf.extra && !extra_heading) {
+  // The paper's figures and the contact sheets by figure number, then the ones beyond the paper.
+  struct PageItem {
+    const FigureSpec* spec;
+    const PageSheet* sheet;
+    double order;
+  };
+  std::vector<PageItem> page;
+  for (const FigureSpec& s : specs)
+    if (s.section == "paper") page.push_back({&s, nullptr, s.order});
+  for (const PageSheet& s : kPageSheets) page.push_back({nullptr, &s, s.order});
+  std::stable_sort(page.begin(), page.end(), [](const PageItem& a, const PageItem& b) { return a.order < b.order; });
+  bool beyond_heading = false;
+  for (const FigureSpec& s : specs)
+    if (s.section != "paper") page.push_back({&s, nullptr, s.order});
+  for (const PageItem& item : page) {
+    if (item.sheet) {
+      const PageSheet& ps = *item.sheet;
+      if (gl.sheets_made.count(ps.name))
+        add(fmt::format("<figure id=\"{0}\"><img src=\"figures/{0}.png\" alt=\"{1}\"><figcaption><b>{1}</b> {2} Runs: <a href=\"runs/\">runs/</a>.</figcaption></figure>\n",
+                        ps.name, ps.title, ps.caption));
+      else
+        add(fmt::format("<figure id=\"{0}\"><p class=\"note\"><b>{1}</b>: not rendered (no OpenGL context; see the note above).</p></figure>\n",
+                        ps.name, ps.title));
+      continue;
+    }
+    const FigureSpec& s = *item.spec;
+    if (s.section != "paper" && !beyond_heading) {
       add("<h2 id=\"beyond\">Beyond the paper</h2>\n");
-      extra_heading = true;
+      beyond_heading = true;
     }
-    if (pf.sheet) {
-      continue;  // placed below, with its definition
-    }
-    const FigureSpec& s = *by_name.at(pf.name);
     add(fmt::format("<figure id=\"{0}\"><img src=\"figures/{0}.png\" alt=\"{1}\"><figcaption><b>{1}</b> {2} "
                     "Files: <a href=\"figures/{0}.svg\">SVG</a>, <a href=\"figures/{0}.pdf\">PDF</a>, <a href=\"figures/{0}.csv\">CSV</a>.",
-                    pf.name, html_escape(s.title), html_escape(s.caption)));
+                    s.name, html_escape(s.title), html_escape(s.caption)));
     add("<table><tr><th>run</th><th>scenario</th><th>overrides</th><th>seeds</th></tr>");
     for (const RunSpec& r : s.runs)
       add(fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>", html_escape(r.id), html_escape(r.scenario),
                       html_escape(list_overrides(r.overrides)) + (o.quick ? fmt::format(" (quick: at most {} s)", s.quick_duration_s) : ""),
                       html_escape(seeds_text(s, r, o.quick))));
     add("</table></figcaption></figure>\n");
-    // The contact sheets follow the figure they belong with (6 after 5, 7 and 9 after 8).
-    auto sheet = [&](const char* name, const char* title, const char* caption) {
-      if (gl.sheets_made.count(name))
-        add(fmt::format("<figure id=\"{0}\"><img src=\"figures/{0}.png\" alt=\"{1}\"><figcaption><b>{1}</b> {2} Runs: <a href=\"runs/\">runs/</a>.</figcaption></figure>\n",
-                        name, title, caption));
-      else
-        add(fmt::format("<figure id=\"{0}\"><p class=\"note\"><b>{1}</b>: not rendered (no OpenGL context; see the note above).</p></figure>\n", name, title));
-    };
-    if (std::string(pf.name) == "fig5")
-      sheet("fig6", "Fig. 6: line following (contact sheet)", "The swarm, its mean and covariance ellipse, the object and the line at four times of the run runs/line.");
-    if (std::string(pf.name) == "fig8") {
-      sheet("fig7", "Fig. 7: naive (top) against perpendicular pushing (bottom)",
-            "Top: Alg. 1 (runs/pose-naive) pushes along the goal frame's axes; bottom: Alg. 2 (runs/pose) pushes perpendicular to the long axis; the same times in both rows.");
-      sheet("fig9", "Fig. 9: stages of pose control (Alg. 2)",
-            "The start, the first switches of the controller's target angle (the phases of Alg. 2) and later times of runs/pose.");
-    }
   }
 
   add("<h2 id=\"claims\">Claims of the paper against the runs</h2>\n<p>Every cell below is computed from the runs under "
@@ -444,8 +465,16 @@ ReportResult write_report(const ReportOptions& o) {
                     html_escape(c.name), html_escape(c.scenario.name), html_escape(list_overrides(c.overrides)), c.scenario.run.seed,
                     c.scenario.run.duration_s));
   add("</table>\n<h3>Resolved presets</h3>\n");
-  for (const char* preset : {"door", "orientation", "translation", "line", "pose-naive", "pose"})
-    add(fmt::format("<details><summary>{}</summary><pre>{}</pre></details>\n", preset, html_escape(to_toml(load_scenario(preset)))));
+  {
+    // Every built-in scenario a run on this page starts from.
+    std::set<std::string> used;
+    for (const ClaimRun& c : claim_list) used.insert(c.scenario.name);
+    for (const FigureSpec& s : specs)
+      for (const RunSpec& r : s.runs) used.insert(r.scenario);
+    for (const BuiltinScenario& b : builtin_scenarios())
+      if (used.count(b.name))
+        add(fmt::format("<details><summary>{}</summary><pre>{}</pre></details>\n", b.name, html_escape(to_toml(load_scenario(b.name)))));
+  }
 
   add("<h2 id=\"discrepancies\">Paper, original code and globalswarm</h2>\n<p>From the reference on the original simulations (§6) and "
       "globalswarm's README.</p>\n<table><tr><th>#</th><th>topic</th><th>paper</th><th>original code</th><th>globalswarm</th></tr>\n");

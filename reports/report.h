@@ -39,9 +39,9 @@ struct ReportResult {
 /// Writes the report. Throws gs::Error when a simulation or a figure fails.
 ReportResult write_report(const ReportOptions& options);
 
-/// The built-in figure definitions on the page, in its order (the paper's, then the ones
-/// beyond it). A new definition in reports/figures/ goes on the page when added to this list
-/// (kPage in report.cpp); `globalswarm figure NAME` renders any of them.
+/// Every built-in figure definition (reports/figures/*.toml), in the page's order: those with
+/// section = "paper" by their order (the paper's figure number), then the ones beyond the paper.
+/// A new definition goes on the page by itself; `globalswarm figure NAME` renders any of them.
 std::vector<std::string> report_figure_names();
 
 /// The values of every src="..." and href="..." attribute of an HTML text, in order

@@ -91,6 +91,11 @@ TEST(Report, HtmlRefersOnlyToFilesThatExist) {
   }
   EXPECT_GT(files, 30u);
   // Every figure definition is on the page, with its four files.
+  std::set<std::string> defined, listed;
+  for (const auto& b : gs::reports::builtin_figures()) defined.insert(b.name);
+  for (const std::string& name : gs::reports::report_figure_names()) listed.insert(name);
+  EXPECT_EQ(listed, defined) << "report_figure_names() must list every reports/figures/*.toml";
+  EXPECT_TRUE(defined.count("rig_door"));
   for (const std::string& name : gs::reports::report_figure_names())
     for (const char* ext : {".png", ".svg", ".pdf", ".csv"})
       EXPECT_TRUE(seen.count("figures/" + name + ext)) << name << ext << " is not on the page";
@@ -111,11 +116,28 @@ TEST(Report, WritesEveryFigureAndTheSheetsOrSaysWhyNot) {
     EXPECT_EQ(fs::exists(p), gl) << p;
   }
   if (gl && html.find("ffmpeg command is not available") == std::string::npos)
-    for (const char* v : {"door_c0.625", "orientation", "translation_p30", "line", "pose-naive", "pose"}) {
+    for (const char* v : {"door_c0.625", "orientation", "translation_p30", "line", "pose-naive", "pose", "rig_door_c0.5_s1"}) {
       const fs::path p = fs::path(report_dir()) / "videos" / (std::string(v) + ".mp4");
       ASSERT_TRUE(fs::exists(p)) << p;
       EXPECT_GT(fs::file_size(p), 1000u) << p;
     }
+}
+
+TEST(Report, PaperFiguresInOrderThenTheOnesBeyond) {
+  const std::string html = gs::read_file(report_dir() + "/index.html");
+  std::size_t last = 0;
+  for (const char* id : {"fig2", "fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "fig9", "rig_door", "beyond"}) {
+    const std::size_t p = html.find(std::string("id=\"") + id + "\"");
+    ASSERT_NE(p, std::string::npos) << id;
+    EXPECT_GT(p, last) << id << " is out of order";
+    last = p;
+  }
+  for (const std::string& name : gs::reports::report_figure_names()) {
+    const auto spec = gs::reports::load_figure_spec(name);
+    const std::size_t p = html.find("id=\"" + name + "\"");
+    ASSERT_NE(p, std::string::npos) << name;
+    EXPECT_EQ(p > html.find("id=\"beyond\""), spec.section != "paper") << name;
+  }
 }
 
 TEST(Report, PageHasClaimsDiscrepanciesVersionsAndSeeds) {
@@ -135,7 +157,12 @@ TEST(Claims, EqualThoseRecomputedFromTheWrittenRuns) {
   const nlohmann::json written = nlohmann::json::parse(gs::read_file(report_dir() + "/claims.json"));
   const nlohmann::json again = compute_claims(report_dir() + "/runs", quick());
   EXPECT_EQ(written, again);
-  ASSERT_EQ(written["claims"].size(), 6u);
+  // Every claim issue 4 lists, and the §V hardware claim, has its row.
+  std::set<std::string> ids;
+  for (const auto& c : written["claims"]) ids.insert(c["id"].get<std::string>());
+  EXPECT_EQ(ids, (std::set<std::string>{"fastest_turning", "end_loses_robots", "dtheta_converges", "line_reached",
+                                        "pose_reached", "perpendicular_splits_less", "rig_half_turns_door"}));
+  ASSERT_EQ(written["claims"].size(), 7u);
   for (const auto& c : written["claims"]) {
     EXPECT_TRUE(c["verdict"] == "agree" || c["verdict"] == "disagree") << c.dump();
     EXPECT_FALSE(c["seeds"].empty()) << c["id"];
@@ -175,6 +202,23 @@ TEST(Claims, VerdictsFollowTheRuns) {
   EXPECT_EQ(s["regather_fraction_perpendicular"], b["regather_fraction_naive"]);
   if (b["regather_fraction_naive"] != b["regather_fraction_perpendicular"]) {
     EXPECT_NE(claim(swapped, "perpendicular_splits_less")["verdict"], claim(before, "perpendicular_splits_less")["verdict"]);
+  }
+  // Swapping the rig's C = L and C = L/2 runs swaps the measured angles and flips the verdict.
+  const nlohmann::json& rig = claim(before, "rig_half_turns_door");
+  const int n_rig = static_cast<int>(rig["values"]["turned_deg_C_L"]["n"].get<std::size_t>());
+  ASSERT_GE(n_rig, 1);
+  for (int k = 1; k <= n_rig; ++k) {
+    const std::string a = runs + "/rig_door_c1_s" + std::to_string(k), b = runs + "/rig_door_c0.5_s" + std::to_string(k);
+    fs::rename(a, a + ".tmp");
+    fs::rename(b, a);
+    fs::rename(a + ".tmp", b);
+  }
+  const nlohmann::json rig_swapped = compute_claims(runs, quick());
+  const auto& rs = claim(rig_swapped, "rig_half_turns_door");
+  EXPECT_EQ(rs["values"]["turned_deg_C_L2"]["samples"], rig["values"]["turned_deg_C_L"]["samples"]);
+  EXPECT_EQ(rs["values"]["turned_deg_C_L"]["samples"], rig["values"]["turned_deg_C_L2"]["samples"]);
+  if (rig["verdict"] == "agree") {
+    EXPECT_EQ(rs["verdict"], "disagree");
   }
   fs::remove_all(runs);
 }

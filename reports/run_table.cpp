@@ -7,7 +7,10 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <string_view>
 
+#include "core/controllers/task.h"
+#include "core/csv.h"
 #include "core/error.h"
 
 namespace gs::reports {
@@ -17,7 +20,11 @@ const char* const kRaw[] = {"step",      "t_s",        "mode",       "object_x_m
                             "object_theta_rad", "mean_x_m", "mean_y_m", "var_x_m2",   "var_y_m2",
                             "cov_xy_m2", "goal_x_m",   "goal_y_m",   "u_x_N",           "u_y_N",
                             "n_contact", "torque_input_Nm", "torque_contact_Nm", "target_theta_rad",
-                            "line_a",    "line_b",     "line_c",     "vmean_x_mps",     "vmean_y_mps"};
+                            "line_a",    "line_b",     "line_c",     "vmean_x_mps",     "vmean_y_mps",
+                            "light_mask"};
+// Columns a trajectory.csv may lack: light_mask came after the others (older files, and
+// in-memory tables from rows that do not carry it, get NaN).
+constexpr const char* kOptionalRaw = "light_mask";
 const char* const kDerived[] = {"object_theta_deg", "target_theta_deg", "tilt_deg", "target_tilt_deg",
                                 "tilt_error_deg", "line_px_m", "line_py_m", "regather"};
 // Mode::regather in core/controllers/task.h (mean = 0, push = 1, regather = 2).
@@ -51,7 +58,39 @@ void RunTable::add(std::string name, std::vector<double> values) {
   columns.push_back(std::move(values));
 }
 
+RunTable read_run_table(const std::string& path) {
+  CsvReader csv(path);
+  std::vector<int> index;
+  for (const char* name : kRaw) index.push_back(std::string(name) == kOptionalRaw ? csv.find(name) : csv.require(name));
+  const std::size_t n_raw = std::size(kRaw);
+  std::vector<std::vector<double>> cols(n_raw);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  while (csv.next()) {
+    for (std::size_t k = 0; k < n_raw; ++k) {
+      const int c = index[k];
+      double v = nan;
+      if (c < 0) {
+        // optional column absent
+      } else if (std::string_view(kRaw[k]) == "mode") {
+        Mode m;
+        if (!parse_mode(csv.cell(c), m))
+          input_error(path, csv.line(), "mode", fmt::format("unknown mode '{}'", csv.cell(c)));
+        v = static_cast<double>(static_cast<int>(m));
+      } else {
+        v = csv.optional_number(c).value_or(nan);  // empty cells: no value (no line, force mode)
+      }
+      cols[k].push_back(v);
+    }
+  }
+  RunTable t;
+  for (std::size_t k = 0; k < n_raw; ++k) t.add(kRaw[k], std::move(cols[k]));
+  add_derived_columns(t);
+  return t;
+}
+
 void add_derived_columns(RunTable& t) {
+  if (!t.has(kOptionalRaw))
+    t.add(kOptionalRaw, std::vector<double>(t.rows(), std::numeric_limits<double>::quiet_NaN()));
   const auto& th = t.column("object_theta_rad");
   const auto& tg = t.column("target_theta_rad");
   const auto& ox = t.column("object_x_m");

@@ -20,6 +20,12 @@ gs_add_test(golden_sim_test
   LIBS gs_golden_support
   LABELS golden)
 
+# The one image manifest: every baseline has an entry, every entry its baseline and fields (CPU).
+gs_add_test(golden_manifest_test
+  SOURCES golden_manifest_test.cpp
+  LIBS gs_golden_support gs_image
+  LABELS golden)
+
 # The comparison and the measurement behind the trajectory tolerances (CPU, no baseline).
 gs_add_test(golden_tolerance_test
   SOURCES trajectory_tolerance_test.cpp golden_state_test.cpp
@@ -31,7 +37,7 @@ add_library(gs_golden_gl STATIC gl_test_main.cpp scene_capture.cpp)
 target_link_libraries(gs_golden_gl PUBLIC gs_golden_support gs_render GTest::gtest)
 add_executable(golden_frames_test frame_golden_test.cpp)
 target_link_libraries(golden_frames_test PRIVATE gs_golden_gl)
-foreach(scenario door orientation translation line pose_naive pose)
+foreach(scenario door orientation translation line pose_naive pose kilobot rig_door)
   add_test(NAME golden_frames.${scenario}
     COMMAND golden_frames_test --gtest_filter=Scenarios/FrameGolden.*/${scenario}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

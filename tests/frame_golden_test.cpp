@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Frame goldens (labels gl, golden): one 640x360 frame of each built-in scenario at the start
-// (step 0), just after the first contact and late (steps in golden_scenarios.cpp), rendered from
+// (step 0), just after the first contact (kilobot, without an object: a middle step) and late
+// (steps in golden_scenarios.cpp), rendered from
 // the live run through build_scene() as `globalswarm run SCENARIO --frames` does, and compared
 // with tests/golden/frames/<scenario>_{start,contact,late}.png by check_golden (tier 1: equal
 // pixels; tier 2: the manifest's max_delta / max_fraction, defaults 2 and 0.1%).
@@ -29,12 +30,13 @@ TEST_P(FrameGolden, StartContactLate) {
   ASSERT_EQ(scenes.size(), 3u);
   // The steps mean what their names say.
   EXPECT_EQ(scenes[0].n_contact, 0) << g.name << ": robots touch the object at the start";
-  EXPECT_GT(scenes[1].n_contact, 0) << g.name << ": no contact at step " << g.contact_step
-                                    << ": move contact_step in tests/golden_scenarios.cpp";
+  if (g.has_object)
+    EXPECT_GT(scenes[1].n_contact, 0) << g.name << ": no contact at step " << g.contact_step
+                                      << ": move contact_step in tests/golden_scenarios.cpp";
   render::ViewSettings view;
   view.width_px = kWidth;
   view.height_px = kHeight;
-  const char* which[] = {"start", "contact", "late"};
+  const char* which[] = {"start", g.has_object ? "contact" : "mid", "late"};
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     const render::Image frame = test_renderer().render(scenes[i].scene, view);
     ASSERT_EQ(frame.width, kWidth);

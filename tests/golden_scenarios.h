@@ -5,7 +5,8 @@
 // the choices (and why) are kept together so that a reviewer sees them at once. Steps are at
 // dt = 1/60 s. "contact" is a few steps after the first step with n_contact > 0 (the tests check
 // that the robots do touch the object there); "late" is well into the task but short enough that
-// no scenario needs more than a couple of seconds of CPU.
+// no scenario needs more than a couple of seconds of CPU. Kilobots move at about 1 cm/s, so the
+// rig scenarios' steps are later.
 #pragma once
 
 #include <string>
@@ -14,12 +15,13 @@
 namespace gs::tests {
 
 struct GoldenScenario {
-  const char* name;   ///< built-in scenario name
-  long contact_step;  ///< just after the first contact
-  long late_step;     ///< late in the (shortened) run
+  const char* name;        ///< built-in scenario name
+  long contact_step;       ///< just after the first contact (no object: a middle step)
+  long late_step;          ///< late in the (shortened) run
+  bool has_object = true;  ///< false: nothing to touch; the middle frame is <name>_mid, not _contact
 };
 
-/// The six built-in scenarios of the paper's tasks.
+/// Every built-in scenario: the six of the paper's tasks and the two of the kilobot rig.
 const std::vector<GoldenScenario>& golden_scenarios();
 
 /// Steps of the state hashes (tests/golden/sim/states.toml), for every scenario.

@@ -233,7 +233,12 @@ StateCheck check_states(const std::string& path, const std::vector<StateRecord>&
 
 bool update_golden_requested() {
   const char* v = std::getenv("GLOBALSWARM_UPDATE_GOLDEN");
-  return v != nullptr && std::string(v) == "1";
+  const bool requested = v != nullptr && std::string(v) == "1";
+  const char* ci = std::getenv("CI");
+  const bool under_ci = ci && *ci && std::string(ci) != "0" && std::string(ci) != "false";
+  if (requested && under_ci)
+    throw Error("GLOBALSWARM_UPDATE_GOLDEN=1 while CI is set: CI never updates the baselines in tests/golden");
+  return requested;
 }
 
 std::string golden_dir() { return GS_GOLDEN_DIR; }

@@ -76,7 +76,8 @@ struct StateCheck {
 /// update mode rewrites those entries (locking <path>.lock so that parallel tests can update).
 StateCheck check_states(const std::string& path, const std::vector<StateRecord>& actual, bool update);
 
-/// True iff GLOBALSWARM_UPDATE_GOLDEN=1.
+/// True iff GLOBALSWARM_UPDATE_GOLDEN=1. Throws gs::Error when it is set while CI is (CI never
+/// updates the baselines).
 bool update_golden_requested();
 
 /// <source>/tests/golden (compiled in).

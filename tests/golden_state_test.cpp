@@ -3,6 +3,7 @@
 // mode keeping other entries, malformed files.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "core/atomic_file.h"
@@ -85,6 +86,21 @@ TEST(GoldenState, MalformedFileNamesFileLineAndField) {
   }
   write_file_atomic(p, "[states\n");
   EXPECT_THROW(read_state_file(p), gs::Error);
+}
+
+TEST(GoldenState, CiNeverUpdates) {
+  const char* ci = std::getenv("CI");
+  const char* up = std::getenv("GLOBALSWARM_UPDATE_GOLDEN");
+  const std::string saved_ci = ci ? ci : "", saved_up = up ? up : "";
+  ::setenv("GLOBALSWARM_UPDATE_GOLDEN", "1", 1);
+  ::setenv("CI", "false", 1);
+  EXPECT_TRUE(update_golden_requested());
+  ::setenv("CI", "true", 1);
+  EXPECT_THROW(update_golden_requested(), Error);
+  ::unsetenv("GLOBALSWARM_UPDATE_GOLDEN");
+  EXPECT_FALSE(update_golden_requested());
+  if (ci) ::setenv("CI", saved_ci.c_str(), 1); else ::unsetenv("CI");
+  if (up) ::setenv("GLOBALSWARM_UPDATE_GOLDEN", saved_up.c_str(), 1);
 }
 
 }  // namespace

@@ -44,7 +44,7 @@ TEST_P(SimGolden, StateHashes) {
   }
   // The run does something by the last step: the swarm mean has moved by more than a robot radius.
   EXPECT_GT(std::hypot(first.back().mean_x_m - first.front().mean_x_m, first.back().mean_y_m - first.front().mean_y_m),
-            0.2)
+            load_scenario(name).robots.radius_m)
       << name;
   const auto r = check_states(golden_dir() + "/sim/states.toml", first, update_golden_requested());
   EXPECT_TRUE(r.passed) << r.message;
@@ -62,6 +62,13 @@ TEST(SimGoldenCoverage, EveryCoveredScenarioIsBuiltIn) {
     const bool found = std::any_of(builtin_scenarios().begin(), builtin_scenarios().end(),
                                    [&](const BuiltinScenario& b) { return std::string(b.name) == g.name; });
     EXPECT_TRUE(found) << g.name << " is no longer a built-in scenario: update tests/golden_scenarios.cpp";
+  }
+  // ... and every built-in scenario has its goldens (frames and states).
+  for (const BuiltinScenario& b : builtin_scenarios()) {
+    const bool covered = std::any_of(golden_scenarios().begin(), golden_scenarios().end(),
+                                     [&](const GoldenScenario& g) { return std::string(b.name) == g.name; });
+    EXPECT_TRUE(covered) << "built-in scenario " << b.name
+                         << " has no goldens: add it to tests/golden_scenarios.cpp and tests/CMakeLists.txt";
   }
 }
 

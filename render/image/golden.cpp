@@ -28,6 +28,12 @@ const char* const kUpdateHint =
 
 namespace {
 
+// CI's environment has CI set (CI=true); "", "0" and "false" count as unset.
+bool under_ci() {
+  const char* ci = std::getenv("CI");
+  return ci && *ci && std::string(ci) != "0" && std::string(ci) != "false";
+}
+
 void check_name(const std::string& what, const std::string& s, bool may_be_empty) {
   bool ok = may_be_empty || !s.empty();
   for (char c : s) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.');
@@ -104,6 +110,11 @@ GoldenResult check_golden(const std::string& name, const Image& actual, const Go
   }
   const char* env_update = std::getenv("GLOBALSWARM_UPDATE_GOLDEN");
   const bool do_update = o.update.value_or(env_update && std::string(env_update) == "1");
+  // CI never rewrites the committed baselines: asked for by the environment there, it is an error
+  // (the test fails) rather than a silent pass.
+  if (do_update && !o.update && o.golden_dir.empty() && under_ci())
+    throw Error(fmt::format("golden '{}': GLOBALSWARM_UPDATE_GOLDEN=1 while CI is set: CI never updates the baselines in {}",
+                            golden_key(o.suite, name), golden_dir));
   const std::string key = golden_key(o.suite, name);
   const std::string baseline = (fs::path(golden_dir) / o.suite / (name + ".png")).string();
   const GoldenOutputs out = golden_outputs(out_dir, o.suite, name);

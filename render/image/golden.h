@@ -18,7 +18,8 @@
 //
 // Update (GLOBALSWARM_UPDATE_GOLDEN=1, or GoldenOptions::update): under an flock(2) on
 // <golden_dir>/.manifest.lock, the baseline PNG is rewritten if its pixels changed and the manifest
-// entry is rewritten atomically, other entries preserved. CI never sets the variable.
+// entry is rewritten atomically, other entries preserved. CI never sets the variable; should it be
+// set while CI is (CI=true, as in CI's environment), an update of the default baselines throws.
 //
 //   gs::render::GoldenOptions o;
 //   o.suite = "frames"; o.command = "globalswarm render ..."; o.renderer = gl_renderer_and_version;

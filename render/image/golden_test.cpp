@@ -207,6 +207,27 @@ TEST_F(Golden, EnvironmentSelectsUpdateAndOutDir) {
   EXPECT_TRUE(gs::render::check_golden("start", scene(20), opt_).passed);
 }
 
+TEST_F(Golden, CiNeverUpdatesTheBaselines) {
+  const char* ci = std::getenv("CI");
+  const std::string saved = ci ? ci : "";
+  GoldenOptions o = opt_;
+  o.update.reset();
+  o.golden_dir.clear();  // the real tests/golden: the refusal comes before anything is written
+  ::setenv("GLOBALSWARM_UPDATE_GOLDEN", "1", 1);
+  ::setenv("CI", "true", 1);
+  try {
+    gs::render::check_golden("ci_refusal_probe", scene(20), o);
+    ADD_FAILURE() << "an update under CI was accepted";
+  } catch (const gs::Error& e) {
+    EXPECT_TRUE(contains(e.what(), "CI never updates the baselines")) << e.what();
+  }
+  // With a directory of its own (as these tests use) the environment still selects update mode.
+  o.golden_dir = opt_.golden_dir;
+  EXPECT_TRUE(gs::render::check_golden("start", scene(20), o).updated);
+  ::unsetenv("GLOBALSWARM_UPDATE_GOLDEN");
+  if (ci) ::setenv("CI", saved.c_str(), 1); else ::unsetenv("CI");
+}
+
 TEST_F(Golden, BadInputsAreErrors) {
   EXPECT_THROW(gs::render::check_golden("../escape", scene(20), opt_), gs::Error);
   EXPECT_THROW(gs::render::check_golden("", scene(20), opt_), gs::Error);

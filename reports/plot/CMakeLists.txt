@@ -15,12 +15,12 @@ gs_add_test(plot_test
   SOURCES ticks_test.cpp figure_test.cpp render_test.cpp csv_export_test.cpp
   LIBS gs_plot gs_core)
 
-# Pixel golden of a plot with every feature; baselines in reports/plot/golden (own manifest).
+# Pixel golden of a plot with every feature: tests/golden/plot-features/, in the one manifest
+# tests/golden/manifest.toml (check_golden's default directory).
 gs_add_test(plot_golden_test
   SOURCES plot_golden_test.cpp
   LIBS gs_plot gs_image PkgConfig::GS_CAIRO
   LABELS golden)
-target_compile_definitions(plot_golden_test PRIVATE GS_PLOT_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plot_bench.cpp)
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_plot)

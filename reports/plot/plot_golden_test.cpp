@@ -2,8 +2,9 @@
 // Golden image of a plot with every feature of gs::plot (stacked panels sharing x, title,
 // UTF-8 labels, grid, shaded spans, a band, dashed and dash-dot lines, markers, a scatter,
 // reference lines, legends in two corners), compared by decoded pixels against
-// reports/plot/golden/plots/features.png. Accept a deliberate change with
-// GLOBALSWARM_UPDATE_GOLDEN=1 ctest -R PlotGolden, then review the PNG and commit it.
+// tests/golden/plot-features/features.png, entry "plot-features/features" of the one manifest
+// tests/golden/manifest.toml. Accept a deliberate change with `make golden-update`
+// (GLOBALSWARM_UPDATE_GOLDEN=1 ctest -L golden), then review the PNG and manifest and commit them.
 #include <cairo.h>
 #include <gtest/gtest.h>
 
@@ -53,10 +54,9 @@ Figure features() {
 
 TEST(PlotGolden, EveryFeature) {
   gs::render::GoldenOptions o;
-  o.suite = "plots";
-  o.command = "reports/plot/plot_golden_test.cpp features()";
+  o.suite = "plot-features";
+  o.command = "reports/plot/plot_golden_test.cpp features(): every gs::plot feature, render_image at scale 1.5";
   o.renderer = std::string("cairo ") + cairo_version_string() + " / FreeType, DejaVu Sans";
-  o.golden_dir = GS_PLOT_GOLDEN_DIR;
   gs::render::GoldenResult r = gs::render::check_golden("features", render_image(features(), 1.5), o);
   EXPECT_TRUE(r.passed) << r.message;
 }
