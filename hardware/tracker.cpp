@@ -97,14 +97,24 @@ TrackerSource::~TrackerSource() {
 
 double TrackerSource::now() const { return opt_.clock_s ? opt_.clock_s() : steady_s() - t0_wall_; }
 
-bool TrackerSource::parse_line(std::string_view line, Parsed& out) {
+bool TrackerSource::parse_line(std::string_view line, Parsed& out) { return parse_line(line, out, nullptr); }
+
+bool TrackerSource::parse_line(std::string_view line, Parsed& out, std::string* why) {
   out = Parsed{};
+  auto no = [why](const std::string& reason) {
+    if (why) *why = reason;
+    return false;
+  };
+  auto cut = [](std::string_view v) { return std::string(v.substr(0, 40)) + (v.size() > 40 ? "..." : ""); };
+  auto number = [&](std::string_view v, const char* field, double& x) {
+    return gs::parse_double(v, x) || no(std::string("field '") + field + "': expected a finite number, found '" + cut(v) + "'");
+  };
   std::string_view f[6];
   int n = 0;
   std::size_t pos = 0;
   for (;;) {
     const auto comma = line.find(',', pos);
-    if (n == 6) return false;
+    if (n == 6) return no("more than 5 fields (expected t_s,id,x_m,y_m or t_s,NAME,x_m,y_m,theta_rad)");
     f[n++] = trim(line.substr(pos, comma == std::string_view::npos ? std::string_view::npos : comma - pos));
     if (comma == std::string_view::npos) break;
     pos = comma + 1;
@@ -113,23 +123,27 @@ bool TrackerSource::parse_line(std::string_view line, Parsed& out) {
     out.is_header = true;
     return true;
   }
-  if (n != 4 && n != 5) return false;
-  if (!gs::parse_double(f[0], out.t_s)) return false;
+  if (n != 4 && n != 5)
+    return no(std::to_string(n) + " field" + (n == 1 ? "" : "s") +
+              " (expected t_s,id,x_m,y_m or t_s,NAME,x_m,y_m,theta_rad)");
+  if (!number(f[0], "t_s", out.t_s)) return false;
   std::int64_t id = 0;
   if (gs::parse_int(f[1], id)) {
-    if (n != 4) return false;
+    if (n != 4) return no("field 'id': a robot line has 4 fields, found 5 (an object's name is not a number)");
     out.robot.id = id;
-    return gs::parse_double(f[2], out.robot.x_m) && gs::parse_double(f[3], out.robot.y_m);
+    return number(f[2], "x_m", out.robot.x_m) && number(f[3], "y_m", out.robot.y_m);
   }
-  if (n != 5 || f[1].empty()) return false;
+  if (n != 5) return no("field 'id': expected an integer robot id, found '" + cut(f[1]) + "'");
+  if (f[1].empty()) return no("field 'name': empty object name");
   for (char c : f[1])
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) return false;
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
+      return no("field 'name': '" + cut(f[1]) + "' is not a name (letters, digits, _ - .)");
   double dummy;
-  if (gs::parse_double(f[1], dummy)) return false;  // "1.5" is not a name
+  if (gs::parse_double(f[1], dummy)) return no("field 'name': '" + cut(f[1]) + "' is a number, not a name");
   out.is_object = true;
   out.object.name = std::string(f[1]);
-  return gs::parse_double(f[2], out.object.x_m) && gs::parse_double(f[3], out.object.y_m) &&
-         gs::parse_double(f[4], out.object.theta_rad);
+  return number(f[2], "x_m", out.object.x_m) && number(f[3], "y_m", out.object.y_m) &&
+         number(f[4], "theta_rad", out.object.theta_rad);
 }
 
 void TrackerSource::complete_current() {
@@ -151,14 +165,21 @@ void TrackerSource::handle_line(std::string_view raw) {
   ++stats_.lines;
   std::string_view line = trim(raw);
   if (line.empty() || line.front() == '#') return;
+  std::string why;
   auto bad = [&] {
     ++stats_.malformed;
-    if (!stats_.first_bad_line) stats_.first_bad_line = line_no_;
+    if (!stats_.first_bad_line) {
+      stats_.first_bad_line = line_no_;
+      stats_.first_bad_reason = gs::input_location(spec_, line_no_, "") + " " + why;
+    }
   };
   for (char c : line)
-    if ((static_cast<unsigned char>(c) < 0x20 && c != '\t') || static_cast<unsigned char>(c) >= 0x7f) return bad();
+    if ((static_cast<unsigned char>(c) < 0x20 && c != '\t') || static_cast<unsigned char>(c) >= 0x7f) {
+      why = c == '\0' ? "binary data (NUL byte)" : "binary data (a control or non-ASCII byte)";
+      return bad();
+    }
   Parsed p;
-  if (!parse_line(line, p)) return bad();
+  if (!parse_line(line, p, &why)) return bad();
   if (p.is_header) return;
   if (have_emitted_ && p.t_s <= last_emitted_t_) {
     ++stats_.late;
@@ -224,7 +245,11 @@ bool TrackerSource::read_some(int timeout_ms) {
         ++stats_.lines;
         ++stats_.too_long;
         ++stats_.malformed;
-        if (!stats_.first_bad_line) stats_.first_bad_line = line_no_;
+        if (!stats_.first_bad_line) {
+          stats_.first_bad_line = line_no_;
+          stats_.first_bad_reason = gs::input_location(spec_, line_no_, "") + " line longer than " +
+                                    std::to_string(opt_.max_line_bytes) + " bytes (skipped)";
+        }
       } else {
         handle_line(buf_);
       }
@@ -253,6 +278,18 @@ TrackerSource::Status TrackerSource::next(TrackerFrame& out, double timeout_s) {
       if (!buf_.empty() && !skipping_long_) {  // a last line without LF
         handle_line(buf_);
         buf_.clear();
+      }
+      if (skipping_long_) {  // a last over-long line without LF is counted too
+        skipping_long_ = false;
+        ++line_no_;
+        ++stats_.lines;
+        ++stats_.too_long;
+        ++stats_.malformed;
+        if (!stats_.first_bad_line) {
+          stats_.first_bad_line = line_no_;
+          stats_.first_bad_reason = gs::input_location(spec_, line_no_, "") + " line longer than " +
+                                    std::to_string(opt_.max_line_bytes) + " bytes (skipped)";
+        }
       }
       if (have_current_) {
         complete_current();

@@ -50,6 +50,8 @@ struct TrackerStats {
   long duplicates = 0;  // a robot id or object name repeated within a frame (the last one wins)
   long gaps = 0;        // frames missing, by expected_period_s
   long first_bad_line = 0;  // line number of the first malformed line (0 = none)
+  /// Why the first malformed line was skipped: "SPEC:LINE: field 'F': reason" ("" = none).
+  std::string first_bad_reason;
 };
 
 struct TrackerOptions {
@@ -85,6 +87,8 @@ class TrackerSource {
     TrackedObject object;
   };
   static bool parse_line(std::string_view line, Parsed& out);
+  /// The same; on false, `why` says which field is wrong and how ("field 'x_m': ...").
+  static bool parse_line(std::string_view line, Parsed& out, std::string* why);
 
  private:
   void handle_line(std::string_view line);
