@@ -15,6 +15,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/progress.h"
+#include "core/sweep/executor.h"
 #include "reports/plot/csv_export.h"
 #include "reports/plot/render.h"
 
@@ -90,56 +91,45 @@ RunTables run_figure_jobs(const std::vector<FigureJob>& jobs, const FigureRunOpt
     auto& v = out[j.run_id];
     if (v.size() <= j.seed_index) v.resize(j.seed_index + 1);
   }
-  int threads = options.jobs > 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::max(1, std::min<int>(threads, static_cast<int>(jobs.size())));
-  std::atomic<std::size_t> next{0}, done{0};
+  // The runs go through the sweep engine's executor (core/sweep/executor.h): a pool with
+  // dynamic hand-out, results back on this thread. Each run's table goes into its own slot.
+  std::vector<RunTable> tables(jobs.size());
+  std::vector<std::size_t> indices(jobs.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i) indices[i] = i;
+  std::atomic<bool> failed{false};
   std::mutex mu;
   std::exception_ptr error;
-  auto worker = [&] {
-    for (;;) {
-      {
-        std::lock_guard<std::mutex> lock(mu);
-        if (error) return;
-      }
-      std::size_t i = next.fetch_add(1);
-      if (i >= jobs.size()) return;
-      try {
-        RunOptions ro;
-        ro.quiet = true;
-        ro.keep_rows = true;
-        ro.out_dir = jobs[i].out_dir;
-        if (!ro.out_dir.empty()) make_dirs(ro.out_dir);
-        RunResult r = run_scenario(jobs[i].scenario, ro);
-        RunTable t = table_from_rows(r.rows);
-        std::lock_guard<std::mutex> lock(mu);
-        out[jobs[i].run_id][jobs[i].seed_index] = std::move(t);
-      } catch (const Error& e) {
-        // Name the run: "run 'c100' (seed 1, scenario door): <what the simulator said>".
-        std::lock_guard<std::mutex> lock(mu);
-        if (!error)
-          error = std::make_exception_ptr(Error(fmt::format("run '{}' (seed {}, scenario {}): {}", jobs[i].run_id,
-                                                            jobs[i].scenario.run.seed, jobs[i].scenario.name, e.what())));
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mu);
-        if (!error) error = std::current_exception();
-      }
-      done.fetch_add(1);
-    }
-  };
-  Progress progress("simulations", static_cast<long>(jobs.size()), options.quiet);
-  std::vector<std::thread> pool;
-  for (int k = 0; k < threads; ++k) pool.emplace_back(worker);
-  while (done.load() < jobs.size()) {
-    {
+  sweep::RunFn fn = [&](std::size_t i, const std::string&) -> std::string {
+    if (failed) return {};  // after the first error no new run starts
+    try {
+      RunOptions ro;
+      ro.quiet = true;
+      ro.keep_rows = true;
+      ro.out_dir = jobs[i].out_dir;
+      if (!ro.out_dir.empty()) make_dirs(ro.out_dir);
+      RunResult r = run_scenario(jobs[i].scenario, ro);
+      tables[i] = table_from_rows(r.rows);
+    } catch (const Error& e) {
+      // Name the run: "run 'c100' (seed 1, scenario door): <what the simulator said>".
       std::lock_guard<std::mutex> lock(mu);
-      if (error) break;
+      if (!error)
+        error = std::make_exception_ptr(Error(fmt::format("run '{}' (seed {}, scenario {}): {}", jobs[i].run_id,
+                                                          jobs[i].scenario.run.seed, jobs[i].scenario.name, e.what())));
+      failed = true;
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mu);
+      if (!error) error = std::current_exception();
+      failed = true;
     }
-    progress.update(static_cast<long>(done.load()));
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
-  for (auto& t : pool) t.join();
+    return {};
+  };
+  const int threads = options.jobs > 0 ? options.jobs : sweep::default_jobs();
+  Progress progress("simulations", static_cast<long>(jobs.size()), options.quiet);
+  long done = 0;
+  sweep::run_local(indices, threads, fn, [&](std::string&&) { progress.update(++done); });
   progress.finish();
   if (error) std::rethrow_exception(error);
+  for (std::size_t i = 0; i < jobs.size(); ++i) out[jobs[i].run_id][jobs[i].seed_index] = std::move(tables[i]);
   return out;
 }
 

@@ -38,7 +38,8 @@ struct FigureJob {
 /// override.
 std::vector<FigureJob> figure_jobs(const FigureSpec& spec, bool quick);
 
-/// Runs jobs on `jobs` threads (0 = all cores); the first error is rethrown after all stop.
+/// Runs jobs on `jobs` threads (0 = all cores) with the sweep engine's executor (core/sweep/executor.h:
+/// dynamic hand-out); after the first error no new run starts, and it is rethrown when all stop.
 RunTables run_figure_jobs(const std::vector<FigureJob>& jobs, const FigureRunOptions& options);
 
 /// Writes DIR/NAME.png, .svg, .pdf and .csv (each atomically; DIR is created) and returns

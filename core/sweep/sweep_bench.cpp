@@ -72,8 +72,9 @@ summary = ["outcome.rotation_deg"]
     std::filesystem::remove_all(o.out_dir);
   }
   state.SetItemsProcessed(state.iterations() * long(def.runs()));
-  state.counters["us_per_run"] = benchmark::Counter(double(def.runs()) * double(state.iterations()) / 1e6,
-                                                    benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  // Wall seconds per run (shown as e.g. "57us").
+  state.counters["per_run"] = benchmark::Counter(double(def.runs()) * double(state.iterations()),
+                                                 benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_SweepDispatch)->ArgName("jobs")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 

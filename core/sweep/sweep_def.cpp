@@ -11,6 +11,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/input_limits.h"
 #include "core/toml_text.h"
 
 namespace gs::sweep {
@@ -333,12 +334,21 @@ SweepDef parse_sweep(const std::string& text, const std::string& source) {
       }
     }
   }
-  if (d.points() * d.seeds_per_point() > kMaxRuns || (d.points() > 0 && d.seeds_per_point() > kMaxRuns / d.points()))
+  // Counted with saturation: a product of value counts can overflow 64 bits and wrap to a small number.
+  std::size_t points = 1;
+  if (d.combine == Combine::zip) points = d.parameters.empty() ? 1 : d.parameters.front().values.size();
+  else
+    for (const auto& p : d.parameters) {
+      const std::size_t n = p.values.size();
+      points = (n != 0 && points > kMaxRuns / n) ? kMaxRuns + 1 : points * n;
+    }
+  const std::size_t per = d.seeds_per_point();
+  if (points > kMaxRuns || (points > 0 && per > kMaxRuns / points))
     c.fail(1, "parameter", fmt::format("more than {} runs", kMaxRuns));
   return d;
 }
 
-SweepDef load_sweep_file(const std::string& path) { return parse_sweep(read_file(path), path); }
+SweepDef load_sweep_file(const std::string& path) { return parse_sweep(read_text_file(path), path); }
 
 std::vector<Value> point_values(const SweepDef& d, std::size_t point) {
   std::vector<Value> v(d.parameters.size());

@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <set>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/sweep/journal.h"
+#include "core/sweep/mpi.h"
 #include "core/sweep/results.h"
 #include "core/sweep/sweep.h"
 #include "core/sweep/sweep_def.h"
@@ -276,6 +278,36 @@ TEST(Engine, ResumeAndThreadCountGiveTheSameRunsCsv) {
   o.resume = false;
   EXPECT_THROW(execute_sweep(d, kBase, base, o, &fn), Error);
   std::filesystem::remove_all(dir);
+}
+
+// Launcher detection decides whether MPI_Init is called at all (never for a plain run).
+TEST(Mpi, LauncherDetectionFromTheEnvironment) {
+  const char* vars[] = {"OMPI_COMM_WORLD_SIZE", "OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK", "PMI_SIZE",
+                        "SLURM_STEP_NUM_TASKS", "SLURM_NTASKS", "SLURM_PROCID"};
+  std::vector<std::pair<std::string, std::string>> saved;
+  for (const char* v : vars)
+    if (const char* x = std::getenv(v)) saved.emplace_back(v, x);
+  for (const char* v : vars) unsetenv(v);
+  EXPECT_FALSE(mpi::launched());
+  EXPECT_EQ(mpi::launcher_size(), 1);
+  setenv("SLURM_STEP_NUM_TASKS", "1", 1);  // a one-task srun step is not an MPI launch
+  EXPECT_FALSE(mpi::launched());
+  setenv("SLURM_STEP_NUM_TASKS", "4", 1);
+  setenv("SLURM_PROCID", "2", 1);
+  EXPECT_TRUE(mpi::launched());
+  EXPECT_EQ(mpi::launcher_size(), 4);
+  EXPECT_EQ(mpi::launcher_rank(), 2);
+  for (const char* v : vars) unsetenv(v);
+  setenv("OMPI_COMM_WORLD_SIZE", "3", 1);
+  setenv("OMPI_COMM_WORLD_RANK", "0", 1);
+  EXPECT_TRUE(mpi::launched());
+  EXPECT_EQ(mpi::launcher_size(), 3);
+  EXPECT_EQ(mpi::launcher_rank(), 0);
+  for (const char* v : vars) unsetenv(v);
+  setenv("PMIX_RANK", "1", 1);
+  EXPECT_TRUE(mpi::launched());
+  for (const char* v : vars) unsetenv(v);
+  for (const auto& [k, v] : saved) setenv(k.c_str(), v.c_str(), 1);
 }
 
 }  // namespace

@@ -1,0 +1,144 @@
+// SPDX-License-Identifier: MIT
+// The bad-input catalogue for sweep files (issue 9): every malformed file is refused by
+// load_sweep_file() with gs::Error naming the file, the line, the key and the reason.
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "core/sweep/sweep_def.h"
+
+namespace gs::sweep {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kHead = "[sweep]\nscenario = \"door\"\nseeds = 2\n";           // lines 1-3
+const std::string kOut = "[outputs]\nsummary = [\"outcome.rotation_deg\"]\n";
+
+struct Case {
+  const char* name;
+  std::string text;
+  std::vector<std::string> expected;  // "@" at the start stands for the file's path
+};
+
+std::string write(const std::string& name, const std::string& text) {
+  const auto dir = fs::path(testing::TempDir()) / ("gs_sweepbad_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / (name + std::string(".toml"))).string();
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+std::string garbage(std::size_t n, bool with_nul, unsigned seed) {
+  std::mt19937 g(seed);
+  std::string s(n, ' ');
+  for (auto& c : s) {
+    c = char(g() & 0xff);
+    if (!with_nul && c == 0) c = char(0xfe);
+  }
+  if (with_nul) s[5] = '\0';
+  return s;
+}
+
+void expect_refused(const std::string& path, const std::vector<std::string>& expected, const char* name) {
+  try {
+    load_sweep_file(path);
+    ADD_FAILURE() << name << ": accepted";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    for (std::string f : expected) {
+      if (f.rfind("@", 0) == 0) f = path + f.substr(1);
+      EXPECT_NE(what.find(f), std::string::npos) << name << ": '" << f << "' not in: " << what;
+    }
+  }
+}
+
+// k parameters of n integer values each (start/stop/step), so the point count is n^k.
+std::string many_parameters(int k, long n) {
+  std::string s = "[sweep]\nscenario = \"door\"\n";
+  const char* keys[] = {"controller.kp_N_per_m", "controller.kd_N_s_per_m", "controller.C", "noise.brownian_force_N"};
+  for (int i = 0; i < k; ++i)
+    s += std::string("[[parameter]]\nkey = \"") + keys[i] + "\"\nstart = 1\nstop = " + std::to_string(n) + "\nstep = 1\n";
+  return s + kOut;
+}
+
+TEST(SweepBadInput, Catalogue) {
+  ASSERT_EQ(load_sweep_file(write("good", kHead + "[[parameter]]\nkey = \"controller.C\"\nvalues = [0.5, 1.0]\n" + kOut)).runs(), 4u);
+  const std::vector<Case> cases = {
+      // truncated
+      {"truncated_string", "[sweep]\nscenario = \"do", {"@:2:"}},
+      {"truncated_table", kHead + "[[parameter]]\nkey = \"controller.C\"\nvalues = [0.5, 1.", {"@:6:"}},
+      {"truncated_before_outputs", kHead + "[[parameter]]\nkey = \"controller.C\"\nvalues = [0.5]\n", {"@:1:", "field 'outputs'", "missing the [outputs] table"}},
+      // wrong types
+      {"seeds_text", "[sweep]\nscenario = \"door\"\nseeds = \"three\"\n" + kOut, {"@:3:", "field 'sweep.seeds'", "expected an integer"}},
+      {"scenario_number", "[sweep]\nscenario = 5\n" + kOut, {"@:2:", "field 'sweep.scenario'", "expected a string"}},
+      {"values_not_array", kHead + "[[parameter]]\nkey = \"controller.C\"\nvalues = 0.5\n" + kOut, {"@:6:", "field 'parameter[0].values'", "expected an array"}},
+      {"values_mixed", kHead + "[[parameter]]\nkey = \"controller.C\"\nvalues = [0.5, \"x\"]\n" + kOut, {"@:6:", "parameter[0].values[1]", "one type"}},
+      {"unknown_key", kHead + "colour = 1\n" + kOut, {"@:4:", "field 'colour'", "unknown key"}},
+      {"outputs_number", kHead + "[outputs]\nsummary = [3]\n", {"@:5:", "field 'outputs.summary[0]'", "expected a string"}},
+      // NaN and infinity
+      {"value_nan", kHead + "[[parameter]]\nkey = \"controller.C\"\nvalues = [0.5, nan]\n" + kOut, {"@:6:", "field 'parameter[0].values[1]'", "must be finite"}},
+      {"start_inf", kHead + "[[parameter]]\nkey = \"controller.C\"\nstart = -inf\nstop = 1\nstep = 0.1\n" + kOut, {"@:6:", "field 'parameter[0].start'", "must be finite"}},
+      {"quantile_nan", kHead + kOut + "[aggregate]\nquantiles = [nan]\n", {"@:7:", "aggregate.quantiles[0]", "must be finite"}},
+      // negative sizes
+      {"seeds_zero", "[sweep]\nscenario = \"door\"\nseeds = 0\n" + kOut, {"@:3:", "field 'sweep.seeds'", "expected 1..1e7"}},
+      {"seeds_negative", "[sweep]\nscenario = \"door\"\nseeds = -4\n" + kOut, {"@:3:", "field 'sweep.seeds'", "expected 1..1e7"}},
+      {"seed_negative", "[sweep]\nscenario = \"door\"\nseed = -1\n" + kOut, {"@:3:", "field 'sweep.seed'", "must be >= 0"}},
+      {"step_zero", kHead + "[[parameter]]\nkey = \"controller.C\"\nstart = 0\nstop = 1\nstep = 0\n" + kOut, {"@:8:", "field 'parameter[0].step'", "must not be 0"}},
+      {"values_empty", kHead + "[[parameter]]\nkey = \"controller.C\"\nvalues = []\n" + kOut, {"@:6:", "field 'parameter[0].values'", "is empty"}},
+      // run counts: 10^7 seeds x 20 values, and a product that wraps 64 bits (65536^4 = 2^64)
+      {"seeds_1e7_times_20", "[sweep]\nscenario = \"door\"\nseeds = 10000000\n[[parameter]]\nkey = \"controller.C\"\nstart = 0.0\nstop = 1.9\nstep = 0.1\n" + kOut,
+       {"@:1:", "field 'parameter'", "more than 100000000 runs"}},
+      {"range_1e8", kHead + "[[parameter]]\nkey = \"controller.C\"\nstart = 0\nstop = 1e8\nstep = 1\n" + kOut, {"@:8:", "field 'parameter[0].step'", "more than 1e7 values"}},
+      {"product_wraps_64_bits", many_parameters(4, 65536), {"@:1:", "more than 100000000 runs"}},
+      // times going backwards: a range whose step goes away from its stop
+      {"range_backwards", kHead + "[[parameter]]\nkey = \"controller.C\"\nstart = 1.0\nstop = 0.0\nstep = 0.1\n" + kOut, {"@:8:", "field 'parameter[0].step'", "goes away from stop"}},
+      // duplicates
+      {"key_twice", kHead + "[[parameter]]\nkey = \"controller.C\"\nvalues = [1]\n[[parameter]]\nkey = \"controller.C\"\nvalues = [2]\n" + kOut,
+       {"@:7:", "field 'parameter[1].key'", "varied twice"}},
+      {"output_twice", kHead + "[outputs]\nsummary = [\"a.b\", \"a.b\"]\n", {"@:5:", "field 'outputs.summary[1]'", "listed twice"}},
+      {"duplicate_toml_key", "[sweep]\nscenario = \"door\"\nscenario = \"line\"\n" + kOut, {"@:3:", "scenario"}},
+      // binary garbage and an empty file
+      {"garbage_nul", garbage(2000, true, 1), {"@:1:", "NUL byte"}},
+      {"garbage", garbage(2000, false, 2), {"@:1:"}},
+      {"empty", "", {"@:1:", "field 'sweep'", "missing the [sweep] table"}},
+  };
+  for (const auto& c : cases) expect_refused(write(c.name, c.text), c.expected, c.name);
+}
+
+// The parser does not load the scenario; robot counts of 0 and 10^7 are refused by the
+// scenario's own validation when the run's scenario is built (the run is recorded as failed).
+TEST(SweepBadInput, RobotCountsAreCheckedPerRun) {
+  const SweepDef d = load_sweep_file(
+      write("counts", "[sweep]\nscenario = \"door\"\n[[parameter]]\nkey = \"robots.count\"\nvalues = [0, 10000000, 100]\n" + kOut));
+  ASSERT_EQ(d.runs(), 3u);
+  const std::string base = resolve_base_scenario(d, ".");
+  for (std::size_t i : {0u, 1u}) {
+    try {
+      run_scenario_of(base, run_spec(d, i));
+      ADD_FAILURE() << "run " << i << " accepted";
+    } catch (const Error& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("field 'robots.count'"), std::string::npos) << what;
+      EXPECT_NE(what.find("out of range [1, 200000]"), std::string::npos) << what;
+    }
+  }
+  EXPECT_EQ(run_scenario_of(base, run_spec(d, 2)).robots.count, 100);
+}
+
+TEST(SweepBadInput, HugeFileIsRefusedBeforeReading) {
+  const std::string path = write("sparse_1gb", "[sweep]\nscenario = \"door\" # ");
+  ASSERT_EQ(::truncate(path.c_str(), off_t(1) << 30), 0);  // 1 GB, sparse
+  expect_refused(path, {"@", "larger than the 4194304 byte limit"}, "sparse_1gb");
+  fs::remove(path);
+}
+
+}  // namespace
+}  // namespace gs::sweep
