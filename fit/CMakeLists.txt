@@ -11,3 +11,8 @@ gs_add_test(fit_test SOURCES fit_test.cpp LIBS gs_fit)
 
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fit_bench.cpp)
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_fit)
+
+# `globalswarm fit` as a process on malformed recordings.
+gs_add_test(fit_cli_test SOURCES cli/fit_command_test.cpp)
+target_compile_definitions(fit_cli_test PRIVATE GS_BINARY="$<TARGET_FILE:globalswarm>")
+add_dependencies(fit_cli_test globalswarm)

@@ -64,6 +64,8 @@ const PushCase kPushCases[] = {
     {"bar6_mu012", 6, 2, 0.59, 0.56, 0.12, 0.04, 0.70, 0.15, 0.12, 30},
 };
 
+void PrintTo(const PushCase& c, std::ostream* os) { *os << c.name; }
+
 Scenario pushing(const PushCase& c) {
   Scenario s = load_scenario("kilobot");
   s.robots.count = c.robots;
