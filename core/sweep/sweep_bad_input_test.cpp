@@ -81,7 +81,7 @@ TEST(SweepBadInput, Catalogue) {
       {"scenario_number", "[sweep]\nscenario = 5\n" + kOut, {"@:2:", "field 'sweep.scenario'", "expected a string"}},
       {"values_not_array", kHead + "[[parameter]]\nkey = \"controller.C\"\nvalues = 0.5\n" + kOut, {"@:6:", "field 'parameter[0].values'", "expected an array"}},
       {"values_mixed", kHead + "[[parameter]]\nkey = \"controller.C\"\nvalues = [0.5, \"x\"]\n" + kOut, {"@:6:", "parameter[0].values[1]", "one type"}},
-      {"unknown_key", kHead + "colour = 1\n" + kOut, {"@:4:", "field 'colour'", "unknown key"}},
+      {"unknown_key", kHead + "colour = 1\n" + kOut, {"@:4:", "field 'sweep.colour'", "unknown key"}},
       {"outputs_number", kHead + "[outputs]\nsummary = [3]\n", {"@:5:", "field 'outputs.summary[0]'", "expected a string"}},
       // NaN and infinity
       {"value_nan", kHead + "[[parameter]]\nkey = \"controller.C\"\nvalues = [0.5, nan]\n" + kOut, {"@:6:", "field 'parameter[0].values[1]'", "must be finite"}},
