@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Interrupted work (issue 9): `globalswarm run` and `globalswarm report --quick`, killed with
+// Interrupted work (issue 9): `globalswarm run`, `sweep` and `report --quick`, killed with
 // SIGKILL at several moments, never leave a half-written file under its final name, and the
 // next command into the same folder succeeds with complete outputs.
 //
@@ -102,6 +102,9 @@ bool run_and_kill(const std::vector<std::string>& args, int after_ms) {
 }
 
 bool is_temporary(const std::string& name) { return name.find(".tmp.") != std::string::npos; }
+// The sweep's journal is append-only with a checksum per line; a torn last line is expected
+// after a kill and `sweep --resume` cuts it off (core/sweep/README.md), so it is not checked here.
+bool is_journal(const std::string& name) { return name == "journal.log"; }
 
 std::string file_text(const fs::path& p) { return read_file(p.string()); }
 
@@ -180,7 +183,9 @@ std::string incomplete(const fs::path& p) {
 int expect_no_half_written(const std::string& dir, const std::string& when) {
   int checked = 0;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (!e.is_regular_file() || is_temporary(e.path().filename().string())) continue;
+    if (!e.is_regular_file() || is_temporary(e.path().filename().string()) ||
+        is_journal(e.path().filename().string()))
+      continue;
     ++checked;
     const std::string why = incomplete(e.path());
     EXPECT_EQ(why, "") << when << ": " << e.path().string() << " is half-written";
@@ -253,6 +258,37 @@ TEST(KillTest, RunNeverLeavesAHalfWrittenFile) {
   long rows = 0;
   while (t.next()) ++rows;
   EXPECT_EQ(rows, 301);  // steps 0..300
+}
+
+// `sweep` killed at several moments; each next start resumes (--resume once a journal exists),
+// and the last one finishes with every run in runs.csv.
+TEST(KillTest, SweepNeverLeavesAHalfWrittenFileAndResumes) {
+  const std::string dir = scratch("sweep");
+  const std::string file = scratch("sweep_def") + "/door_kill.toml";
+  write_file_atomic(file,
+                    "[sweep]\nname = \"door_kill\"\nscenario = \"door\"\noverrides = [\"run.duration_s=3\"]\n"
+                    "seed = 3\nseeds = 4\n[[parameter]]\nkey = \"controller.C\"\nvalues = [0.4, 0.6, 0.8, 1.0, 1.2, 1.4]\n"
+                    "[outputs]\nsummary = [\"outcome.rotation_deg\"]\ntrajectory = true\n");
+  auto args = [&] {
+    std::vector<std::string> a = {kBinary, "sweep", file, "--out", dir, "--jobs", "2", "--quiet"};
+    if (fs::exists(dir + "/journal.log")) a.push_back("--resume");
+    return a;
+  };
+  int during = 0;
+  for (int ms : kill_moments_ms(2.0, 4242, 3)) {
+    during += run_and_kill(args(), ms);
+    expect_no_half_written(dir, "sweep killed after " + std::to_string(ms) + " ms");
+  }
+  EXPECT_GE(during, 4);
+  double full_s = 0;
+  ASSERT_EQ(run_to_end(args(), 120, &full_s), 0) << "the resumed sweep failed";
+  std::fprintf(stderr, "[ sweep --resume after the kills: %.1f s ]\n", full_s);
+  expect_no_half_written(dir, "after the resumed sweep");
+  CsvReader runs(dir + "/runs.csv");
+  long rows = 0;
+  while (runs.next()) ++rows;
+  EXPECT_EQ(rows, 24);
+  for (const char* f : {"aggregate.csv", "sweep.toml", "base_scenario.toml"}) EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
 }
 
 TEST(KillTest, ReportNeverLeavesAHalfWrittenFile) {
