@@ -11,6 +11,7 @@
 // by stripping the low byte, bit depths < 8 expanded), not the simplified png_image API, because
 // the latter applies gamma correction and so would change the stored pixel values.
 #include <png.h>
+#include <sys/stat.h>
 
 #include <cerrno>
 #include <csetjmp>
@@ -26,7 +27,11 @@ namespace gs::render {
 namespace {
 
 constexpr png_uint_32 kMaxSide = 32768;                 // pixels; rejects absurd headers
-constexpr std::size_t kMaxBytes = std::size_t{1} << 31; // decoded size limit (2 GiB)
+constexpr std::size_t kMaxBytes = std::size_t{1} << 29; // decoded size limit (512 MiB; README "Input limits")
+// Deflate expands at most about 1032:1, so a file of B bytes cannot hold more than this many
+// bytes of image data: a header claiming more is a truncated file or a decompression bomb, and
+// is refused before the pixel buffer is allocated.
+constexpr double kMaxDeflateRatio = 1032.0;
 
 struct PngCtx {
   png_structp png = nullptr;
@@ -43,7 +48,7 @@ void on_warning(png_structp, png_const_charp) {}  // warnings (e.g. bad sRGB pro
 
 // ---- read stages -------------------------------------------------------------------------
 // Stage 1: header and transformations. Returns false (message in ctx) on error.
-bool read_header(PngCtx* ctx, std::FILE* f, png_uint_32* w, png_uint_32* h, int* channels) {
+bool read_header(PngCtx* ctx, std::FILE* f, png_uint_32* w, png_uint_32* h, int* channels, std::size_t* raw_rowbytes) {
   if (setjmp(png_jmpbuf(ctx->png))) return false;
   png_init_io(ctx->png, f);
   png_set_sig_bytes(ctx->png, 8);
@@ -51,6 +56,7 @@ bool read_header(PngCtx* ctx, std::FILE* f, png_uint_32* w, png_uint_32* h, int*
   png_read_info(ctx->png, ctx->info);
   int bit_depth = 0, color_type = 0;
   png_get_IHDR(ctx->png, ctx->info, w, h, &bit_depth, &color_type, nullptr, nullptr, nullptr);
+  *raw_rowbytes = png_get_rowbytes(ctx->png, ctx->info);  // as stored, before the transformations
   if (color_type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(ctx->png);
   if (color_type == PNG_COLOR_TYPE_GRAY && bit_depth < 8) png_set_expand_gray_1_2_4_to_8(ctx->png);
   if (png_get_valid(ctx->png, ctx->info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(ctx->png);
@@ -114,13 +120,24 @@ Image read_png(const std::string& path) {
 
   png_uint_32 w = 0, h = 0;
   int channels = 0;
-  if (!read_header(&ctx, file.f, &w, &h, &channels))
+  std::size_t raw_rowbytes = 0;
+  if (!read_header(&ctx, file.f, &w, &h, &channels, &raw_rowbytes))
     throw Error(path + ": corrupt PNG: " + ctx.message);
   if (channels != 3 && channels != 4)
     throw Error(path + ": unsupported PNG layout (" + std::to_string(channels) + " channels after conversion)");
   const std::size_t bytes = std::size_t{w} * h * static_cast<std::size_t>(channels);
   if (w == 0 || h == 0 || bytes > kMaxBytes)
-    throw Error(path + ": PNG too large or empty: " + std::to_string(w) + "x" + std::to_string(h));
+    throw Error(path + ": PNG too large or empty: " + std::to_string(w) + "x" + std::to_string(h) +
+                " (at most " + std::to_string(kMaxBytes >> 20) + " MiB decoded)");
+  struct stat st {};
+  if (::fstat(::fileno(file.f), &st) == 0 && S_ISREG(st.st_mode)) {
+    const double stored = double(h) * double(raw_rowbytes + 1);  // + the filter byte of each row
+    if (stored > kMaxDeflateRatio * double(st.st_size) + 65536.0)
+      throw Error(path + ": PNG header claims " + std::to_string(w) + "x" + std::to_string(h) + " pixels (" +
+                  std::to_string(long(stored)) + " bytes of image data) but the file holds only " +
+                  std::to_string(long(st.st_size)) +
+                  " bytes, more than deflate can expand (1032:1): truncated, or a decompression bomb");
+  }
 
   Image img;
   img.width = static_cast<int>(w);
