@@ -350,7 +350,7 @@ struct PushWindow {
   std::vector<std::pair<double, unsigned>> lights;  // (t, mask) changes inside, first at t0
 };
 
-struct Replay {
+struct WindowReplay {
   Scenario sc;
   double half_l = 1;
   double settle_s = 1;
@@ -409,7 +409,7 @@ struct Replay {
 };
 
 struct WindowCost {
-  const Replay* replay;
+  const WindowReplay* replay;
   const PushWindow* w;
   bool operator()(const double* mu, double* r) const { return replay->run(*w, mu[0], r); }
 };
@@ -443,7 +443,7 @@ void stage2(const Recording& rec, const Scenario& base, const std::map<int, Trac
   if (!cal.speed_mps.value || !cal.response_time_s.value) return fail("the robot parameters were not identified");
   if (base.object.kind != ObjectKind::rectangle)
     return fail("stage 2 replays a free rectangle; the base scenario's object is not one (pass --scenario)");
-  Replay rp;
+  WindowReplay rp;
   rp.sc = base;
   auto& s = rp.sc;
   s.workspace.width_m = rec.rig.rig.table_width_m;
@@ -606,6 +606,109 @@ void stage2(const Recording& rec, const Scenario& base, const std::map<int, Trac
   }
 }
 
+// The simulator set up like the rig of the recording, in lights mode with the fitted robot
+// parameters (the object's friction too when it was identified), no heading noise.
+Scenario rig_scenario(const Recording& rec, const Scenario& base, const Calibration& cal) {
+  Scenario s = base;
+  s.workspace.width_m = rec.rig.rig.table_width_m;
+  s.workspace.height_m = rec.rig.rig.table_height_m;
+  s.workspace.wall_inset_m = 0;
+  s.rig = rec.rig.rig;
+  s.robots.radius_m = rec.rig.robot_radius_m;
+  if (rec.rig.object_length_m > 0) {
+    s.object.length_m = rec.rig.object_length_m;
+    s.object.width_m = rec.rig.object_width_m;
+  }
+  s.physics.input = RobotInput::lights;
+  s.physics.robot_dynamics = RobotDynamics::damped;
+  if (cal.speed_mps.value) s.kilobot.speed_mps = *cal.speed_mps.value;
+  if (cal.response_time_s.value) s.kilobot.response_time_s = *cal.response_time_s.value;
+  if (cal.ground_friction.value) s.physics.object_ground_friction = *cal.ground_friction.value;
+  s.kilobot.heading_noise_rad = 0;
+  s.noise.brownian_force_N = 0;
+  return s;
+}
+
+void replay_recording(const Recording& rec, const Scenario& base, const std::map<int, Track>& tracks,
+                      double replay_s, FitResult& res) {
+  Replay& out = res.replay;
+  if (rec.robots.empty() || rec.lights.empty()) return;
+  Scenario s = rig_scenario(rec, base, res.calibration);
+  const double t0 = rec.robots.front().t_s;
+  const bool with_object = !rec.object.empty() && base.object.kind == ObjectKind::rectangle;
+  if (with_object) {
+    Pose o;
+    object_at(rec.object, t0, o);
+    s.object.x_m = o.x_m;
+    s.object.y_m = o.y_m;
+    s.object.theta_rad = o.theta_rad;
+    s.physics.object_contact = ObjectContact::coulomb;
+  } else {
+    s.object.kind = ObjectKind::none;
+  }
+  std::vector<Vec2> starts;
+  std::vector<const Track*> trs;
+  for (const auto& [id, tr] : tracks) {
+    Vec2 p;
+    if (!track_at(tr, t0, 0.2, p)) continue;
+    out.ids.push_back(id);
+    starts.push_back(p);
+    trs.push_back(&tr);
+  }
+  if (starts.empty()) return;
+  for (const auto& d : rec.robots)
+    if (d.t_s <= t0 + replay_s + 1e-9 && (out.t_s.empty() || d.t_s > out.t_s.back())) out.t_s.push_back(d.t_s);
+  const std::size_t nr = starts.size(), nf = out.t_s.size();
+  auto nan_grid = [&] { return std::vector<std::vector<double>>(nr, std::vector<double>(nf, NAN)); };
+  out.rec_x_m = nan_grid();
+  out.rec_y_m = nan_grid();
+  out.sim_x_m = nan_grid();
+  out.sim_y_m = nan_grid();
+  out.rms_m.assign(nf, NAN);
+  for (std::size_t i = 0; i < nr; ++i)
+    for (std::size_t k = 0; k < nf; ++k) {
+      const auto& tr = *trs[i];
+      auto it = std::lower_bound(tr.t.begin(), tr.t.end(), out.t_s[k]);
+      if (it != tr.t.end() && *it == out.t_s[k]) {
+        const std::size_t j = std::size_t(it - tr.t.begin());
+        out.rec_x_m[i][k] = tr.x[j];
+        out.rec_y_m[i][k] = tr.y[j];
+      }
+    }
+  s.kilobot.program_masks = {double(mask_at(rec.lights, t0))};
+  s.kilobot.program_period_s = 1e9;
+  try {
+    World world(s, starts, {});
+    const double dt = s.physics.dt_s;
+    std::size_t li = 0;
+    while (li < rec.lights.size() && rec.lights[li].t_s <= t0) ++li;
+    for (std::size_t k = 0; k < nf;) {
+      const double t = t0 + world.time_s();
+      if (out.t_s[k] <= t + 0.5 * dt) {
+        const auto pos = world.robot_positions();
+        double ss = 0;
+        long n = 0;
+        for (std::size_t i = 0; i < nr; ++i) {
+          out.sim_x_m[i][k] = pos[i].x;
+          out.sim_y_m[i][k] = pos[i].y;
+          if (std::isfinite(out.rec_x_m[i][k])) {
+            ss += std::pow(pos[i].x - out.rec_x_m[i][k], 2) + std::pow(pos[i].y - out.rec_y_m[i][k], 2);
+            ++n;
+          }
+        }
+        if (n > 0) out.rms_m[k] = std::sqrt(ss / double(n));
+        ++k;
+        continue;
+      }
+      // Lights recorded at t act from the step that starts at t, as in the recorded run.
+      while (li < rec.lights.size() && rec.lights[li].t_s <= t + dt + 1e-9) world.set_light_override(int(rec.lights[li++].mask));
+      world.step();
+    }
+  } catch (const Error& e) {
+    out.error = e.what();
+  }
+}
+
 }  // namespace
 
 FitResult fit_recording(const Recording& rec, const Scenario& base, const FitOptions& opt) {
@@ -660,6 +763,7 @@ FitResult fit_recording(const Recording& rec, const Scenario& base, const FitOpt
   cal.has_object = !rec.object.empty();
   if (cal.has_object && opt.fit_object) stage2(rec, base, tracks, opt, res);
   else if (cal.has_object) cal.ground_friction.status = "not fitted";
+  if (opt.replay_s > 0) replay_recording(rec, base, tracks, opt.replay_s, res);
   return res;
 }
 

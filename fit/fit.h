@@ -45,6 +45,19 @@ struct FitOptions {
   double min_push_m = 0.005;      ///< the object must move this far in a pushing window
   double step_rel = 1e-2;         ///< numeric differentiation relative step
   int threads = 1;
+  // report
+  double replay_s = 0;            ///< replay this much of the recording with the fit (0 = none)
+};
+
+/// The whole recording replayed in the simulator with the fitted parameters: the recorded start
+/// positions (and object pose), the recorded light sequence, no heading noise. For the report.
+struct Replay {
+  std::vector<int> ids;                               ///< robots replayed (present at the start)
+  std::vector<double> t_s;                            ///< recorded frame times
+  std::vector<std::vector<double>> rec_x_m, rec_y_m;  ///< [robot][frame], NaN when not detected
+  std::vector<std::vector<double>> sim_x_m, sim_y_m;  ///< [robot][frame]
+  std::vector<double> rms_m;                          ///< [frame] RMS of sim - rec over robots
+  std::string error;                                  ///< why it stopped early, if it did
 };
 
 /// One stage-1 segment, for reports.
@@ -64,6 +77,7 @@ struct FitResult {
   std::vector<double> object_t_s, object_x_m, object_y_m, sim_x_m, sim_y_m;
   std::vector<double> object_residuals_m;
   std::vector<std::string> messages;       ///< what could not be identified, and why
+  Replay replay;                           ///< when FitOptions::replay_s > 0
 };
 
 /// Fits a recording. `base` supplies what a recording does not hold: robot and object masses,

@@ -120,7 +120,27 @@ void expect_recovered(const CalibratedValue& v, double truth, double rel_tol, co
 TEST(Fit, RecoversSpeedAndResponseTimeFromNoisyRecordings) {
   for (auto [speed, tau] : {std::pair{0.01, 0.5}, std::pair{0.007, 1.2}}) {
     Recording rec = simulate(free_motion(speed, tau, 80), "free", 0.002, 0.1, 0.02);
-    FitResult r = fit_recording(rec, load_scenario("kilobot"));
+    FitOptions opt;
+    opt.replay_s = 30;
+    FitResult r = fit_recording(rec, load_scenario("kilobot"), opt);
+    // The report's replay: the recorded lights from the recorded start positions follow the
+    // recording (the distance grows only with the heading noise the replay leaves out).
+    const Replay& rp = r.replay;
+    ASSERT_EQ(rp.ids.size(), 8u);
+    ASSERT_EQ(rp.t_s.size(), 301u);
+    EXPECT_TRUE(rp.error.empty()) << rp.error;
+    std::printf("replay RMS at 0, 10, 20, 30 s: %.4f %.4f %.4f %.4f m\n", rp.rms_m[0], rp.rms_m[100], rp.rms_m[200],
+                rp.rms_m[300]);
+    EXPECT_LT(rp.rms_m[100], 0.02);
+    EXPECT_LT(rp.rms_m[300], 0.05);
+    // Small against how far they went: each simulated path is up to speed x 30 s long (less the
+    // turns after each light change, which take longer with the longer response time).
+    double path = 0;
+    for (std::size_t i = 0; i < rp.ids.size(); ++i)
+      for (std::size_t k = 1; k < rp.t_s.size(); ++k)
+        path += std::hypot(rp.sim_x_m[i][k] - rp.sim_x_m[i][k - 1], rp.sim_y_m[i][k] - rp.sim_y_m[i][k - 1]) / 8;
+    EXPECT_GT(path, 0.6 * speed * 30);
+    EXPECT_LT(path, 1.02 * speed * 30);
     const auto& c = r.calibration;
     expect_recovered(c.speed_mps, speed, 0.03, "speed_mps");
     expect_recovered(c.response_time_s, tau, 0.03, "response_time_s");
@@ -171,6 +191,7 @@ TEST_P(FitPush, RecoversObjectFrictionWithRobotParametersFixed) {
                 c.speed_mps.sd.value_or(NAN), c.response_time_s.value.value_or(NAN), c.response_time_s.sd.value_or(NAN));
   expect_recovered(c.ground_friction, pc.mu, 0.10, "ground_friction");
   EXPECT_GT(c.object_samples, 50);
+  EXPECT_TRUE(r.replay.t_s.empty());  // not asked for
   const std::string rep = tmp_dir(std::string("report_") + pc.name);
   write_report(rep, r, "push");
   EXPECT_NE(read_file(rep + "/index.html").find("<svg"), std::string::npos);

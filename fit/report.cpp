@@ -116,6 +116,16 @@ void write_report(const std::string& dir, const FitResult& r, const std::string&
                  num(r.sim_x_m[k]), num(r.sim_y_m[k]));
     f.commit();
   }
+  const auto& rp = r.replay;
+  if (!rp.t_s.empty()) {
+    AtomicFile f(dir + "/replay.csv");
+    f.write("t_s,id,recorded_x_m,recorded_y_m,simulated_x_m,simulated_y_m\n");
+    for (std::size_t k = 0; k < rp.t_s.size(); ++k)
+      for (std::size_t i = 0; i < rp.ids.size(); ++i)
+        fmt::print(f.stream(), "{},{},{},{},{},{}\n", num(rp.t_s[k]), rp.ids[i], num(rp.rec_x_m[i][k]),
+                   num(rp.rec_y_m[i][k]), num(rp.sim_x_m[i][k]), num(rp.sim_y_m[i][k]));
+    f.commit();
+  }
   auto value = [](const CalibratedValue& v, const char* unit) {
     if (!v.value) return fmt::format("<i>{}</i>", v.status);
     return fmt::format("{:.5g} &plusmn; {:.2g} {}", *v.value, v.sd.value_or(NAN), unit);
@@ -153,7 +163,25 @@ void write_report(const std::string& dir, const FitResult& r, const std::string&
     h += svg_plot({{r.object_t_s, r.object_y_m, "#d62728", true}, {r.object_t_s, r.sim_y_m, "#1f77b4", true}},
                   "object y displacement", "t (s)", "dy (m)");
   }
-  h += "<p>Data: segments.csv, residuals.csv, object.csv in this folder.</p></body></html>\n";
+  if (!rp.t_s.empty()) {
+    h += fmt::format("<h2>Replay of the recording: recorded (dots) and simulated (lines) trajectories</h2>\n<p>The "
+                     "recorded light sequence from the recorded start positions of {} robots, {:.1f} s, with the fitted "
+                     "parameters and no heading noise.{}</p>\n",
+                     rp.ids.size(), rp.t_s.back() - rp.t_s.front(),
+                     rp.error.empty() ? std::string() : " It stopped early: " + rp.error);
+    static const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
+    std::vector<Series> ss;
+    const std::size_t n_show = std::min<std::size_t>(8, rp.ids.size());
+    for (std::size_t j = 0; j < n_show; ++j) {
+      const std::size_t i = j * (rp.ids.size() / n_show);
+      ss.push_back({rp.rec_x_m[i], rp.rec_y_m[i], kColours[j], true});
+      ss.push_back({rp.sim_x_m[i], rp.sim_y_m[i], kColours[j], false});
+    }
+    h += svg_plot(ss, fmt::format("{} of {} robots on the table", n_show, rp.ids.size()), "x (m)", "y (m)", true);
+    h += svg_plot({{rp.t_s, rp.rms_m, "#1f77b4"}}, "RMS distance simulated - recorded, over the robots", "t (s)",
+                  "RMS (m)");
+  }
+  h += "<p>Data: segments.csv, residuals.csv, object.csv, replay.csv in this folder.</p></body></html>\n";
   write_file_atomic(dir + "/index.html", h);
 }
 

@@ -41,6 +41,8 @@ void setup_fit(CLI::App& app) {
     Recording rec = read_recording(a->recording);
     Scenario base = load_scenario(a->scenario);
     a->opt.fit_object = !a->no_object;
+    if (!a->report.empty() && !rec.robots.empty())  // the report replays the whole recording
+      a->opt.replay_s = rec.robots.back().t_s - rec.robots.front().t_s;
     FitResult r = fit_recording(rec, base, a->opt);
     r.calibration.recording = a->recording;
     write_file_atomic(a->out, to_toml(r.calibration));
