@@ -20,6 +20,10 @@ int default_jobs() {
 void run_local(const std::vector<std::size_t>& pending, int jobs, const RunFn& fn, const ResultFn& on_result) {
   if (pending.empty()) return;
   jobs = std::max(1, std::min<int>(jobs, int(pending.size())));
+  if (jobs == 1) {  // no hand-off between threads: on a busy machine every wake-up costs a time slice
+    for (std::size_t i : pending) on_result(fn(i, "thread0"));
+    return;
+  }
   std::atomic<std::size_t> next{0};
   std::mutex m;
   std::condition_variable cv;

@@ -109,8 +109,32 @@ void coordinate(const std::vector<std::size_t>& pending, const ResultFn& on_resu
   }
 }
 
+// One slot: run each index on the main thread as it arrives (no thread hand-off).
+void work_inline(const RunFn& fn, const std::string& worker_name) {
+  const int one = 1;
+  check(MPI_Send(&one, 1, MPI_INT, 0, kHello, MPI_COMM_WORLD), "MPI_Send");
+  for (;;) {
+    MPI_Status st;
+    int flag = 0;
+    MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+    if (!flag) {
+      std::this_thread::sleep_for(kPollSleep);
+      continue;
+    }
+    if (st.MPI_TAG != kWork) {
+      check(MPI_Recv(nullptr, 0, MPI_UINT64_T, 0, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv");
+      return;
+    }
+    std::uint64_t i = 0;
+    check(MPI_Recv(&i, 1, MPI_UINT64_T, 0, kWork, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv");
+    const std::string p = fn(std::size_t(i), worker_name);
+    check(MPI_Send(p.data(), int(p.size()), MPI_CHAR, 0, kResult, MPI_COMM_WORLD), "MPI_Send");
+  }
+}
+
 void work(int slots, const RunFn& fn, const std::string& worker_name) {
   slots = std::max(1, slots);
+  if (slots == 1) return work_inline(fn, worker_name);
   std::mutex m;
   std::condition_variable cv;
   std::deque<std::size_t> todo;

@@ -102,6 +102,7 @@ SweepReport execute_sweep(const SweepDef& def, const std::string& sweep_text, co
   auto last_rebuild = std::chrono::steady_clock::now();
   const std::string runs_path = opt.out_dir + "/runs.csv";
   ResultFn on_result = [&](std::string&& payload) {
+    const auto h0 = std::chrono::steady_clock::now();
     journal.append(payload);
     const std::size_t i = payload_index(payload);
     payload.resize(payload.rfind('\t', payload.rfind('\t') - 1));  // the row: drop wall_s and worker
@@ -113,6 +114,7 @@ SweepReport execute_sweep(const SweepDef& def, const std::string& sweep_text, co
       write_file_atomic(runs_path, runs_csv_text(def, rows));
       last_rebuild = std::chrono::steady_clock::now();
     }
+    rep.coordinator_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - h0).count();
   };
 
   if (mpi_workers > 0) {

@@ -33,6 +33,10 @@ struct SweepReport {
   std::size_t executed = 0;     ///< run now
   std::size_t failed = 0;       ///< among all runs in runs.csv
   double wall_s = 0;
+  /// Time the coordinating thread spent on finished runs (journal append, bookkeeping, and
+  /// under MPI the reply with the next run), in total: divided by `executed` it is the
+  /// coordinator's overhead per run.
+  double coordinator_s = 0;
   std::string executor;         ///< "2 threads", "MPI: 2 worker ranks x 1 thread"
   std::vector<std::string> files;
 };

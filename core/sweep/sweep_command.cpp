@@ -28,6 +28,8 @@ void setup(CLI::App& app) {
     if (r.runs == 0 || opt->quiet) return;
     fmt::print("sweep {}: {} runs ({} done before, {} run now on {}, {} failed) in {:.2f} s -> {}\n", *file, r.runs,
                r.done_before, r.executed, r.executor, r.failed, r.wall_s, opt->out_dir);
+    if (r.executed > 0)
+      fmt::print("coordinator: {:.1f} us per run (journal, bookkeeping)\n", 1e6 * r.coordinator_s / double(r.executed));
   });
 }
 
