@@ -187,6 +187,37 @@ summary = ["outcome.rotation_deg"]
   EXPECT_NE(gs::read_file((dir / "aggregate.csv").string()).find("\n1,-4,1,1,0,,,"), std::string::npos);
 }
 
+TEST(SweepCli, TrajectoryOutputWritesEachRunsFiles) {
+  auto dir = fresh("trajectory");
+  const std::string sweep = write(kWork / "trajectory.toml", R"([sweep]
+scenario = "door"
+overrides = ["run.duration_s=0.5", "robots.count=40"]
+seeds = 2
+[outputs]
+summary = ["final_object.x_m", "steps"]
+trajectory = true
+)");
+  Result r = run("sweep " + sweep + " --out " + dir.string() + " --jobs 2 --quiet");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string csv = gs::read_file((dir / "runs.csv").string());
+  for (int i = 0; i < 2; ++i) {
+    const fs::path run = dir / "runs" / ("00000" + std::to_string(i));
+    for (const char* f : {"trajectory.csv", "robots.csv", "scenario.toml", "summary.json"})
+      EXPECT_TRUE(fs::exists(run / f)) << run / f;
+    // 0.5 s at 60 Hz: 30 steps plus the start row.
+    EXPECT_EQ(count_lines(gs::read_file((run / "trajectory.csv").string())), 32);
+    const std::string summary = gs::read_file((run / "summary.json").string());
+    EXPECT_NE(summary.find("\"steps\": 30"), std::string::npos) << summary;
+    // The row's seed is the one the run used.
+    std::istringstream in(csv);
+    std::string line;
+    for (int k = 0; k <= i + 1; ++k) std::getline(in, line);
+    const std::string seed = line.substr(line.find(',') + 1, line.find(",ok") - line.find(',') - 1);
+    EXPECT_NE(summary.find("\"seed\": " + seed), std::string::npos) << line << "\n" << summary;
+    EXPECT_EQ(line.substr(line.rfind(',') + 1), "30");
+  }
+}
+
 TEST(SweepCli, MalformedSweepFilesGiveTheirMessages) {
   struct Case {
     const char* text;
