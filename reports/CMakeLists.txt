@@ -45,6 +45,11 @@ gs_add_test(reports_test
   SOURCES figure_def_test.cpp figure_build_test.cpp figure_run_test.cpp run_table_test.cpp
   LIBS gs_reports gs_image)
 
+# The bad-input catalogue of figure definitions (issue 9).
+gs_add_test(reports_figure_bad_input_test
+  SOURCES figure_def_bad_input_test.cpp
+  LIBS gs_reports)
+
 # Broken figure definitions fail the command with a message naming the file, line and key.
 add_test(NAME reports_figure_cli
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/figure_cli_test.sh $<TARGET_FILE:globalswarm>

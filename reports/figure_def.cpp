@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/input_limits.h"
 #include "reports/run_table.h"
 
 namespace gs::reports {
@@ -26,6 +27,9 @@ const SweepSpec* FigureSpec::find_sweep(const std::string& id) const {
 }
 
 namespace {
+
+// Most simulations (runs x seeds) one figure may ask for (README, "Input limits").
+constexpr double kMaxFigureSimulations = 100000;
 
 class Reader {
  public:
@@ -214,6 +218,7 @@ FigureSpec parse_figure_spec(const std::string& text, const std::string& source)
     if (!ids.insert(id).second) r.fail(t.get("id"), p + "id", fmt::format("id '{}' is used twice", id));
     return id;
   };
+  double simulations = 0;  // runs x seeds, bounded by kMaxFigureSimulations
   auto runs = r.tables(doc, "run", "");
   auto sweeps = r.tables(doc, "sweep", "");
   if (runs.empty() && sweeps.empty()) r.fail(&doc, "run", "at least one [[run]] or [[sweep]] is required");
@@ -227,6 +232,11 @@ FigureSpec parse_figure_spec(const std::string& text, const std::string& source)
     run.scenario = r.str(t, "scenario", p, {}, true);
     read_overrides(t, p, run.overrides);
     read_seeds(t, p, run.seeds);
+    simulations += double(std::max<std::size_t>(1, run.seeds.size()));
+    if (simulations > kMaxFigureSimulations)
+      r.fail(&t, p + "seed_count",
+             fmt::format("the runs so far take the figure past {} simulations (runs x seeds; the report runs them all)",
+                         kMaxFigureSimulations));
     f.runs.push_back(std::move(run));
   }
   for (std::size_t i = 0; i < sweeps.size(); ++i) {
@@ -252,6 +262,12 @@ FigureSpec parse_figure_spec(const std::string& text, const std::string& source)
     }
     read_overrides(t, p, base.overrides);
     read_seeds(t, p, base.seeds);
+    // Each value becomes a run holding the seed list: bound the simulations before expanding.
+    simulations += double(w.values.size()) * double(std::max<std::size_t>(1, base.seeds.size()));
+    if (simulations > kMaxFigureSimulations)
+      r.fail(vn, p + "values",
+             fmt::format("{} values x {} seeds take the figure past {} simulations (the report runs them all)",
+                         w.values.size(), std::max<std::size_t>(1, base.seeds.size()), kMaxFigureSimulations));
     for (std::size_t k = 0; k < w.values.size(); ++k) {
       RunSpec run = base;
       run.id = fmt::format("{}[{}]", w.id, k);
@@ -386,7 +402,7 @@ FigureSpec parse_figure_spec(const std::string& text, const std::string& source)
   return f;
 }
 
-FigureSpec load_figure_spec_file(const std::string& path) { return parse_figure_spec(read_file(path), path); }
+FigureSpec load_figure_spec_file(const std::string& path) { return parse_figure_spec(read_text_file(path), path); }
 
 FigureSpec load_figure_spec(const std::string& name) {
   if (name.find('/') != std::string::npos || (name.size() > 5 && name.substr(name.size() - 5) == ".toml"))
