@@ -127,5 +127,17 @@ TEST(Claims, LineFollowingReachesTheLine) {
   EXPECT_LT(o["final_angle_error_deg"].get<double>(), 10.0) << o.dump();
 }
 
+// Pose control (§IV.e, Alg. 2, Figs. 8-9): the object reaches the goal pose (40, 22) m, 60 deg,
+// and stays there: COM within 1.5 m and axis within 10 deg (OutcomeTolerances), and the task's
+// own stop (COM within 1 m per axis, axis within 5 deg) is reached well before the end.
+TEST(Claims, PoseControlReachesTheGoalPose) {
+  RunResult r = run_preset("pose");
+  const auto& o = r.summary["outcome"];
+  EXPECT_TRUE(o["reached"].get<bool>()) << o.dump();
+  EXPECT_LT(o["final_position_error_m"].get<double>(), 1.5) << o.dump();
+  EXPECT_LT(o["final_angle_error_deg"].get<double>(), 10.0) << o.dump();
+  EXPECT_GT(o["time_in_mode_s"]["done"].get<double>(), 60.0) << o.dump();
+}
+
 }  // namespace
 }  // namespace gs

@@ -137,7 +137,10 @@ struct RunDef {
 };
 
 enum class ControllerType { mean, torque, orientation, translation, line, pose_naive, pose, pose_prev };
-enum class CornerRule { fixed, by_target };
+/// Where variance control regathers: a fixed corner; one of two by the target angle (the
+/// original pages); or `behind`, the workspace corner farthest behind the current push, so
+/// that the regathered swarm meets the object from the side it must push from (Alg. 2).
+enum class CornerRule { fixed, by_target, behind };
 
 struct HysteresisDef {
   bool enabled = true;
@@ -191,6 +194,9 @@ struct ControllerDef {
   // pose, Alg. 1 and Alg. 2
   double pose_x_m = 40.0, pose_y_m = 22.0, pose_theta_rad = 1.0471975511965976;
   double alg2_C_m = 0.9;                ///< Alg. 2: switch to the final line when d < C (C < 1)
+  /// Alg. 2: turn the object in place (eq. 6) while its axis error exceeds enter, until below exit.
+  double alg2_orient_enter_rad = 0.2617993877991494;  ///< 15 deg
+  double alg2_orient_exit_rad = 0.08726646259971647;  ///< 5 deg
   double T_x_m = 1.0, T_y_m = 1.0, T_theta_rad = 0.08726646259971647;  ///< Alg. 1 thresholds (5 deg)
   double stop_radius_m = 0.0;           ///< force off while the object is within this of the goal; 0 = never
 };

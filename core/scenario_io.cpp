@@ -78,7 +78,8 @@ const EnumNames<ControllerType> kController{{{ControllerType::mean, "mean"},
                                              {ControllerType::pose_naive, "pose-naive"},
                                              {ControllerType::pose, "pose"},
                                              {ControllerType::pose_prev, "pose-prev"}}};
-const EnumNames<CornerRule> kCorner{{{CornerRule::fixed, "fixed"}, {CornerRule::by_target, "by-target"}}};
+const EnumNames<CornerRule> kCorner{
+    {{CornerRule::fixed, "fixed"}, {CornerRule::by_target, "by-target"}, {CornerRule::behind, "behind"}}};
 
 // The one list of fields. V provides section(name, comment) and field(key, ref, comment, ...).
 template <class V>
@@ -190,6 +191,8 @@ void visit_fields(V& v, Scenario& s) {
   v.num("pose_y_m", c.pose_y_m, "m", -kInf, kInf);
   v.num("pose_theta_rad", c.pose_theta_rad, "rad, goal major-axis angle", -100.0, 100.0);
   v.num("alg2_C_m", c.alg2_C_m, "m, Alg. 2 switch distance (C < 1)", 0.0, 1e6);
+  v.num("alg2_orient_enter_rad", c.alg2_orient_enter_rad, "rad, Alg. 2: turn in place above this axis error", 0.0, 1.5707963267948966);
+  v.num("alg2_orient_exit_rad", c.alg2_orient_exit_rad, "rad, Alg. 2: stop turning below this axis error", 0.0, 1.5707963267948966);
   v.num("T_x_m", c.T_x_m, "m, Alg. 1", 0.0, 1e6);
   v.num("T_y_m", c.T_y_m, "m, Alg. 1", 0.0, 1e6);
   v.num("T_theta_rad", c.T_theta_rad, "rad, Alg. 1", 0.0, 3.2);
@@ -201,7 +204,7 @@ void visit_fields(V& v, Scenario& s) {
   v.num("var_max_m2", h.var_max_m2, "m^2, enter when either variance exceeds", 0.0, 1e9);
   v.num("var_min_m2", h.var_min_m2, "m^2, leave when both are below", 0.0, 1e9);
   v.num("reach_trigger_m", h.reach_trigger_m, "m, enter when the mean reaches its goal; 0 = off", 0.0, 1e6);
-  v.enumeration("corner_rule", h.corner_rule, kCorner, "\"fixed\" or \"by-target\"");
+  v.enumeration("corner_rule", h.corner_rule, kCorner, "\"fixed\", \"by-target\" or \"behind\" (the workspace corner behind the push)");
   v.num("corner_x_m", h.corner_x_m, "m", -kInf, kInf);
   v.num("corner_y_m", h.corner_y_m, "m", -kInf, kInf);
   v.num("corner_alt_x_m", h.corner_alt_x_m, "m, by-target: for targets >= 90 deg", -kInf, kInf);

@@ -65,6 +65,24 @@ TEST(Orientation, Eq6WithAndWithoutClamp) {
   EXPECT_NEAR(g.y, 10.0, 1e-12);
 }
 
+TEST(Orientation, SidedEq6IsEq6FromMinusXAndFlipsFromPlusX) {
+  // O = (10, 14), axis vertical, target 60 deg: |offset| = 10 * pi/6 = 5.236 m along the axis.
+  const Pose o{10, 14, kPi / 2};
+  Vec2 g = orientation_goal_sided(o, rad(60), {0, 14}, 10, 0);  // swarm at -x: eq. (6) itself
+  EXPECT_NEAR(g.x, 10.0, 1e-12);
+  EXPECT_NEAR(g.y, 14 + 10 * kPi / 6, 1e-12);
+  // From +x the push points along -x, so it must land below the COM to turn clockwise:
+  // torque = (0, -5.236) x (-1, 0) = -5.236 < 0.
+  g = orientation_goal_sided(o, rad(60), {20, 14}, 10, 0);
+  EXPECT_NEAR(g.y, 14 - 10 * kPi / 6, 1e-12);
+  g = orientation_goal_sided(o, rad(60), {20, 14}, 10, 4);  // clamped
+  EXPECT_NEAR(g.y, 10.0, 1e-12);
+  // The axis has no direction: theta = -90 deg is the same axis, and gives the same goal.
+  g = orientation_goal_sided({10, 14, -kPi / 2}, rad(60), {0, 14}, 10, 4);
+  EXPECT_NEAR(g.x, 10.0, 1e-12);
+  EXPECT_NEAR(g.y, 18.0, 1e-12);
+}
+
 TEST(Orientation, FixedPointLawOfFig3Data) {
   // Reference §4.2: at theta_U = 0 (vertical) the goal is 4 m from the COM along the long axis,
   // toward the end to be pushed: above for a clockwise target (60 deg), below for 120 deg.
@@ -233,10 +251,84 @@ TEST(Task, Alg2SwitchesToTheFinalLineWhenNear) {
   EXPECT_NEAR(c.target_theta_rad, kPi / 2, 1e-12);  // long axis parallel to the final line
   ASSERT_TRUE(c.has_line);
   EXPECT_NEAR(c.line.a * 30 + c.line.b * 25 + c.line.c, 0.0, 1e-9);  // the auxiliary line passes through O
-  m.object = {39.5, 25, rad(80)};  // d = 0.5 < C
+  m.object = {39.5, 25, rad(3)};  // d = 0.5 < C, axis within 5 deg of the new target
   c = control(s, m, st);
   EXPECT_EQ(c.mode, Mode::follow);
   EXPECT_NEAR(c.target_theta_rad, 0.0, 1e-9);  // perpendicular to x = 40 (nearest representative)
+}
+
+TEST(Task, Alg2TurnsInPlaceWhileTheAxisErrorIsLarge) {
+  Scenario s;
+  s.controller.type = ControllerType::pose;
+  s.controller.pose_x_m = 40;
+  s.controller.pose_y_m = 22;
+  s.controller.pose_theta_rad = 0;
+  s.controller.hysteresis.enabled = false;
+  ControllerState st;
+  st.phase = 1;  // on the final line x = 40: target axis 0
+  // 80 deg off (> 15 deg): eq. (6) from the swarm's side (+x of a vertical-ish axis), clamp 4 m.
+  Measurement m = meas({40, 30, rad(80)}, {45, 30});
+  Command c = control(s, m, st);
+  EXPECT_EQ(c.mode, Mode::orient);
+  const Vec2 e = dir(rad(80));
+  EXPECT_NEAR(c.goal_m.x, 40 - 4 * e.x, 1e-9);  // below the COM: turns clockwise from +x
+  EXPECT_NEAR(c.goal_m.y, 30 - 4 * e.y, 1e-9);
+  m.object.theta_rad = rad(10);  // between exit (5) and enter (15): keeps turning
+  EXPECT_EQ(control(s, m, st).mode, Mode::orient);
+  m.object.theta_rad = rad(4);  // below 5 deg: back to pushing along the line toward G
+  c = control(s, m, st);
+  EXPECT_EQ(c.mode, Mode::follow);
+  m.object.theta_rad = rad(10);  // below 15 deg: keeps pushing
+  EXPECT_EQ(control(s, m, st).mode, Mode::follow);
+  // Pushing toward G = (40, 22) from (40, 30): straight down, and the task says so.
+  EXPECT_NEAR(c.push_dir.x, 0.0, 1e-12);
+  EXPECT_NEAR(c.push_dir.y, -1.0, 1e-12);
+}
+
+TEST(Task, Alg2IsDoneOnlyWithTheAxisNearTheGoalAngle) {
+  Scenario s;
+  s.controller.type = ControllerType::pose;
+  s.controller.pose_x_m = 40;
+  s.controller.pose_y_m = 22;
+  s.controller.pose_theta_rad = 0;
+  s.controller.stop_radius_m = 1.0;
+  s.controller.T_theta_rad = rad(5);
+  s.controller.hysteresis.enabled = false;
+  ControllerState st;
+  st.phase = 1;
+  Measurement m = meas({40.5, 22.5, rad(8)}, {30, 22});
+  EXPECT_NE(control(s, m, st).mode, Mode::done);  // in the box, but 8 deg off
+  m.object.theta_rad = rad(4);
+  Command c = control(s, m, st);
+  EXPECT_EQ(c.mode, Mode::done);
+  EXPECT_FALSE(c.force_on);
+  EXPECT_EQ(c.u_N.x, 0.0);
+}
+
+TEST(Task, RegathersInTheCornerBehindThePush) {
+  Scenario s;
+  s.workspace.width_m = 74.66666666666667;
+  s.workspace.height_m = 42.0;
+  s.controller.type = ControllerType::pose;
+  s.controller.pose_x_m = 40;
+  s.controller.pose_y_m = 22;
+  s.controller.pose_theta_rad = rad(60);
+  s.controller.hysteresis.corner_rule = CornerRule::behind;
+  ControllerState st;
+  // Phase 1 from O = (10, 22): P lies along the final line's normal (cos 60, sin 60), so the
+  // push is along it; dot(corner - O, n): (0,0) -24.05, (W,0) 13.3, (0,H) 12.3, (W,H) 49.7.
+  Measurement m = meas({10, 22, rad(150)}, {12, 20}, 20.0, 1.0);  // var_x above 9: regather
+  Command c = control(s, m, st);
+  EXPECT_EQ(c.mode, Mode::regather);
+  EXPECT_EQ(c.goal_m.x, 0.0);
+  EXPECT_EQ(c.goal_m.y, 0.0);
+  // Pushing back the other way (object beyond the final line): the far corner (W, H).
+  st = {};
+  m.object = {70, 40, rad(150)};
+  c = control(s, m, st);
+  EXPECT_EQ(c.mode, Mode::regather);
+  EXPECT_NEAR(c.goal_m.x, 74.66666666666667, 1e-12);
+  EXPECT_EQ(c.goal_m.y, 42.0);
 }
 
 }  // namespace

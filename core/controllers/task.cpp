@@ -111,7 +111,11 @@ Command task_goal(const Scenario& s, const Measurement& m, ControllerState& st) 
       // perpendicular to it. Both phases push perpendicular to the long axis, the purpose the
       // paper gives Alg. 2; each push is the law of eq. (7) with its direction toward the phase's
       // point (toward P, then along the line toward G), since eq. (9) as printed does not bring
-      // the object to the line (see line.h).
+      // the object to the line (see line.h). Eq. (7) holds the axis only near its target, and
+      // Alg. 2 asks for a quarter turn at the start of each phase, so while the axis error exceeds
+      // alg2_orient_enter_rad the object is first turned in place by eq. (6) (from the swarm's
+      // side), until the error is below alg2_orient_exit_rad (a hysteresis, so the two laws do not
+      // chatter).
       const double tg = c.pose_theta_rad;
       const Vec2 G{c.pose_x_m, c.pose_y_m}, O = o.position();
       const Line final_line{std::cos(tg), std::sin(tg), -std::cos(tg) * G.x - std::sin(tg) * G.y};
@@ -125,13 +129,22 @@ Command task_goal(const Scenario& s, const Measurement& m, ControllerState& st) 
         toward = P;
       }
       const double target = perpendicular_angle(l, o.theta_rad);
-      const Vec2 d = toward - O;
-      const double push = norm(d) > 1e-9 ? std::atan2(d.y, d.x) : tg;
-      cmd.goal_m = translation_goal(o, target, c.k_tau_m_per_rad, push, c.k_tau_clamp_m);
+      const double err = std::abs(wrap_half_pi(o.theta_rad - target));
+      if (!st.orienting && err > c.alg2_orient_enter_rad) st.orienting = true;
+      if (st.orienting && err < c.alg2_orient_exit_rad) st.orienting = false;
       cmd.target_theta_rad = target;
       cmd.has_line = true;
       cmd.line = l;
-      cmd.mode = st.phase == 0 ? Mode::approach : Mode::follow;
+      const Vec2 d = toward - O;
+      const double push = norm(d) > 1e-9 ? std::atan2(d.y, d.x) : tg;
+      cmd.push_dir = dir(push);
+      if (st.orienting) {
+        cmd.goal_m = orientation_goal_sided(o, target, m.swarm.mean_m, c.k_orient_m_per_rad, c.orient_clamp_m);
+        cmd.mode = Mode::orient;
+      } else {
+        cmd.goal_m = translation_goal(o, target, c.k_tau_m_per_rad, push, c.k_tau_clamp_m);
+        cmd.mode = st.phase == 0 ? Mode::approach : Mode::follow;
+      }
       break;
     }
 
@@ -185,7 +198,11 @@ Command task_goal(const Scenario& s, const Measurement& m, ControllerState& st) 
   // Force off near the goal pose (stop_radius_m, infinity norm: the original's per-axis box).
   const bool has_pose = c.type == ControllerType::pose || c.type == ControllerType::pose_prev ||
                         c.type == ControllerType::pose_naive;
-  if (has_pose && c.stop_radius_m > 0 && inf_dist(o.position(), {c.pose_x_m, c.pose_y_m}) < c.stop_radius_m) {
+  // Alg. 2 also holds the goal angle: it is done only with the axis within T_theta of it.
+  const bool angle_ok = c.type != ControllerType::pose ||
+                        std::abs(wrap_half_pi(o.theta_rad - c.pose_theta_rad)) <= c.T_theta_rad;
+  if (has_pose && c.stop_radius_m > 0 && angle_ok &&
+      inf_dist(o.position(), {c.pose_x_m, c.pose_y_m}) < c.stop_radius_m) {
     cmd.mode = Mode::done;
     cmd.force_on = false;
     cmd.goal_m = m.swarm.mean_m;
@@ -220,7 +237,15 @@ Command control(const Scenario& s, const Measurement& m, ControllerState& st) {
     const bool reached_goal = h.reach_trigger_m > 0 && inf_dist(m.swarm.mean_m, cmd.goal_m) < h.reach_trigger_m;
     st.regather = next_regather(st.regather, m.swarm.var_x_m2, m.swarm.var_y_m2, h.var_max_m2, h.var_min_m2,
                                 reached_goal);
-    if (st.regather) {
+    if (st.regather && h.corner_rule == CornerRule::behind && norm(cmd.push_dir) > 0) {
+      const double W = s.workspace.width_m, H = s.workspace.height_m;
+      const Vec2 O = m.object.position();
+      Vec2 best{0.0, 0.0};
+      for (Vec2 k : {Vec2{0.0, 0.0}, Vec2{W, 0.0}, Vec2{0.0, H}, Vec2{W, H}})
+        if (dot(k - O, cmd.push_dir) < dot(best - O, cmd.push_dir)) best = k;
+      cmd.goal_m = best;
+      cmd.mode = Mode::regather;
+    } else if (st.regather) {
       const bool alt = h.corner_rule == CornerRule::by_target && std::isfinite(cmd.target_theta_rad) &&
                        cmd.target_theta_rad >= kPi / 2;
       cmd.goal_m = alt ? Vec2{h.corner_alt_x_m, h.corner_alt_y_m} : Vec2{h.corner_x_m, h.corner_y_m};

@@ -54,6 +54,7 @@ struct ControllerState {
   bool reached = false;  ///< orientation: latched until the next target
   int phase = 0;         ///< line / Alg. 2: 0 = approach, 1 = follow
   bool started = false;
+  bool orienting = false;  ///< Alg. 2: turning the object in place before the next push
 };
 
 struct Command {
@@ -64,6 +65,7 @@ struct Command {
   double target_theta_rad = std::numeric_limits<double>::quiet_NaN();  ///< NaN: no target angle
   bool has_line = false;
   Line line;            ///< the line being followed, when has_line
+  Vec2 push_dir;        ///< unit direction the task wants the object pushed; zero when none
 };
 
 /// One control step. Pure apart from `state`, which carries the task's memory.
