@@ -32,7 +32,14 @@ Scenario door_with(int n) {
                                 // A large grid starts above V_max = 9 m^2: without this it would
                                 // regather at once, and 1,000 robots piled into a corner make
                                 // Box2D's time-of-impact pass take ~230 ms per step.
-                                "controller.hysteresis.enabled=false"});
+                                "controller.hysteresis.enabled=false",
+                                // The preset's K_p = 12 N/m drives a large swarm, whose mean starts
+                                // 20-35 m from its goal, at 30-50 m/s. Box2D 2.4.1 stretches each
+                                // moving proxy's fat AABB by 4x its displacement per step, so at that
+                                // speed every disc overlaps hundreds of others: 250,000 contacts and
+                                // seconds per step at 10,000 robots (measured). A tenth of the gain
+                                // keeps the swarm at the door preset's speeds (about 5 m/s).
+                                "controller.kp_N_per_m=1.2"});
 }
 
 long steps_for(int n) { return n <= 144 ? 1200 : (n <= 1000 ? 300 : 40); }

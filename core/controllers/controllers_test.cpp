@@ -303,6 +303,11 @@ TEST(Task, Alg2IsDoneOnlyWithTheAxisNearTheGoalAngle) {
   EXPECT_EQ(c.mode, Mode::done);
   EXPECT_FALSE(c.force_on);
   EXPECT_EQ(c.u_N.x, 0.0);
+  // Once done, it holds within twice the tolerances (8 deg, 1.8 m) and lets go beyond them.
+  m.object = {41.8, 22.5, rad(8)};
+  EXPECT_EQ(control(s, m, st).mode, Mode::done);
+  m.object.theta_rad = rad(11);
+  EXPECT_NE(control(s, m, st).mode, Mode::done);
 }
 
 TEST(Task, RegathersInTheCornerBehindThePush) {

@@ -198,11 +198,14 @@ Command task_goal(const Scenario& s, const Measurement& m, ControllerState& st) 
   // Force off near the goal pose (stop_radius_m, infinity norm: the original's per-axis box).
   const bool has_pose = c.type == ControllerType::pose || c.type == ControllerType::pose_prev ||
                         c.type == ControllerType::pose_naive;
-  // Alg. 2 also holds the goal angle: it is done only with the axis within T_theta of it.
+  // Alg. 2 also holds the goal angle: it is done only with the axis within T_theta of it; once
+  // done it stays done until the pose is off by twice the tolerances (the robots settling after
+  // the force goes off nudge the object, and must not restart the task).
+  const double slack = c.type == ControllerType::pose && st.mode == Mode::done ? 2.0 : 1.0;
   const bool angle_ok = c.type != ControllerType::pose ||
-                        std::abs(wrap_half_pi(o.theta_rad - c.pose_theta_rad)) <= c.T_theta_rad;
+                        std::abs(wrap_half_pi(o.theta_rad - c.pose_theta_rad)) <= slack * c.T_theta_rad;
   if (has_pose && c.stop_radius_m > 0 && angle_ok &&
-      inf_dist(o.position(), {c.pose_x_m, c.pose_y_m}) < c.stop_radius_m) {
+      inf_dist(o.position(), {c.pose_x_m, c.pose_y_m}) < slack * c.stop_radius_m) {
     cmd.mode = Mode::done;
     cmd.force_on = false;
     cmd.goal_m = m.swarm.mean_m;
