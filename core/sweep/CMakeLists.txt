@@ -25,6 +25,7 @@ target_sources(gs_core_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sweep_command.cpp
 target_link_libraries(gs_core_cli PUBLIC gs_sweep)
 
 gs_add_test(sweep_test SOURCES sweep_test.cpp LIBS gs_sweep)
+target_compile_definitions(sweep_test PRIVATE GS_SOURCE_ROOT="${GS_SOURCE_DIR}")
 
 # Tests that run the real binary (jobs 1 vs 2, kill + resume, failing runs, malformed files).
 gs_add_test(sweep_cli_test SOURCES sweep_cli_test.cpp LIBS gs_sweep)

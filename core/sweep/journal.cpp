@@ -95,13 +95,31 @@ Journal::Journal(const std::string& path, const std::string& header, bool resume
     throw Error(fmt::format("{}: write failed: {}", path, std::strerror(errno)));
   }
   ::fdatasync(fd_);
-  last_sync_ = std::chrono::steady_clock::now();
+  thread_ = std::thread([this] { syncer(); });
 }
 
 Journal::~Journal() {
+  {
+    std::lock_guard<std::mutex> l(m_);
+    stop_ = true;
+  }
+  cv_.notify_all();
+  if (thread_.joinable()) thread_.join();
   if (fd_ >= 0) {
     if (dirty_) ::fdatasync(fd_);
     ::close(fd_);
+  }
+}
+
+void Journal::syncer() {
+  std::unique_lock<std::mutex> l(m_);
+  while (!stop_) {
+    cv_.wait_for(l, interval_, [this] { return stop_; });
+    if (dirty_.exchange(false)) {
+      l.unlock();
+      ::fdatasync(fd_);  // a failure here shows again in the final sync()
+      l.lock();
+    }
   }
 }
 
@@ -115,14 +133,11 @@ void Journal::append(const std::string& payload) {
     off += std::size_t(n);
   }
   dirty_ = true;
-  if (std::chrono::steady_clock::now() - last_sync_ >= interval_) sync();
 }
 
 void Journal::sync() {
-  if (dirty_ && ::fdatasync(fd_) != 0)
-    throw Error(fmt::format("{}: fdatasync failed: {}", path_, std::strerror(errno)));
   dirty_ = false;
-  last_sync_ = std::chrono::steady_clock::now();
+  if (::fdatasync(fd_) != 0) throw Error(fmt::format("{}: fdatasync failed: {}", path_, std::strerror(errno)));
 }
 
 }  // namespace gs::sweep

@@ -9,14 +9,20 @@
 // run "<runs.csv row>\t<wall_s>\t<worker>\t<FNV-1a 64 of the text before this tab, 16 hex>\n".
 // Each line goes out in one write(2) on an O_APPEND descriptor as soon as its run ends, so a
 // SIGKILL can at worst leave one partial line at the end, which the checksum and the missing
-// newline reject. fdatasync runs at most every sync_interval_s (and at close): a power loss can
-// drop the runs of that last interval, which --resume then simply redoes.
+// newline reject. fdatasync runs on a background thread every sync_interval_s when lines were
+// added (and at close), so the coordinator never waits for the disk (about 5 ms per fdatasync
+// here, more under load); a power loss can drop the runs of that last interval, which --resume
+// then simply redoes.
 #pragma once
 
+#include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <map>
+#include <mutex>
 #include <string>
+#include <thread>
 
 namespace gs::sweep {
 
@@ -48,18 +54,22 @@ class Journal {
   Journal(const Journal&) = delete;
   Journal& operator=(const Journal&) = delete;
 
-  /// Appends one line (one write(2)); fdatasyncs when the last sync is older than the interval.
+  /// Appends one line (one write(2)); the background thread syncs it within the interval.
   void append(const std::string& payload);
-  /// fdatasync now.
+  /// fdatasync now, on the calling thread. Throws gs::Error on failure.
   void sync();
   const std::string& path() const { return path_; }
 
  private:
+  void syncer();
   std::string path_;
   int fd_ = -1;
-  bool dirty_ = false;
-  std::chrono::steady_clock::time_point last_sync_;
+  std::atomic<bool> dirty_{false};
   std::chrono::duration<double> interval_;
+  std::mutex m_;
+  std::condition_variable cv_;
+  bool stop_ = false;
+  std::thread thread_;
 };
 
 std::string journal_header(const std::string& fingerprint, std::size_t runs);

@@ -280,6 +280,17 @@ TEST(Engine, ResumeAndThreadCountGiveTheSameRunsCsv) {
   std::filesystem::remove_all(dir);
 }
 
+// The example sweep files parse, resolve their base scenario and give the runs they promise.
+TEST(SweepDef, ExamplesAreValid) {
+  const std::string dir = std::string(GS_SOURCE_ROOT) + "/core/sweep/examples/";
+  SweepDef map = load_sweep_file(dir + "door_c_map.toml");
+  EXPECT_EQ(map.runs(), 71u * 3u * 100u);
+  EXPECT_FALSE(resolve_base_scenario(map, dir).empty());
+  SweepDef quick = load_sweep_file(dir + "door_c_quick.toml");
+  EXPECT_EQ(quick.runs(), 40u);
+  EXPECT_FALSE(resolve_base_scenario(quick, dir).empty());
+}
+
 // Launcher detection decides whether MPI_Init is called at all (never for a plain run).
 TEST(Mpi, LauncherDetectionFromTheEnvironment) {
   const char* vars[] = {"OMPI_COMM_WORLD_SIZE", "OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK", "PMI_SIZE",
