@@ -516,16 +516,22 @@ void stage2(const Recording& rec, const Scenario& base, const std::map<int, Trac
     if (c < best) best = c, best_mu = mu;
   }
   double mu = best_mu;
-  ceres::Problem problem;
+  ceres::Problem::Options po;
+  po.loss_function_ownership = ceres::TAKE_OWNERSHIP;
+  ceres::Problem problem(po);
   ceres::NumericDiffOptions nd;
   nd.relative_step_size = opt.step_rel;
   long nres = 0;
+  for (const auto& w : wins) nres += long(3 * w.t_rec.size());
+  // Huber per window, as in stage 1: a window whose replay went its own way (a contact the
+  // replay resolved differently) is down-weighted beyond huber_k residual sds of the grid's best.
+  const double sigma2 = std::sqrt(best / std::max(1.0, double(nres) - 1.0 - 3.0 * double(wins.size())));
   for (const auto& w : wins) {
     const int n = int(3 * w.t_rec.size());
-    nres += n;
+    ceres::LossFunction* loss = sigma2 > 0 ? new ceres::HuberLoss(opt.huber_k * sigma2 * std::sqrt(double(n))) : nullptr;
     problem.AddResidualBlock(new ceres::NumericDiffCostFunction<WindowCost, ceres::CENTRAL, ceres::DYNAMIC, 1>(
                                  new WindowCost{&rp, &w}, ceres::TAKE_OWNERSHIP, n, nd),
-                             nullptr, &mu);
+                             loss, &mu);
   }
   problem.SetParameterLowerBound(&mu, 0, 1e-3);
   problem.SetParameterUpperBound(&mu, 0, 10.0);
@@ -537,7 +543,7 @@ void stage2(const Recording& rec, const Scenario& base, const std::map<int, Trac
   so.logging_type = ceres::SILENT;
   ceres::Solver::Summary sum;
   ceres::Solve(so, &problem, &sum);
-  if (sum.final_cost * 2 > best) mu = best_mu;  // never worse than the grid
+  if (total_cost(mu) > best) mu = best_mu;  // never worse than the grid (plain, not robust, cost)
 
   ceres::Covariance::Options co;
   co.algorithm_type = ceres::DENSE_SVD;

@@ -12,7 +12,8 @@
 // Stage 2 (object, non-smooth): pushing segments are replayed in the Box2D simulator from the
 // recorded robot and object states with the recorded lights, robot parameters fixed; the
 // object's ground friction mu is fitted by a coarse grid and then Ceres with central numeric
-// differences at a relative step of 1e-2 (a float32 simulator: 1e-6 gives zero derivatives).
+// differences at a relative step of 1e-2 (a float32 simulator: 1e-6 gives zero derivatives) and
+// a Huber loss per window.
 #pragma once
 
 #include <string>
@@ -36,7 +37,7 @@ struct FitOptions {
   double min_coverage = 0.6;      ///< fraction of the segment's frames that must be present
   long min_samples = 40;          ///< stage 1 needs at least this many position samples
   int min_segments = 4;
-  double huber_k = 3.0;           ///< Huber threshold, in residual sds
+  double huber_k = 3.0;           ///< Huber threshold, in residual sds (stage 1 and stage 2)
   double max_rel_sd = 0.25;       ///< larger relative sd: "not identifiable"
   // stage 2
   bool fit_object = true;

@@ -201,6 +201,40 @@ TEST_P(FitPush, RecoversObjectFrictionWithRobotParametersFixed) {
 INSTANTIATE_TEST_SUITE_P(Geometries, FitPush, ::testing::ValuesIn(kPushCases),
                          [](const ::testing::TestParamInfo<PushCase>& i) { return std::string(i.param.name); });
 
+TEST(Fit, ObjectFrictionSurvivesATrackingGlitchInOneWindow) {
+  // The object's tracker jumps 2 cm along the push for one second (another blob taken for it)
+  // in a pushing window: that window's replay cannot match it.
+  const PushCase& pc = kPushCases[0];
+  Scenario s = pushing(pc);
+  Recording rec = simulate(s, "glitch", 0.002, 0.05, 0.01);
+  Scenario f = free_motion(0.01, 0.5, s.run.duration_s);
+  f.robots.count = 6;
+  f.robots.grid_columns = 6;
+  f.robots.grid_x0_m = 0.15;
+  f.robots.grid_y0_m = 0.15;
+  f.robots.grid_pitch_m = 0.15;
+  f.kilobot.program_masks = s.kilobot.program_masks;
+  f.kilobot.program_period_s = s.kilobot.program_period_s;
+  Recording free = simulate(f, "glitch_free", 0.002, 0.05, 0.01);
+  for (auto d : free.robots) {
+    d.id += 100;
+    rec.robots.push_back(d);
+  }
+  std::stable_sort(rec.robots.begin(), rec.robots.end(), [](const Detection& a, const Detection& b) { return a.t_s < b.t_s; });
+  for (auto& o : rec.object)
+    if (o.t_s > 17.5 && o.t_s < 18.5) o.x_m += 0.02;
+  FitOptions opt;
+  opt.min_samples = 20;
+  opt.min_segments = 2;
+  const auto mu = fit_recording(rec, s, opt).calibration.ground_friction;
+  std::printf("glitch: ground_friction truth %.3f fitted %.4f (sd %.4f)\n", pc.mu, mu.value.value_or(NAN),
+              mu.sd.value_or(NAN));
+  // The value holds; the sd (from the plain residuals) grows to cover the glitch: 0.012 -> 0.028.
+  ASSERT_TRUE(mu.value) << mu.status;
+  EXPECT_NEAR(*mu.value, pc.mu, 0.10 * pc.mu);
+  EXPECT_LT(std::abs(*mu.value - pc.mu), 3.5 * *mu.sd);
+}
+
 TEST(Fit, TooFewFreeMotionSamplesIsAnError) {
   Scenario s = free_motion(0.01, 0.5, 4.5);  // no light change
   Recording rec = simulate(s, "short", 0.002, 0, 0);
