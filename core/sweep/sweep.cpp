@@ -25,8 +25,8 @@ std::string runs_csv_text(const SweepDef& def, const std::map<std::size_t, std::
   return t;
 }
 
-// Checks the output paths on a one-step run of the first point (or of the base scenario if the
-// first point's values fail validation), so that a typo fails before hours of runs.
+}  // namespace
+
 void preflight(const SweepDef& def, const std::string& base_toml) {
   Scenario s;
   try {
@@ -39,8 +39,6 @@ void preflight(const SweepDef& def, const std::string& base_toml) {
   o.quiet = true;
   check_outputs(def, run_scenario(s, o).summary);
 }
-
-}  // namespace
 
 RunFn simulation_fn(const SweepDef& def, const std::string& base_toml, const std::string& out_dir) {
   return [&def, &base_toml, out_dir](std::size_t index, const std::string& worker) {
@@ -181,6 +179,7 @@ SweepReport run_sweep_file(const std::string& path, const SweepOptions& opt) {
   if (session.rank() == 0) {
     try {
       def = load(text, base);
+      preflight(def, base);  // before the workers are told to start
       msg = "ok\n" + text + std::string(1, '\0') + base;
     } catch (const Error& e) {
       error = e.what();

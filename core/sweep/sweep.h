@@ -51,6 +51,11 @@ SweepReport execute_sweep(const SweepDef& def, const std::string& sweep_text, co
 /// Returns the report on rank 0 (workers return an empty report with runs = 0).
 SweepReport run_sweep_file(const std::string& path, const SweepOptions& options);
 
+/// Checks the output paths on a one-step run of the first point (or of the base scenario if
+/// the first point's values fail validation), so that a typo fails before hours of runs.
+/// Throws gs::input_error naming the sweep file's line.
+void preflight(const SweepDef& def, const std::string& base_toml);
+
 /// The default RunFn: run_row() of the sweep, as a journal payload.
 RunFn simulation_fn(const SweepDef& def, const std::string& base_toml, const std::string& out_dir);
 
