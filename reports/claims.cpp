@@ -74,6 +74,7 @@ ClaimRun make_run(std::string name, const std::string& preset, std::vector<std::
 
 struct Trajectory {
   std::vector<double> t_s, x_m, theta_rad, n_contact, var_m2;
+  std::vector<double> target_theta_rad;  ///< NaN where the task has no target angle
   std::vector<bool> regather;
 };
 
@@ -81,9 +82,10 @@ Trajectory read_trajectory(const std::string& dir) {
   CsvReader csv(dir + "/trajectory.csv");
   const int t = csv.require("t_s"), mode = csv.require("mode"), x = csv.require("object_x_m"),
             th = csv.require("object_theta_rad"), nc = csv.require("n_contact"), vx = csv.require("var_x_m2"),
-            vy = csv.require("var_y_m2");
+            vy = csv.require("var_y_m2"), tg = csv.require("target_theta_rad");
   Trajectory tr;
   while (csv.next()) {
+    tr.target_theta_rad.push_back(csv.optional_number(tg).value_or(std::numeric_limits<double>::quiet_NaN()));
     tr.t_s.push_back(csv.number(t));
     tr.x_m.push_back(csv.number(x));
     tr.theta_rad.push_back(csv.number(th));
@@ -446,6 +448,59 @@ nlohmann::json compute_claims(const std::string& runs_dir, const ClaimOptions& o
                       {"seeds", rseeds},
                       {"runs", runs},
                       {"verdict", verdict(agree)}});
+  }
+
+  // ---- reference §7.4: orientation, time until θ is within 0.5° of the first target (+30°) ----
+  {
+    // The originals' θ reaches +29.5° at step 144 (y0 = 10, the preset's start), 119 (y0 = 8) and
+    // 91 (y0 = 5): the band is that spread over start positions.
+    const std::string name = "orientation";
+    const Trajectory tr = read_trajectory(dir(name));
+    std::optional<double> reached_s;
+    for (std::size_t i = 0; i < tr.t_s.size() && !reached_s; ++i) {
+      if (std::isnan(tr.target_theta_rad[i])) continue;
+      if (std::abs(tilt_deg(tr.theta_rad[i]) - tilt_deg(tr.target_theta_rad[i])) <= 0.5) reached_s = tr.t_s[i];
+    }
+    const double lo = 91.0 / 60, hi = 144.0 / 60;
+    const double measured = reached_s.value_or(tr.t_s.back());
+    reference.push_back({{"id", "orientation_first_target_s"},
+                         {"quantity", reached_s ? std::string("orientation: time until θ is within 0.5° of the first target (s)")
+                                                : fmt::format("orientation: time until θ is within 0.5° of the first target (s): not within {:.0f} s", tr.t_s.back())},
+                         {"original", hi},
+                         {"original_min", lo},
+                         {"original_max", hi},
+                         {"band", "this start position's original value (step 144); band: the originals' start positions y0 = 5, 8, 10 (steps 91-144)"},
+                         {"source", "reference §7.4"},
+                         {"measured", measured},
+                         {"run", name},
+                         {"verdict", reached_s && measured >= lo && measured <= hi ? "within" : "outside"}});
+  }
+
+  // ---- reference §7.5: line following, the object's x at 20, 40 and 60 s ----
+  {
+    // The re-run of the original and its console log (Linear.txt) at the same step; the band is
+    // the two, which are equally valid outcomes of the same page.
+    struct LinePoint {
+      double t_s, rerun_x, log_x;
+    };
+    constexpr LinePoint kLine[] = {{20, 17.52, 18.08}, {40, 26.58, 27.07}, {60, 36.93, 38.52}};
+    const std::string name = "line";
+    const Trajectory tr = read_trajectory(dir(name));
+    for (const LinePoint& p : kLine) {
+      if (tr.t_s.back() < p.t_s - 1e-9) continue;  // the run is shorter (--quick)
+      const std::size_t i = row_at(tr, p.t_s);
+      const double lo = std::min(p.rerun_x, p.log_x), hi = std::max(p.rerun_x, p.log_x);
+      reference.push_back({{"id", fmt::format("line_x_{:.0f}s", p.t_s)},
+                           {"quantity", fmt::format("line following: object x at t = {:.1f} s (m)", tr.t_s[i])},
+                           {"original", p.log_x},
+                           {"original_min", lo},
+                           {"original_max", hi},
+                           {"band", "the original's console log (Linear.txt) and the re-run of its page at the same step"},
+                           {"source", "reference §7.5"},
+                           {"measured", tr.x_m[i]},
+                           {"run", name},
+                           {"verdict", tr.x_m[i] >= lo && tr.x_m[i] <= hi ? "within" : "outside"}});
+    }
   }
 
   // ---- reference §7.2: door angle at 5 s and 10 s, ensemble median [min, max] ----

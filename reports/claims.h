@@ -8,9 +8,11 @@
 // verdict change). claim_runs() says which runs the claims need; the report runs them.
 //
 // Also compares the runs with the reference's re-run of the original code
-// (../shared/reference/original-simulations.md §7.2, §7.3): the door angle at 5 s and 10 s for
-// each C against the ensemble band [min, max], and the translation's object x at 20 s against
-// the spread of the five original start angles.
+// (../shared/reference/original-simulations.md §7.2-§7.5): the door angle at 5 s and 10 s for
+// each C against the ensemble band [min, max], the translation's object x at 20 s against the
+// spread of the five original start angles, the orientation's time to its first target against
+// the originals' start positions, and the line-following object x at 20, 40 and 60 s against the
+// original log and its re-run.
 #pragma once
 
 #include <string>

@@ -168,8 +168,12 @@ TEST(Claims, EqualThoseRecomputedFromTheWrittenRuns) {
     EXPECT_FALSE(c["seeds"].empty()) << c["id"];
     EXPECT_FALSE(c["measured"].get<std::string>().empty());
   }
-  // 4 C values x 2 reference times, 5 translation start angles.
-  EXPECT_EQ(written["reference"].size(), 13u);
+  // 4 C values x 2 reference times, 5 translation start angles, the orientation's first target,
+  // line following at 20 and 40 s (the quick line run lasts 40 s).
+  EXPECT_EQ(written["reference"].size(), 16u);
+  std::set<std::string> sources;
+  for (const auto& r : written["reference"]) sources.insert(r["source"].get<std::string>());
+  EXPECT_EQ(sources, (std::set<std::string>{"reference §7.2", "reference §7.3", "reference §7.4", "reference §7.5"}));
 }
 
 TEST(Claims, VerdictsFollowTheRuns) {

@@ -30,9 +30,10 @@ TEST_P(FrameGolden, StartContactLate) {
   ASSERT_EQ(scenes.size(), 3u);
   // The steps mean what their names say.
   EXPECT_EQ(scenes[0].n_contact, 0) << g.name << ": robots touch the object at the start";
-  if (g.has_object)
+  if (g.has_object) {
     EXPECT_GT(scenes[1].n_contact, 0) << g.name << ": no contact at step " << g.contact_step
                                       << ": move contact_step in tests/golden_scenarios.cpp";
+  }
   render::ViewSettings view;
   view.width_px = kWidth;
   view.height_px = kHeight;

@@ -151,8 +151,8 @@ GoldenResult check_golden(const std::string& name, const Image& actual, const Go
   if (!problem.empty()) {
     r.metrics.message = problem;
     record_golden_failure(out, key, actual, nullptr, r);
-    r.message = fmt::format("golden '{}' FAILED: {}\n  actual written to {}\n  {}", key, problem, r.actual_path,
-                            kUpdateHint);
+    r.message = fmt::format("golden '{}' FAILED: {}\n  actual:   {}\n  index:    {}\n  {}", key, problem, r.actual_path,
+                            r.index_path, kUpdateHint);
     return r;
   }
 

@@ -60,6 +60,9 @@ TEST_F(Golden, MissingBaselineFailsWithInstructions) {
   EXPECT_FALSE(r.passed);
   EXPECT_TRUE(contains(r.message, "no baseline")) << r.message;
   EXPECT_TRUE(contains(r.message, "GLOBALSWARM_UPDATE_GOLDEN=1 ctest -L golden")) << r.message;
+  // The message names the files written for it.
+  EXPECT_TRUE(contains(r.message, opt_.out_dir + "/frames/start.actual.png")) << r.message;
+  EXPECT_TRUE(contains(r.message, opt_.out_dir + "/index.html")) << r.message;
   EXPECT_TRUE(fs::exists(opt_.out_dir + "/frames/start.actual.png"));
   EXPECT_TRUE(contains(gs::read_file(opt_.out_dir + "/index.html"), "frames/start"));
 }
