@@ -69,6 +69,7 @@ add_subdirectory(fit)
 add_subdirectory(hardware)
 add_subdirectory(reports)
 add_subdirectory(tests)
+add_subdirectory(tests/fuzz)
 
 # The one command-line binary. Each module contributes its commands through an OBJECT
 # library (gs_<module>_cli) whose static registrars add them to core's registry.
