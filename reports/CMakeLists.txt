@@ -81,3 +81,6 @@ set_tests_properties(reports_report_browser PROPERTIES
 # The report's wall time, full and --quick, against issue 4's targets (180 s, 60 s).
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/report_bench.cpp)
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_report)
+
+# The plots of `globalswarm sweep` (sweep_plots.cpp, registered as a core/sweep ResultWriter).
+gs_add_test(reports_sweep_plots_test SOURCES sweep_plots_test.cpp sweep_plots.cpp LIBS gs_reports)
