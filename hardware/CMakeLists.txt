@@ -68,5 +68,5 @@ add_dependencies(hardware_validate_test globalswarm)
 
 # The bad-input catalogue (issue 9) of the tracker stream and the firmware's replies.
 gs_add_test(hardware_bad_input_test
-  SOURCES tracker_bad_input_test.cpp
-  LIBS gs_hardware)
+  SOURCES tracker_bad_input_test.cpp light_rig_bad_input_test.cpp
+  LIBS gs_hardware util)

@@ -16,6 +16,23 @@ using Clock = std::chrono::steady_clock;
 
 bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
 
+// A received line for an error message: control and non-ASCII bytes as \xNN, at most 60 bytes.
+std::string printable(const std::string& line) {
+  std::string o;
+  for (std::size_t i = 0; i < line.size() && o.size() < 60; ++i) {
+    const unsigned char c = static_cast<unsigned char>(line[i]);
+    if (c < 0x20 || c >= 0x7f) {
+      static const char* hex = "0123456789abcdef";
+      o += "\\x";
+      o += hex[c >> 4];
+      o += hex[c & 15];
+    } else {
+      o += char(c);
+    }
+  }
+  return o + (line.size() > 60 ? "..." : "");
+}
+
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 }  // namespace
@@ -64,6 +81,7 @@ void LightRig::open_and_sync(double ready_wait_s) {
   port_.reset();
   port_ = std::make_unique<SerialPort>(path_, opt_.baud);
   ready_line_.clear();
+  last_stray_.clear();
   // An Uno resets when the port opens and says READY once its bootloader is done.
   const auto t_open = Clock::now();
   bool synced = false;
@@ -81,6 +99,8 @@ void LightRig::open_and_sync(double ready_wait_s) {
     if (starts_with(line, GSL_READY_PREFIX)) {
       ready_line_ = line;
       synced = true;
+    } else {
+      last_stray_ = line;
     }
   }
   if (!synced) {  // a board that did not reset (or a pseudo-terminal): ping it
@@ -97,7 +117,8 @@ void LightRig::open_and_sync(double ready_wait_s) {
     port_.reset();
     throw gs::Error("serial port '" + path_ + "': the light firmware does not answer (no READY within " +
                     std::to_string(ready_wait_s).substr(0, 4) + " s, no PONG to " +
-                    std::to_string(opt_.retries + 1) + " pings)");
+                    std::to_string(opt_.retries + 1) + " pings)" +
+                    (last_stray_.empty() ? std::string() : "; the last line it sent: '" + printable(last_stray_) + "'"));
   }
   connected_ = true;
   need_restore_ = false;
@@ -133,8 +154,10 @@ LightRig::Result LightRig::transact_once(const std::string& cmd, std::uint32_t s
       need_restore_ = true;
       ++stats_.unsolicited;
     } else if (starts_with(line, "ERR")) {
+      last_stray_ = line;
       return Result::kFailed;  // our line arrived garbled: send it again
     } else {
+      last_stray_ = line;
       ++stats_.unsolicited;  // a late acknowledgement of an earlier attempt
     }
   }
@@ -214,7 +237,8 @@ void LightRig::command(char what, const Make& make, const Match& match, std::str
                                 "': the firmware answers pings (PONG) but does not acknowledge light commands (no "
                                 "OK to 'L' after " +
                                 std::to_string(opt_.retries + 2) +
-                                " attempts): not the globalswarm-lights firmware, or a damaged one";
+                                " attempts): not the globalswarm-lights firmware, or a damaged one" +
+                                (last_stray_.empty() ? std::string() : "; the last line it sent: '" + printable(last_stray_) + "'");
         emit(RigEvent::Kind::kError, msg);
         throw gs::Error(msg);
       }
@@ -261,8 +285,8 @@ std::uint8_t LightRig::query() {
           [](const std::string& l, std::uint32_t) { return starts_with(l, "STATE "); }, &reply, false);
   try {
     return parse_mask_value(reply.substr(6));
-  } catch (const gs::Error&) {
-    throw gs::Error("light rig on '" + path_ + "': bad reply '" + reply + "'");
+  } catch (const gs::Error& e) {
+    throw gs::Error("light rig on '" + path_ + "': bad reply '" + printable(reply) + "': field 'mask': " + e.what());
   }
 }
 

@@ -137,6 +137,7 @@ class LightRig {
   std::uint32_t seq_ = 0;
   bool need_restore_ = false;
   bool refuses_l_ = false;  // the board answered PONG but not L: no reconnect, no keep-alive
+  std::string last_stray_;  // the last line that was no expected reply (for error messages)
   std::chrono::steady_clock::time_point last_ack_;
   RigStats stats_;
   std::atomic<std::uint8_t> mask_{0};
