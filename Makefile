@@ -57,7 +57,8 @@ golden-update: build
 # test runs chromium. Tests that start the globalswarm binary use the ASan one of $(ASAN_DIR).
 ASAN_DIR     ?= build-asan
 SAN_ENV      := ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0:print_stacktrace=1:strict_string_checks=1:detect_stack_use_after_return=1 \
-                UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+                UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+                LSAN_OPTIONS=suppressions=$(CURDIR)/tests/fuzz/lsan_suppressions.txt:print_suppressions=0
 sanitize: deps
 	@[ -f $(ASAN_DIR)/CMakeCache.txt ] || $(CMAKE) -S . -B $(ASAN_DIR) -DCMAKE_BUILD_TYPE=Debug -DGS_SANITIZE=ON $(CMAKE_FLAGS)
 	$(CMAKE) --build $(ASAN_DIR) -j $(JOBS)
