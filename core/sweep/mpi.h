@@ -10,9 +10,10 @@
 // Protocol (all messages to or from rank 0; only each rank's main thread calls MPI, so
 // MPI_THREAD_FUNNELED suffices):
 //   worker -> 0  HELLO  int: the worker's number of run slots (its --jobs threads)
-//   0 -> worker  WORK   one uint64 run index, in reply to HELLO (one per slot) or RESULT
+//   0 -> worker  WORK   one uint64 run index, in reply to HELLO (two per slot: one run in
+//                       flight and the next one queued) or to RESULT
 //   worker -> 0  RESULT the run's journal payload (chars)
-//   0 -> worker  STOP   empty, in reply when no run is left; a worker ends after one per slot
+//   0 -> worker  STOP   empty, in reply when no run is left; a worker ends after two per slot
 // Rank 0 polls with MPI_Iprobe and short sleeps: blocking probes busy-spin a core in Open MPI.
 #pragma once
 

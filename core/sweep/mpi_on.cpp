@@ -24,6 +24,11 @@ constexpr int kHello = 1, kWork = 2, kResult = 3, kStop = 4;
 // enough that a waiting rank uses almost no CPU (it shares the cores with the workers).
 constexpr auto kPollSleep = std::chrono::microseconds(50);
 
+// Runs in flight per worker slot: the next index is already there when a run ends, so a worker
+// never waits for the round trip to rank 0 (on a busy machine each wake-up of a sleeping
+// process can take milliseconds). Costs at most one run of imbalance per slot at the end.
+constexpr int kDepth = 2;
+
 void check(int rc, const char* what) {
   if (rc != MPI_SUCCESS) throw Error(fmt::format("MPI: {} failed (code {})", what, rc));
 }
@@ -93,8 +98,8 @@ void coordinate(const std::vector<std::size_t>& pending, const ResultFn& on_resu
       int n = 0;
       check(MPI_Recv(&n, 1, MPI_INT, st.MPI_SOURCE, kHello, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv");
       ++hellos;
-      slots += n;
-      for (int k = 0; k < n; ++k) reply(st.MPI_SOURCE);
+      slots += long(n) * kDepth;
+      for (int k = 0; k < n * kDepth; ++k) reply(st.MPI_SOURCE);
     } else if (st.MPI_TAG == kResult) {
       int len = 0;
       MPI_Get_count(&st, MPI_CHAR, &len);
@@ -113,21 +118,30 @@ void coordinate(const std::vector<std::size_t>& pending, const ResultFn& on_resu
 void work_inline(const RunFn& fn, const std::string& worker_name) {
   const int one = 1;
   check(MPI_Send(&one, 1, MPI_INT, 0, kHello, MPI_COMM_WORLD), "MPI_Send");
-  for (;;) {
-    MPI_Status st;
-    int flag = 0;
-    MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
-    if (!flag) {
-      std::this_thread::sleep_for(kPollSleep);
+  std::deque<std::size_t> queue;
+  int stops = 0;
+  while (stops < kDepth || !queue.empty()) {
+    for (;;) {  // take every message that is there
+      MPI_Status st;
+      int flag = 0;
+      MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+      if (!flag) break;
+      if (st.MPI_TAG == kWork) {
+        std::uint64_t i = 0;
+        check(MPI_Recv(&i, 1, MPI_UINT64_T, 0, kWork, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv");
+        queue.push_back(std::size_t(i));
+      } else {
+        check(MPI_Recv(nullptr, 0, MPI_UINT64_T, 0, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv");
+        ++stops;
+      }
+    }
+    if (queue.empty()) {
+      if (stops < kDepth) std::this_thread::sleep_for(kPollSleep);
       continue;
     }
-    if (st.MPI_TAG != kWork) {
-      check(MPI_Recv(nullptr, 0, MPI_UINT64_T, 0, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv");
-      return;
-    }
-    std::uint64_t i = 0;
-    check(MPI_Recv(&i, 1, MPI_UINT64_T, 0, kWork, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv");
-    const std::string p = fn(std::size_t(i), worker_name);
+    const std::size_t i = queue.front();
+    queue.pop_front();
+    const std::string p = fn(i, worker_name);
     check(MPI_Send(p.data(), int(p.size()), MPI_CHAR, 0, kResult, MPI_COMM_WORLD), "MPI_Send");
   }
 }
@@ -160,7 +174,7 @@ void work(int slots, const RunFn& fn, const std::string& worker_name) {
     });
   check(MPI_Send(&slots, 1, MPI_INT, 0, kHello, MPI_COMM_WORLD), "MPI_Send");
   int stops = 0;
-  while (stops < slots) {
+  while (stops < slots * kDepth) {
     bool idle = true;
     MPI_Status st;
     int flag = 0;
