@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
-// Fitting 100 robots x 10 minutes at 10 Hz (target: under 30 s). The recording is simulated once
-// (its cost is not timed); the benchmark times fit_recording on it.
+// Fitting 100 robots x 10 minutes at 10 Hz (target: under 30 s), free motion only and with a pushed
+// object (both stages). Each recording is simulated once (not timed); the benchmarks time
+// fit_recording on it.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "core/run.h"
@@ -51,5 +53,87 @@ void BM_Fit100Robots10Minutes(benchmark::State& state) {
   state.counters["detections"] = double(rec.robots.size());
 }
 BENCHMARK(BM_Fit100Robots10Minutes)->Unit(benchmark::kSecond)->Iterations(1);
+
+// Both stages: 94 robots in a 10-column pack push a 50 x 4 cm slat (0.3 friction) east in the E
+// phases of an E, N, W, S program (about 8 cm in 10 minutes), and 6 robots along the south edge,
+// simulated apart and merged (ids 100..105), give stage 1 its free motion. The counter `mu` is
+// the fitted friction (truth 0.3): first measured 0.52, with 252 s wall / 49.6 s CPU at load 12,
+// so with a dense pack stage 2 is neither within the 30 s target nor unbiased (see fit/README.md).
+gs::Scenario push_scenario() {
+  gs::Scenario s = gs::load_scenario("kilobot");
+  s.object.kind = gs::ObjectKind::rectangle;
+  s.object.length_m = 0.5;
+  s.object.width_m = 0.04;
+  s.object.x_m = 0.74;
+  s.object.y_m = 0.6;
+  s.object.theta_rad = gs::kPi / 2;
+  s.object.density_kg_m2 = 0.05;
+  s.physics.object_contact = gs::ObjectContact::coulomb;
+  s.physics.object_ground_friction = 0.3;
+  return s;
+}
+
+gs::Recording record(gs::Scenario s, const std::string& name) {
+  s.kilobot.program_masks = {4, 1, 64, 16};
+  s.kilobot.program_period_s = 5.0;
+  s.kilobot.heading_noise_rad = 0.1;
+  s.run.duration_s = 600;
+  gs::RecordOptions ro;
+  ro.dir = (std::filesystem::temp_directory_path() / name).string();
+  ro.noise_m = 0.002;
+  ro.dropout = 0.05;
+  ro.outliers = 0.01;
+  ro.object_noise_m = 0.001;
+  auto obs = gs::make_recorder(s, ro);
+  gs::RunOptions o;
+  o.quiet = true;
+  o.observers.push_back(obs.get());
+  gs::run_scenario(s, o);
+  return gs::read_recording(ro.dir);
+}
+
+const gs::Recording& push_recording() {
+  static const gs::Recording rec = [] {
+    gs::Scenario s = push_scenario();
+    s.robots.count = 94;
+    s.robots.layout = gs::Layout::grid;
+    s.robots.grid_x0_m = 0.3;
+    s.robots.grid_y0_m = 0.4;
+    s.robots.grid_columns = 10;
+    s.robots.grid_pitch_m = 0.04;
+    gs::Recording r = record(s, "gs_fit_bench_push");
+    gs::Scenario f = gs::load_scenario("kilobot");
+    f.robots.count = 6;
+    f.robots.layout = gs::Layout::grid;
+    f.robots.grid_x0_m = 0.15;
+    f.robots.grid_y0_m = 0.15;
+    f.robots.grid_columns = 6;
+    f.robots.grid_pitch_m = 0.15;
+    for (auto d : record(f, "gs_fit_bench_push_free").robots) {
+      d.id += 100;
+      r.robots.push_back(d);
+    }
+    std::stable_sort(r.robots.begin(), r.robots.end(),
+                     [](const gs::Detection& a, const gs::Detection& b) { return a.t_s < b.t_s; });
+    return r;
+  }();
+  return rec;
+}
+
+void BM_Fit100Robots10MinutesWithObject(benchmark::State& state) {
+  const auto& rec = push_recording();
+  const gs::Scenario base = push_scenario();
+  gs::fit::FitOptions opt;
+  opt.threads = 2;
+  for (auto _ : state) {
+    auto r = gs::fit::fit_recording(rec, base, opt);
+    benchmark::DoNotOptimize(r.calibration.ground_friction.value);
+    state.counters["samples"] = double(r.calibration.samples);
+    state.counters["object_samples"] = double(r.calibration.object_samples);
+    state.counters["mu"] = r.calibration.ground_friction.value.value_or(-1);
+  }
+  state.counters["detections"] = double(rec.robots.size());
+}
+BENCHMARK(BM_Fit100Robots10MinutesWithObject)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
