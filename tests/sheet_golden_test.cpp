@@ -78,9 +78,12 @@ TEST(SheetGolden, Fig7NaiveVersusPerpendicular) {
 // Fig. 9: the stages of pose control (Alg. 2): approach, regather, following the final line.
 TEST(SheetGolden, Fig9PoseStages) {
   std::vector<std::string> modes;
-  const auto t = tiles("pose", {0, 20, 40, 60}, "", &modes);
-  EXPECT_NE(std::find(modes.begin(), modes.end(), "follow"), modes.end()) << "no tile shows the follow stage";
-  check_sheet("fig9", t, 0, "globalswarm render RUN(pose) --sheet 0,20,40,60");
+  // The stages of Alg. 2 in the preset's run: start, phase 1 (push to the final line), the quarter
+  // turn at the switch, phase 2 (along the final line), done.
+  const auto t = tiles("pose", {0, 12, 22, 52, 90}, "", &modes);
+  for (const char* stage : {"approach", "orient", "follow", "done"})
+    EXPECT_NE(std::find(modes.begin(), modes.end(), stage), modes.end()) << "no tile shows the " << stage << " stage";
+  check_sheet("fig9", t, 0, "globalswarm render RUN(pose) --sheet 0,12,22,52,90");
 }
 
 }  // namespace
