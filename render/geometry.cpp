@@ -188,7 +188,10 @@ std::vector<Vertex> build_geometry(const Scene& scene, const ViewSettings& view,
   for (const Robot& r : scene.robots) {
     g.disc({t.px(r.x_m), t.py(r.y_m)}, std::max(0.75, r.radius_m * s), colour(r.contact ? pal.robot_contact : pal.robot));
   }
-  const double marker_px = std::max(3.0, 0.25 * s);
+  // Markers are 0.25 m across on the paper's 20-75 m workspaces; on the 1.5 m rig that would cover
+  // a fifth of the table, so they are capped at 1.5 % of the image height (unchanged for the paper's
+  // scenes at 640x360 and 1280x720).
+  const double marker_px = std::max(3.0, std::min(0.25 * s, 0.015 * view.height_px));
   if (scene.swarm) {
     const SwarmStats& st = *scene.swarm;
     const EllipseAxes e = covariance_ellipse(st, view.ellipse_sigma);

@@ -57,6 +57,7 @@ RunTable table_from_rows(const std::vector<TrajectoryRow>& rows) {
   t.add("line_c", col([&](const TrajectoryRow& r) { return r.has_line ? r.line.c : nan; }));
   t.add("vmean_x_mps", col([](const TrajectoryRow& r) { return r.swarm.mean_velocity_mps.x; }));
   t.add("vmean_y_mps", col([](const TrajectoryRow& r) { return r.swarm.mean_velocity_mps.y; }));
+  t.add("light_mask", col([&](const TrajectoryRow& r) { return r.light_mask >= 0 ? double(r.light_mask) : nan; }));
   add_derived_columns(t);
   return t;
 }
