@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,9 @@ std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), {}};
 }
+
+// The test's name shows the target, not the struct's bytes.
+void PrintTo(const Target& t, std::ostream* os) { *os << t.name; }
 
 class FuzzReplay : public ::testing::TestWithParam<Target> {};
 
