@@ -13,6 +13,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <cstring>
 #include <thread>
 
@@ -150,7 +151,12 @@ void TrackerSource::complete_current() {
   if (!have_current_) return;
   if (have_emitted_ && opt_.expected_period_s > 0) {
     const double dt = current_.t_s - last_emitted_t_;
-    if (dt > 1.5 * opt_.expected_period_s) stats_.gaps += long(std::lround(dt / opt_.expected_period_s)) - 1;
+    if (dt > 1.5 * opt_.expected_period_s) {
+      // Saturating: a clock that jumps by 1e300 s must not overflow the counter (fuzz finding).
+      const double missing = std::round(dt / opt_.expected_period_s) - 1;
+      const long room = std::numeric_limits<long>::max() - stats_.gaps;
+      stats_.gaps += missing >= double(room) ? room : long(missing);
+    }
   }
   current_.received_s = now();
   last_emitted_t_ = current_.t_s;
