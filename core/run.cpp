@@ -11,7 +11,6 @@
 #include "core/atomic_file.h"
 #include "core/outcome.h"
 #include "core/progress.h"
-#include "core/sanity.h"
 
 namespace gs {
 
@@ -72,7 +71,8 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
 
   World w(s);
   auto record = [&] {
-    check_world(w);  // NaN or escaped bodies stop the run before anything is committed
+    // World::step() stops with gs::Error on NaN or escaped bodies (core/sanity.h), before
+    // anything is committed.
     const TrajectoryRow row = trajectory_row(w);
     outcome.observe(row);
     if (w.step_index() % s.run.log_every == 0) {

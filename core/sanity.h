@@ -4,7 +4,7 @@
 //
 // Why it exists: Box2D does not report instability. A gain that is too high, a time step that is
 // too long or a pile-up pressed through a wall gives NaN positions or bodies flying through the
-// walls, and every row written after that is garbage. run_scenario() calls check_world() after
+// walls, and every row written after that is garbage. World calls check_world() after
 // every step; the error names the step, the simulated time, the body and the offending value,
 // and, because the run's files are only committed at the end, nothing is written under a final
 // name.

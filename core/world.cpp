@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/kilobot.h"
+#include "core/sanity.h"
 #include "core/stats.h"
 
 namespace gs {
@@ -82,6 +83,7 @@ World::World(const Scenario& s, const std::vector<Vec2>& starts, const std::vect
   vel_.resize(starts.size());
   measure();
   control_and_apply();
+  check_world(*this);
 }
 
 Vec2 World::torque_origin() const {
@@ -93,8 +95,8 @@ void World::step() {
   phys_.step();
   ++step_;
   measure();
-  check_sane();
   control_and_apply();
+  check_world(*this);  // NaN or escaped bodies stop every user of World (core/sanity.h)
 }
 
 void World::measure() {
@@ -160,22 +162,6 @@ void World::apply_lights() {
     }
     phys_.apply_robot_force(i, drive_N_ * d);
   }
-}
-
-void World::check_sane() const {
-  const auto& w = sc_.workspace;
-  const double margin = 1.0;
-  auto outside = [&](Vec2 p) {
-    return !(p.x >= -margin && p.y >= -margin && p.x <= w.width_m + margin && p.y <= w.height_m + margin);
-  };
-  for (std::size_t i = 0; i < pos_.size(); ++i)
-    if (outside(pos_[i]))  // also catches NaN
-      throw Error(fmt::format("step {}: robot {} left the workspace (at {}, {} m); the simulation is unstable "
-                              "(try a smaller physics.dt_s or smaller gains)",
-                              step_, i, pos_[i].x, pos_[i].y));
-  if (meas_.has_object && (outside(meas_.object.position()) || !std::isfinite(meas_.object.theta_rad)))
-    throw Error(fmt::format("step {}: the object left the workspace or became NaN (at {}, {} m)", step_,
-                            meas_.object.x_m, meas_.object.y_m));
 }
 
 }  // namespace gs

@@ -73,7 +73,6 @@ class World {
   void measure();
   void control_and_apply();
   void apply_lights();
-  void check_sane() const;
 
   Scenario sc_;
   Physics phys_;
