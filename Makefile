@@ -89,7 +89,7 @@ fuzz: deps
 	  rc=0; $(FUZZ_ENV) nice -n $(FUZZ_NICE) $(FUZZ_DIR)/fuzz/$(t)_fuzz $$work -max_total_time=$(FUZZ_SECONDS) -timeout=10 \
 	    -rss_limit_mb=2048 -max_len=$(call fuzz_maxlen,$(t)) -artifact_prefix=$$out/ -print_final_stats=1 \
 	    >$$log 2>&1 || rc=$$?; \
-	  grep -E '^#[0-9]+ +DONE|^(==[0-9]+==)?ERROR|^SUMMARY|stat::(number_of_executed_units|average_exec_per_sec|peak_rss)' $$log || true; \
+	  grep -E '^#[0-9]+[[:space:]]+DONE|^(==[0-9]+==)?ERROR|^SUMMARY|stat::(number_of_executed_units|average_exec_per_sec|peak_rss)' $$log || true; \
 	  [ $$rc = 0 ] || { echo "fuzz $(t): FINDING (exit $$rc): $$log, $$out/"; exit 1; }; )
 
 clean:
