@@ -261,13 +261,15 @@ TEST(KillTest, RunNeverLeavesAHalfWrittenFile) {
 }
 
 // `sweep` killed at several moments; each next start resumes (--resume once a journal exists),
-// and the last one finishes with every run in runs.csv.
+// and the last one finishes with every run in runs.csv. The kills' moments add up to at most 7 s
+// of work, so the sweep is sized well beyond that on an idle machine: 72 door runs of 10 s, about
+// 20 s of CPU (with 24 runs of 3 s an idle machine finished before the last kills).
 TEST(KillTest, SweepNeverLeavesAHalfWrittenFileAndResumes) {
   const std::string dir = scratch("sweep");
   const std::string file = scratch("sweep_def") + "/door_kill.toml";
   write_file_atomic(file,
-                    "[sweep]\nname = \"door_kill\"\nscenario = \"door\"\noverrides = [\"run.duration_s=3\"]\n"
-                    "seed = 3\nseeds = 4\n[[parameter]]\nkey = \"controller.C\"\nvalues = [0.4, 0.6, 0.8, 1.0, 1.2, 1.4]\n"
+                    "[sweep]\nname = \"door_kill\"\nscenario = \"door\"\noverrides = [\"run.duration_s=10\"]\n"
+                    "seed = 3\nseeds = 12\n[[parameter]]\nkey = \"controller.C\"\nvalues = [0.4, 0.6, 0.8, 1.0, 1.2, 1.4]\n"
                     "[outputs]\nsummary = [\"outcome.rotation_deg\"]\ntrajectory = true\n");
   auto args = [&] {
     std::vector<std::string> a = {kBinary, "sweep", file, "--out", dir, "--jobs", "2", "--quiet"};
@@ -287,7 +289,7 @@ TEST(KillTest, SweepNeverLeavesAHalfWrittenFileAndResumes) {
   CsvReader runs(dir + "/runs.csv");
   long rows = 0;
   while (runs.next()) ++rows;
-  EXPECT_EQ(rows, 24);
+  EXPECT_EQ(rows, 72);
   for (const char* f : {"aggregate.csv", "sweep.toml", "base_scenario.toml"}) EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
 }
 
