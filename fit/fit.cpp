@@ -16,6 +16,23 @@
 namespace gs::fit {
 namespace {
 
+// The simulator set up as the recording's rig: its table as the workspace (no inset), its lights,
+// robot radius and object size, kilobots driven by the lights with damped dynamics.
+void use_recorded_rig(const Recording& rec, Scenario& s) {
+  s.workspace.width_m = rec.rig.rig.table_width_m;
+  s.workspace.height_m = rec.rig.rig.table_height_m;
+  s.workspace.wall_inset_m = 0;
+  s.rig = rec.rig.rig;
+  s.robots.radius_m = rec.rig.robot_radius_m;
+  if (rec.rig.object_length_m > 0) {
+    s.object.length_m = rec.rig.object_length_m;
+    s.object.width_m = rec.rig.object_width_m;
+  }
+  s.physics.input = RobotInput::lights;
+  s.physics.robot_dynamics = RobotDynamics::damped;
+}
+
+
 struct Track {
   std::vector<double> t, x, y;
 };
@@ -446,17 +463,7 @@ void stage2(const Recording& rec, const Scenario& base, const std::map<int, Trac
   WindowReplay rp;
   rp.sc = base;
   auto& s = rp.sc;
-  s.workspace.width_m = rec.rig.rig.table_width_m;
-  s.workspace.height_m = rec.rig.rig.table_height_m;
-  s.workspace.wall_inset_m = 0;
-  s.rig = rec.rig.rig;
-  s.robots.radius_m = rec.rig.robot_radius_m;
-  if (rec.rig.object_length_m > 0) {
-    s.object.length_m = rec.rig.object_length_m;
-    s.object.width_m = rec.rig.object_width_m;
-  }
-  s.physics.input = RobotInput::lights;
-  s.physics.robot_dynamics = RobotDynamics::damped;
+  use_recorded_rig(rec, s);
   s.physics.object_contact = ObjectContact::coulomb;
   s.kilobot.speed_mps = *cal.speed_mps.value;
   s.kilobot.response_time_s = *cal.response_time_s.value;
@@ -616,17 +623,7 @@ void stage2(const Recording& rec, const Scenario& base, const std::map<int, Trac
 // parameters (the object's friction too when it was identified), no heading noise.
 Scenario rig_scenario(const Recording& rec, const Scenario& base, const Calibration& cal) {
   Scenario s = base;
-  s.workspace.width_m = rec.rig.rig.table_width_m;
-  s.workspace.height_m = rec.rig.rig.table_height_m;
-  s.workspace.wall_inset_m = 0;
-  s.rig = rec.rig.rig;
-  s.robots.radius_m = rec.rig.robot_radius_m;
-  if (rec.rig.object_length_m > 0) {
-    s.object.length_m = rec.rig.object_length_m;
-    s.object.width_m = rec.rig.object_width_m;
-  }
-  s.physics.input = RobotInput::lights;
-  s.physics.robot_dynamics = RobotDynamics::damped;
+  use_recorded_rig(rec, s);
   if (cal.speed_mps.value) s.kilobot.speed_mps = *cal.speed_mps.value;
   if (cal.response_time_s.value) s.kilobot.response_time_s = *cal.response_time_s.value;
   if (cal.ground_friction.value) s.physics.object_ground_friction = *cal.ground_friction.value;
