@@ -224,9 +224,9 @@ void FakeFirmware::run() {
     }
     if (!timed_out && since(t0_) - last_valid >= opt_.timeout_s) {
       timed_out = true;
-      ++timeouts_;
       set_mask_locked(0);
       write_locked(out, gsl_format_timeout(out, sizeof out));
+      ++timeouts_;  // last: a test that sees the count must also see the lights off
     }
     if (hup || mute_.load()) {  // poll() returns at once on a hung-up pty: do not spin
       lk.unlock();
