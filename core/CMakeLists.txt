@@ -18,6 +18,7 @@ add_library(gs_core STATIC
   progress.cpp
   cli/registry.cpp
   scenario_io.cpp
+  toml_parse.cpp
   ${GS_BUILTIN_CPP}
   kilobot.cpp
   physics.cpp
@@ -58,10 +59,14 @@ gs_add_test(core_kilobot_test
   LIBS gs_core)
 
 # The bad-input catalogue (issue 9): one table-driven test per input kind, beside its parser,
-# and the simulation's watch on itself.
+# and the simulation's watch on itself. gs_test_support is the catalogues' shared harness
+# (core/testing/bad_input.h), linked by every *_bad_input_test.
+add_library(gs_test_support STATIC testing/bad_input.cpp)
+target_link_libraries(gs_test_support PUBLIC gs_core GTest::gtest)
 gs_add_test(core_bad_input_test
   SOURCES scenario_bad_input_test.cpp recording_bad_input_test.cpp calibration_bad_input_test.cpp sanity_test.cpp
-  LIBS gs_core)
+          toml_parse_test.cpp
+  LIBS gs_core gs_test_support)
 
 # Interrupted work (issue 9): run and report killed with SIGKILL leave no half-written file.
 gs_add_test(core_kill_test

@@ -1,66 +1,33 @@
 // SPDX-License-Identifier: MIT
 // The bad-input catalogue for calibration.toml (issue 9): every malformed file is refused by
 // read_calibration() with gs::Error naming the file, the line, the key and the reason.
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-#include <random>
+#include <cstdio>
 #include <string>
 #include <vector>
 
 #include "core/calibration.h"
 #include "core/error.h"
+#include "core/testing/bad_input.h"
 
 namespace gs {
 namespace {
 
-namespace fs = std::filesystem;
+using test::garbage;
 
 const char* kGood =
     "[robot]\nspeed_mps = 0.01\nspeed_mps_sd = 0.001\nresponse_time_s = 0.5\n"
     "[object]\nground_friction = 0.3\n[fit]\nresidual_rms_m = 0.002\nsamples = 100\nsegments = 4\n";
 
-struct Case {
-  const char* name;
-  std::string text;
-  std::vector<std::string> expected;  // "@" = the file's path
-};
-
-std::string write(const std::string& name, const std::string& text) {
-  const auto dir = fs::path(testing::TempDir()) / ("gs_calbad_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const std::string path = (dir / (name + std::string(".toml"))).string();
-  std::ofstream(path, std::ios::binary) << text;
-  return path;
+const std::string& dir() {
+  static const std::string d = test::temp_dir("calbad");
+  return d;
 }
 
-std::string garbage(std::size_t n, bool with_nul, unsigned seed) {
-  std::mt19937 g(seed);
-  std::string s(n, ' ');
-  for (auto& c : s) {
-    c = char(g() & 0xff);
-    if (!with_nul && c == 0) c = char(0xfe);
-  }
-  if (with_nul) s[7] = '\0';
-  return s;
-}
+std::string write(const std::string& name, const std::string& text) { return test::put(dir() + "/" + name + ".toml", text); }
 
-void expect_refused(const std::string& path, const std::vector<std::string>& expected, const char* name) {
-  try {
-    read_calibration(path);
-    ADD_FAILURE() << name << ": accepted";
-  } catch (const Error& e) {
-    const std::string what = e.what();
-    for (std::string f : expected) {
-      if (f.rfind("@", 0) == 0) f = path + f.substr(1);
-      EXPECT_NE(what.find(f), std::string::npos) << name << ": '" << f << "' not in: " << what;
-    }
-  }
-}
+void load(const std::string& path) { read_calibration(path); }
 
 TEST(CalibrationBadInput, Catalogue) {
   {
@@ -70,7 +37,7 @@ TEST(CalibrationBadInput, Catalogue) {
     EXPECT_EQ(c.samples, 100);
   }
   const std::string good(kGood);
-  const std::vector<Case> cases = {
+  const std::vector<test::BadInput> cases = {
       // truncated
       {"truncated_value", "[robot]\nspeed_mps = 0.01\nresponse_time_s = ", {"@:3:"}},
       {"truncated_header", "[robot]\nspeed_mps = 0.01\n[obj", {"@:3:"}},
@@ -98,21 +65,20 @@ TEST(CalibrationBadInput, Catalogue) {
       // duplicates
       {"duplicate_key", "[robot]\nspeed_mps = 0.01\nspeed_mps = 0.02\n", {"@:3:", "speed_mps"}},
       // binary garbage, nothing to apply, empty
-      {"garbage_nul", garbage(3000, true, 7), {"@:1:", "NUL byte"}},
-      {"garbage", garbage(3000, false, 8), {"@:"}},
+      {"garbage_nul", garbage(3000, 7, 7), {"@:1:", "NUL byte"}},
+      {"garbage", garbage(3000, 8), {"@:"}},
       {"nothing_identified", "[robot]\nspeed_mps_status = \"not identifiable: no free motion\"\n", {"@:", "no identified value"}},
       {"empty", "", {"@:", "no identified value"}},
   };
-  for (const auto& c : cases) expect_refused(write(c.name, c.text), c.expected, c.name);
+  test::expect_all_refused(cases, dir(), ".toml", load);
 }
 
 TEST(CalibrationBadInput, HugeFileIsRefusedBeforeReading) {
-  const std::string path = write("sparse_1gb", "[robot]\nspeed_mps = 0.01\n# ");
-  ASSERT_EQ(::truncate(path.c_str(), off_t(1) << 30), 0);  // 1 GB, sparse
-  expect_refused(path, {"@", "larger than the 4194304 byte limit"}, "sparse_1gb");
-  fs::remove(path);
+  const std::string path = test::put_sparse(dir() + "/sparse_1gb.toml", "[robot]\nspeed_mps = 0.01\n# ", 1LL << 30);
+  test::expect_refused([&] { load(path); }, path, {"@", "larger than the 4194304 byte limit"}, "sparse_1gb");
+  std::remove(path.c_str());
   const std::string line = write("long_line", "[robot]\nspeed_mps = 0.01\nspeed_mps_status = \"" + std::string(5 << 20, 's') + "\"\n");
-  expect_refused(line, {"@", "larger than the 4194304 byte limit"}, "long_line");
+  test::expect_refused([&] { load(line); }, line, {"@", "larger than the 4194304 byte limit"}, "long_line");
 }
 
 }  // namespace

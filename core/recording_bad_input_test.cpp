@@ -8,18 +8,16 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <csignal>
-#include <thread>
 #include <filesystem>
-#include <fstream>
-#include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "core/error.h"
 #include "core/input_limits.h"
 #include "core/recording.h"
+#include "core/testing/bad_input.h"
 
 namespace gs {
 namespace {
@@ -31,32 +29,13 @@ const char* kLights = "t_s,mask\n0,1\n5,16\n";
 const char* kObject = "t_s,x_m,y_m,theta_rad\n0,0.7,0.6,0.1\n0.1,0.71,0.6,0.11\n";
 const char* kRig = "table_width_m = 1.5\ncamera_hz = 10\n";
 
-struct Case {
-  const char* name;
-  const char* file;                  // which file of the recording is replaced
-  std::string text;
-  std::vector<std::string> expected; // "@" stands for the replaced file's path
-};
-
-std::string garbage(std::size_t n, bool with_nul, unsigned seed) {
-  std::mt19937 g(seed);
-  std::string s(n, ' ');
-  for (auto& c : s) {
-    c = char(g() & 0xff);
-    if (!with_nul && c == 0) c = char(0xfe);
-  }
-  if (with_nul) s[n / 3] = '\0';
-  return s;
-}
-
-std::string put(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-  return path;
-}
+using test::garbage;
+using test::put;
 
 // A complete, valid recording folder named `name`.
 std::string folder(const std::string& name) {
-  const auto d = fs::path(testing::TempDir()) / ("gs_recbad_" + std::to_string(::getpid())) / name;
+  static const std::string root = test::temp_dir("recbad");
+  const auto d = fs::path(root) / name;
   fs::remove_all(d);
   fs::create_directories(d);
   put((d / "robots.csv").string(), kRobots);
@@ -68,18 +47,7 @@ std::string folder(const std::string& name) {
 
 void expect_refused(const std::string& dir, const std::string& file_path, const std::vector<std::string>& expected,
                     const std::string& name) {
-  const auto t0 = std::chrono::steady_clock::now();
-  try {
-    read_recording(dir);
-    ADD_FAILURE() << name << ": accepted";
-  } catch (const Error& e) {
-    const std::string what = e.what();
-    for (std::string f : expected) {
-      if (f.rfind("@", 0) == 0) f = file_path + f.substr(1);
-      EXPECT_NE(what.find(f), std::string::npos) << name << ": '" << f << "' not in: " << what;
-    }
-  }
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 10.0) << name;
+  test::expect_refused([&] { read_recording(dir); }, file_path, expected, name, 10.0);
 }
 
 // Lets a FIFO writer still waiting in open() go on (to EPIPE) if the reader never opened it.
@@ -97,7 +65,7 @@ std::string big_frame(int n) {
 }
 
 TEST(RecordingBadInput, Catalogue) {
-  const std::vector<Case> cases = {
+  const std::vector<test::BadInput> cases = {
       // the valid folder itself is read (checked below); every case breaks one file
       // truncated files
       {"robots_cut_in_row", "robots.csv", "t_s,id,x_m,y_m\n0,0,0.5,0.5\n0,1,0.6", {"@:3:", "cut off", "truncated"}},
@@ -147,10 +115,10 @@ TEST(RecordingBadInput, Catalogue) {
       {"rig_duplicate_key", "rig.toml", "camera_hz = 10\ncamera_hz = 12\n", {"@:2:", "camera_hz"}},
       // binary garbage
       {"robots_nul", "robots.csv", std::string("t_s,id,x_m,y_m\n0,0,0.5\0,0.5\n", 27), {"@:2:", "NUL byte"}},
-      {"robots_garbage", "robots.csv", garbage(5000, true, 3), {"@:"}},
-      {"lights_garbage", "lights.csv", garbage(5000, false, 4), {"@:1:", "missing column"}},
-      {"rig_garbage", "rig.toml", garbage(5000, true, 5), {"@:", "NUL byte"}},
-      {"rig_garbage_no_nul", "rig.toml", garbage(5000, false, 6), {"@:"}},
+      {"robots_garbage", "robots.csv", garbage(5000, 3, 5000 / 3), {"@:"}},
+      {"lights_garbage", "lights.csv", garbage(5000, 4), {"@:1:", "missing column"}},
+      {"rig_garbage", "rig.toml", garbage(5000, 5, 5000 / 3), {"@:", "NUL byte"}},
+      {"rig_garbage_no_nul", "rig.toml", garbage(5000, 6), {"@:"}},
       // empty files
       {"robots_empty", "robots.csv", "", {"@:", "empty file (no header line)"}},
       {"lights_empty", "lights.csv", "", {"@:", "empty file"}},
@@ -184,16 +152,8 @@ TEST(RecordingBadInput, HugeLinesAreRefusedWhileReading) {
     expect_refused(d, path, {path + ":1:", "line longer than 1048576 bytes"}, "long_header");
   }
   const std::string d = folder("sparse");
-  const std::string path = d + "/robots.csv";
-  {
-    const std::string head = "t_s,id,x_m,y_m\n0,0,0.5,";
-    int fd = ::open(path.c_str(), O_CREAT | O_TRUNC | O_WRONLY, 0644);
-    ASSERT_GE(fd, 0);
-    ASSERT_EQ(::write(fd, head.data(), head.size()), ssize_t(head.size()));
-    ASSERT_EQ(::lseek(fd, off_t(1) << 30, SEEK_SET), off_t(1) << 30);  // a hole: 1 GB of NUL bytes
-    ASSERT_EQ(::write(fd, "1\n", 2), 2);
-    ::close(fd);
-  }
+  // A hole of 1 GB of NUL bytes between the row's start and its end.
+  const std::string path = test::put_sparse(d + "/robots.csv", "t_s,id,x_m,y_m\n0,0,0.5,", (1LL << 30) + 2, "1\n");
   expect_refused(d, path, {path + ":2:", "NUL byte"}, "sparse_nul");
   // 1 GB of printable text cannot be made sparse: a FIFO that a writer fills lazily stands in
   // for it. The reader must stop at its limit, not wait for the end (nor hold it in memory).

@@ -2,83 +2,52 @@
 // The bad-input catalogue for scenario TOML (issue 9): every malformed input below must be
 // refused with gs::Error whose message holds the file name, the line, the field and the reason.
 // A second table holds the bounds that keep Box2D in its working range.
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
 #include "core/input_limits.h"
 #include "core/scenario.h"
+#include "core/testing/bad_input.h"
 
 namespace gs {
 namespace {
 
-namespace fs = std::filesystem;
+using test::garbage;
 
-struct Case {
-  const char* name;
-  std::string text;                    // the file's content
-  std::vector<std::string> expected;   // substrings of the message ("@" stands for the file's path)
-};
-
-std::string tmp_dir() {
-  static const std::string d = [] {
-    auto p = fs::temp_directory_path() / ("gs_scenario_bad_" + std::to_string(::getpid()));
-    fs::create_directories(p);
-    return p.string();
-  }();
+const std::string& dir() {
+  static const std::string d = test::temp_dir("scenario_bad");
   return d;
 }
 
-std::string write(const std::string& name, const std::string& text) {
-  const std::string path = tmp_dir() + "/" + name + ".toml";
-  std::ofstream(path, std::ios::binary) << text;
-  return path;
-}
+void load(const std::string& path) { load_scenario_file(path); }
 
-// Loads the file and checks the message; the run must also be quick (no hang on bad input).
-void expect_refused(const std::string& path, const std::vector<std::string>& expected, const char* name) {
-  const auto t0 = std::chrono::steady_clock::now();
-  try {
-    load_scenario_file(path);
-    ADD_FAILURE() << name << ": accepted";
-  } catch (const Error& e) {
-    const std::string what = e.what();
-    for (std::string f : expected) {
-      if (f.rfind("@", 0) == 0) f = path + f.substr(1);
-      EXPECT_NE(what.find(f), std::string::npos) << name << ": '" << f << "' not in: " << what;
-    }
-  }
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0) << name;
-}
-
-std::string garbage(std::size_t n, bool with_nul, unsigned seed) {
-  std::mt19937 g(seed);
-  std::string s(n, ' ');
-  for (auto& c : s) {
-    c = char(g() & 0xff);
-    if (!with_nul && c == 0) c = char(0xfe);
-  }
-  if (with_nul) s[n / 2] = '\0';
-  return s;
+void expect_all_refused(const std::vector<test::BadInput>& cases) {
+  test::expect_all_refused(cases, dir(), ".toml", load);
 }
 
 TEST(ScenarioBadInput, Catalogue) {
-  const std::vector<Case> cases = {
+  const std::vector<test::BadInput> cases = {
       // truncated files
-      {"truncated_in_string", "[scenario]\nname = \"do", {"@:2:", "string"}},
-      {"truncated_after_equals", "[robots]\ncount = 12\nradius_m =", {"@:3:"}},
-      {"truncated_in_header", "[robots]\ncount = 12\n[contr", {"@:3:"}},
-      {"truncated_in_array", "[controller]\ntargets_rad = [1.0, 2.", {"@:2:"}},
+      {"truncated_in_string", "[scenario]\nname = \"do", {"@:2: field 'scenario.name': ", "string"}},
+      {"truncated_after_equals", "[robots]\ncount = 12\nradius_m =", {"@:3: field 'robots.radius_m': "}},
+      {"truncated_in_header", "[robots]\ncount = 12\n[contr", {"@:3: field 'contr': "}},
+      {"truncated_in_array", "[controller]\ntargets_rad = [1.0, 2.", {"@:2: field 'controller.targets_rad': "}},
+      {"truncated_before_equals", "[robots]\ncount = 12\nradius_m", {"@:3: field 'robots.radius_m': "}},
+      // syntax errors name the key on the line, the key whose multi-line value the line
+      // continues, or the table the line belongs to
+      {"bad_number", "[robots]\n\ncount = 12x\n", {"@:3: field 'robots.count': "}},
+      {"bad_in_multiline_array", "[controller]\ntargets_rad = [\n  1.0, # first\n  2.0.5,\n]\n",
+       {"@:4: field 'controller.targets_rad': "}},
+      {"dotted_key", "robots.count = 12\nrobots.radius_m = 0..2\n", {"@:2: field 'robots.radius_m': "}},
+      {"quoted_key", "[physics]\n\"dt_s\" = 1e\n", {"@:2: field 'physics.dt_s': "}},
+      {"no_key_on_line", "[robots]\ncount = 12\n= 0.2\n", {"@:3: field 'robots': "}},
+      {"stray_word", "[object]\nlength_m = 2.0\nrectangle\n", {"@:3: field 'object.rectangle': "}},
+      {"after_multiline_string", "[scenario]\ndescription = \"\"\"\n[robots]\ncount = 1\n\"\"\"\nname = 'a' 'b'\n",
+       {"@:6: field 'scenario.name': "}},
       // wrong types
       {"count_is_string", "[robots]\n\ncount = \"many\"\n", {"@:3:", "robots.count", "expected an integer, found a string"}},
       {"count_is_float", "[robots]\ncount = 12.5\n", {"@:2:", "robots.count", "expected an integer, found a number"}},
@@ -113,41 +82,35 @@ TEST(ScenarioBadInput, Catalogue) {
       {"dt_zero", "[physics]\ndt_s = 0.0\n", {"@:2:", "physics.dt_s", "out of range", "must be > 0"}},
       {"dt_negative", "[physics]\ndt_s = -0.016\n", {"@:2:", "physics.dt_s", "out of range", "must be > 0"}},
       // duplicates within one table (the TOML analogue of duplicate ids in one frame)
-      {"duplicate_key", "[robots]\ncount = 12\ncount = 14\n", {"@:3:", "count"}},
-      {"duplicate_section", "[robots]\ncount = 12\n[robots]\nradius_m = 0.1\n", {"@:3:", "robots"}},
+      {"duplicate_key", "[robots]\ncount = 12\ncount = 14\n", {"@:3: field 'robots.count': ", "count"}},
+      {"duplicate_section", "[robots]\ncount = 12\n[robots]\nradius_m = 0.1\n", {"@:3: field 'robots': "}},
       // binary garbage and an empty file
-      {"garbage_with_nul", garbage(4096, true, 1), {"@:", "binary data (NUL byte)"}},
-      {"garbage_no_nul", garbage(4096, false, 2), {"@:1:"}},
+      {"garbage_with_nul", garbage(4096, 1, 2048), {"@:", "binary data (NUL byte)"}},
+      {"garbage_no_nul", garbage(4096, 2), {"@:1:"}},
       {"nul_after_valid_line", std::string("[robots]\ncount = 12\n\0\n", 23), {"@:3:", "NUL byte"}},
       {"empty", "", {"@:", "empty"}},
       {"only_whitespace", "  \n\n\t\n", {"@:", "empty"}},
   };
-  for (const auto& c : cases) expect_refused(write(c.name, c.text), c.expected, c.name);
+  expect_all_refused(cases);
 }
 
 // A line (and file) far beyond the limit: refused from its size, without reading it all.
 TEST(ScenarioBadInput, HugeLineIsRefusedBeforeReading) {
   {
-    const std::string path = write("long_line", "[scenario]\ndescription = \"" + std::string(kMaxTomlBytes + 10, 'x'));
-    expect_refused(path, {path, "larger than the 4194304 byte limit"}, "long_line");
+    const std::string path =
+        test::put(dir() + "/long_line.toml", "[scenario]\ndescription = \"" + std::string(kMaxTomlBytes + 10, 'x'));
+    test::expect_refused([&] { load(path); }, path, {path, "larger than the 4194304 byte limit"}, "long_line");
   }
   // A sparse 1 GB file: the reader must stop after the limit (and so finish quickly).
-  const std::string path = tmp_dir() + "/sparse_1gb.toml";
-  {
-    const std::string head = "[scenario]\ndescription = \"";
-    int fd = ::open(path.c_str(), O_CREAT | O_TRUNC | O_WRONLY, 0644);
-    ASSERT_GE(fd, 0);
-    ASSERT_EQ(::write(fd, head.data(), head.size()), ssize_t(head.size()));
-    ASSERT_EQ(::ftruncate(fd, off_t(1) << 30), 0);
-    ::close(fd);
-  }
-  expect_refused(path, {path, "larger than the 4194304 byte limit", "refused before reading"}, "sparse_1gb");
-  fs::remove(path);
+  const std::string path = test::put_sparse(dir() + "/sparse_1gb.toml", "[scenario]\ndescription = \"", 1LL << 30);
+  test::expect_refused([&] { load(path); }, path, {path, "larger than the 4194304 byte limit", "refused before reading"},
+                       "sparse_1gb");
+  std::remove(path.c_str());
 }
 
 // Values that would make Box2D misbehave, each refused with the reason (Box2D units: 1 m = 1 unit).
 TEST(ScenarioBounds, BoxTwoDRanges) {
-  const std::vector<Case> cases = {
+  const std::vector<test::BadInput> cases = {
       {"radius_small", "[robots]\nradius_m = 0.009\n", {"@:2:", "robots.radius_m", "out of range [0.01, 10]", "1 m = 1 unit", "tunnel"}},
       {"radius_large", "[robots]\ncount = 1\nradius_m = 10.5\n", {"@:3:", "robots.radius_m", "out of range [0.01, 10]", "sluggish"}},
       {"dt_large", "[physics]\ndt_s = 0.11\n", {"@:2:", "physics.dt_s", "out of range [1e-05, 0.1]", "above 0.1 s"}},
@@ -174,7 +137,7 @@ TEST(ScenarioBounds, BoxTwoDRanges) {
       {"pivot_outside", "[object]\npivot_y_m = 30.0\n", {"@", "object.pivot_x_m", "outside the workspace"}},
       {"too_many_steps", "[physics]\ndt_s = 1e-05\n[run]\nduration_s = 1e6\n", {"@", "run.duration_s", "more than 1e9 steps"}},
   };
-  for (const auto& c : cases) expect_refused(write(c.name, c.text), c.expected, c.name);
+  expect_all_refused(cases);
 }
 
 // The limits must not refuse what the project ships.

@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "core/geometry.h"
 #include "core/input_limits.h"
+#include "core/toml_parse.h"
 #include "core/toml_text.h"
 #include "core/scenario.h"
 
@@ -390,14 +391,6 @@ struct Reader {
   }
 };
 
-toml::table parse_toml(const std::string& text, const std::string& source) {
-  try {
-    return toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    throw Error(fmt::format("{}:{}: {}", source, e.source().begin.line, e.description()));
-  }
-}
-
 void apply(const toml::table& doc, const std::string& source, Scenario& s) {
   Reader r{doc, source, {}, nullptr, {}};
   visit_fields(r, s);
@@ -505,7 +498,7 @@ void validate(const Scenario& s, const std::string& source) {
 Scenario load_scenario_text(const std::string& text, const std::string& source,
                             const std::vector<std::string>& overrides) {
   Scenario s;
-  apply(parse_toml(text, source), source, s);
+  apply(parse_toml_text(text, source), source, s);
   for (const auto& o : overrides) {
     auto eq = o.find('=');
     std::string src = "--set " + o;
@@ -515,7 +508,7 @@ Scenario load_scenario_text(const std::string& text, const std::string& source,
     try {
       doc = toml::parse(key + " = " + value, src);
     } catch (const toml::parse_error&) {
-      doc = parse_toml(key + " = " + toml_string(value), src);  // a bare word is a string
+      doc = parse_toml_text(key + " = " + toml_string(value), src);  // a bare word is a string
     }
     apply(doc, src, s);
   }

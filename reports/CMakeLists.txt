@@ -48,7 +48,7 @@ gs_add_test(reports_test
 # The bad-input catalogue of figure definitions (issue 9).
 gs_add_test(reports_figure_bad_input_test
   SOURCES figure_def_bad_input_test.cpp
-  LIBS gs_reports)
+  LIBS gs_reports gs_test_support)
 
 # Broken figure definitions fail the command with a message naming the file, line and key.
 add_test(NAME reports_figure_cli

@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/input_limits.h"
+#include "core/toml_parse.h"
 #include "reports/run_table.h"
 
 namespace gs::reports {
@@ -144,12 +145,7 @@ void check_run(const Reader& r, const FigureSpec& f, const toml::table& t, const
 
 FigureSpec parse_figure_spec(const std::string& text, const std::string& source) {
   Reader r(source);
-  toml::table doc;
-  try {
-    doc = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    input_error(source, static_cast<long>(e.source().begin.line), "", std::string(e.description()));
-  }
+  toml::table doc = parse_toml_text(text, source, 1);  // a syntax error names the field too ("run[1].id")
   r.known(doc, {"figure", "run", "sweep", "panel"}, "");
   FigureSpec f;
   f.source = source;

@@ -1,66 +1,34 @@
 // SPDX-License-Identifier: MIT
 // The bad-input catalogue for figure definitions (issue 9): load_figure_spec_file() refuses
 // every malformed file with gs::Error naming the file, the line, the key and the reason.
-#include <unistd.h>
-
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-#include <random>
+#include <cstdio>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
+#include "core/testing/bad_input.h"
 #include "reports/figure_def.h"
 
 namespace gs::reports {
 namespace {
 
-namespace fs = std::filesystem;
+using test::garbage;
 
 // Lines 1-3: [figure]; a run from line 4; a panel with one series from line 8.
 const std::string kFig = "[figure]\nname = \"f\"\ntitle = \"F\"\n";
 const std::string kRun = "[[run]]\nid = \"a\"\nscenario = \"door\"\nseed_count = 2\n";
 const std::string kPanel = "[[panel]]\nx_label = \"t\"\ny_label = \"y\"\n  [[panel.series]]\n  run = \"a\"\n  y = \"tilt_deg\"\n";
 
-struct Case {
-  const char* name;
-  std::string text;
-  std::vector<std::string> expected;  // "@" at the start stands for the file's path
-};
-
-std::string write(const std::string& name, const std::string& text) {
-  const auto dir = fs::path(testing::TempDir()) / ("gs_figbad_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const std::string path = (dir / (name + std::string(".toml"))).string();
-  std::ofstream(path, std::ios::binary) << text;
-  return path;
+const std::string& dir() {
+  static const std::string d = test::temp_dir("figbad");
+  return d;
 }
 
-std::string garbage(std::size_t n, bool with_nul, unsigned seed) {
-  std::mt19937 g(seed);
-  std::string s(n, ' ');
-  for (auto& c : s) {
-    c = char(g() & 0xff);
-    if (!with_nul && c == 0) c = char(0xfe);
-  }
-  if (with_nul) s[3] = '\0';
-  return s;
-}
+std::string write(const std::string& name, const std::string& text) { return test::put(dir() + "/" + name + ".toml", text); }
 
-void expect_refused(const std::string& path, const std::vector<std::string>& expected, const char* name) {
-  try {
-    load_figure_spec_file(path);
-    ADD_FAILURE() << name << ": accepted";
-  } catch (const Error& e) {
-    const std::string what = e.what();
-    for (std::string f : expected) {
-      if (f.rfind("@", 0) == 0) f = path + f.substr(1);
-      EXPECT_NE(what.find(f), std::string::npos) << name << ": '" << f << "' not in: " << what;
-    }
-  }
-}
+void load(const std::string& path) { load_figure_spec_file(path); }
 
 std::string values(int n) {
   std::string s = "[";
@@ -70,11 +38,11 @@ std::string values(int n) {
 
 TEST(FigureBadInput, Catalogue) {
   ASSERT_EQ(load_figure_spec_file(write("good", kFig + kRun + kPanel)).runs.size(), 1u);
-  const std::vector<Case> cases = {
+  const std::vector<test::BadInput> cases = {
       // truncated
-      {"truncated_string", "[figure]\nname = \"f", {"@:2:"}},
+      {"truncated_string", "[figure]\nname = \"f", {"@:2: field 'figure.name': "}},
       {"truncated_after_run", kFig + kRun, {"@:", "field 'panel'", "at least one [[panel]]"}},
-      {"truncated_series", kFig + kRun + "[[panel]]\nx_label = \"t\"\n  [[panel.series]]\n  run = ", {"@:11:"}},
+      {"truncated_series", kFig + kRun + "[[panel]]\nx_label = \"t\"\n  [[panel.series]]\n  run = ", {"@:11: field 'panel[1].series[1].run': "}},
       // wrong types
       {"width_text", "[figure]\nname = \"f\"\nwidth_pt = \"wide\"\n" + kRun + kPanel, {"@:3:", "field 'figure.width_pt'", "must be a number"}},
       {"share_x_number", "[figure]\nname = \"f\"\nshare_x = 1\n" + kRun + kPanel, {"@:3:", "field 'figure.share_x'", "must be true or false"}},
@@ -117,20 +85,23 @@ TEST(FigureBadInput, Catalogue) {
       // duplicate ids
       {"duplicate_run_id", kFig + kRun + kRun + kPanel, {"@:9:", "field 'run[2].id'", "id 'a' is used twice"}},
       {"unknown_run", kFig + kRun + "[[panel]]\n  [[panel.series]]\n  run = \"b\"\n  y = \"tilt_deg\"\n", {"@:10:", "run", "no [[run]] has id 'b'"}},
-      {"duplicate_toml_key", "[figure]\nname = \"f\"\nname = \"g\"\n" + kRun + kPanel, {"@:3:", "name"}},
+      {"duplicate_toml_key", "[figure]\nname = \"f\"\nname = \"g\"\n" + kRun + kPanel, {"@:3: field 'figure.name': ", "name"}},
+      {"syntax_in_second_series", kFig + kRun + kPanel + "  [[panel.series]]\n  run = \"a\"\n  y = tilt_deg\n",
+       {"@:16: field 'panel[1].series[2].y': "}},
+      {"syntax_in_second_run", kFig + kRun + "[[run]]\nid = \"b\"\nscenario = \"door\"\nseed_count = 2 2\n" + kPanel,
+       {"@:11: field 'run[2].seed_count': "}},
       // binary garbage and an empty file
-      {"garbage_nul", garbage(2000, true, 1), {"@:1:", "NUL byte"}},
-      {"garbage", garbage(2000, false, 2), {"@:1:"}},
+      {"garbage_nul", garbage(2000, 1, 3), {"@:1:", "NUL byte"}},
+      {"garbage", garbage(2000, 2), {"@:1:"}},
       {"empty", "", {"@:", "field 'figure'", "a [figure] table is required"}},
   };
-  for (const auto& c : cases) expect_refused(write(c.name, c.text), c.expected, c.name);
+  test::expect_all_refused(cases, dir(), ".toml", load);
 }
 
 TEST(FigureBadInput, HugeFileIsRefusedBeforeReading) {
-  const std::string path = write("sparse_1gb", "[figure]\nname = \"f\" # ");
-  ASSERT_EQ(::truncate(path.c_str(), off_t(1) << 30), 0);  // 1 GB, sparse
-  expect_refused(path, {"@", "larger than the 4194304 byte limit"}, "sparse_1gb");
-  fs::remove(path);
+  const std::string path = test::put_sparse(dir() + "/sparse_1gb.toml", "[figure]\nname = \"f\" # ", 1LL << 30);
+  test::expect_refused([&] { load(path); }, path, {"@", "larger than the 4194304 byte limit"}, "sparse_1gb");
+  std::remove(path.c_str());
 }
 
 }  // namespace

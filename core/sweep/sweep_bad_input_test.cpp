@@ -1,64 +1,32 @@
 // SPDX-License-Identifier: MIT
 // The bad-input catalogue for sweep files (issue 9): every malformed file is refused by
 // load_sweep_file() with gs::Error naming the file, the line, the key and the reason.
-#include <unistd.h>
-
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-#include <random>
+#include <cstdio>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
 #include "core/sweep/sweep_def.h"
+#include "core/testing/bad_input.h"
 
 namespace gs::sweep {
 namespace {
 
-namespace fs = std::filesystem;
+using test::garbage;
 
 const std::string kHead = "[sweep]\nscenario = \"door\"\nseeds = 2\n";           // lines 1-3
 const std::string kOut = "[outputs]\nsummary = [\"outcome.rotation_deg\"]\n";
 
-struct Case {
-  const char* name;
-  std::string text;
-  std::vector<std::string> expected;  // "@" at the start stands for the file's path
-};
-
-std::string write(const std::string& name, const std::string& text) {
-  const auto dir = fs::path(testing::TempDir()) / ("gs_sweepbad_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const std::string path = (dir / (name + std::string(".toml"))).string();
-  std::ofstream(path, std::ios::binary) << text;
-  return path;
+const std::string& dir() {
+  static const std::string d = test::temp_dir("sweepbad");
+  return d;
 }
 
-std::string garbage(std::size_t n, bool with_nul, unsigned seed) {
-  std::mt19937 g(seed);
-  std::string s(n, ' ');
-  for (auto& c : s) {
-    c = char(g() & 0xff);
-    if (!with_nul && c == 0) c = char(0xfe);
-  }
-  if (with_nul) s[5] = '\0';
-  return s;
-}
+std::string write(const std::string& name, const std::string& text) { return test::put(dir() + "/" + name + ".toml", text); }
 
-void expect_refused(const std::string& path, const std::vector<std::string>& expected, const char* name) {
-  try {
-    load_sweep_file(path);
-    ADD_FAILURE() << name << ": accepted";
-  } catch (const Error& e) {
-    const std::string what = e.what();
-    for (std::string f : expected) {
-      if (f.rfind("@", 0) == 0) f = path + f.substr(1);
-      EXPECT_NE(what.find(f), std::string::npos) << name << ": '" << f << "' not in: " << what;
-    }
-  }
-}
+void load(const std::string& path) { load_sweep_file(path); }
 
 // k parameters of n integer values each (start/stop/step), so the point count is n^k.
 std::string many_parameters(int k, long n) {
@@ -71,10 +39,10 @@ std::string many_parameters(int k, long n) {
 
 TEST(SweepBadInput, Catalogue) {
   ASSERT_EQ(load_sweep_file(write("good", kHead + "[[parameter]]\nkey = \"controller.C\"\nvalues = [0.5, 1.0]\n" + kOut)).runs(), 4u);
-  const std::vector<Case> cases = {
+  const std::vector<test::BadInput> cases = {
       // truncated
-      {"truncated_string", "[sweep]\nscenario = \"do", {"@:2:"}},
-      {"truncated_table", kHead + "[[parameter]]\nkey = \"controller.C\"\nvalues = [0.5, 1.", {"@:6:"}},
+      {"truncated_string", "[sweep]\nscenario = \"do", {"@:2: field 'sweep.scenario': "}},
+      {"truncated_table", kHead + "[[parameter]]\nkey = \"controller.C\"\nvalues = [0.5, 1.", {"@:6: field 'parameter[0].values': "}},
       {"truncated_before_outputs", kHead + "[[parameter]]\nkey = \"controller.C\"\nvalues = [0.5]\n", {"@:1:", "field 'outputs'", "missing the [outputs] table"}},
       // wrong types
       {"seeds_text", "[sweep]\nscenario = \"door\"\nseeds = \"three\"\n" + kOut, {"@:3:", "field 'sweep.seeds'", "expected an integer"}},
@@ -104,13 +72,15 @@ TEST(SweepBadInput, Catalogue) {
       {"key_twice", kHead + "[[parameter]]\nkey = \"controller.C\"\nvalues = [1]\n[[parameter]]\nkey = \"controller.C\"\nvalues = [2]\n" + kOut,
        {"@:7:", "field 'parameter[1].key'", "varied twice"}},
       {"output_twice", kHead + "[outputs]\nsummary = [\"a.b\", \"a.b\"]\n", {"@:5:", "field 'outputs.summary[1]'", "listed twice"}},
-      {"duplicate_toml_key", "[sweep]\nscenario = \"door\"\nscenario = \"line\"\n" + kOut, {"@:3:", "scenario"}},
+      {"duplicate_toml_key", "[sweep]\nscenario = \"door\"\nscenario = \"line\"\n" + kOut, {"@:3: field 'sweep.scenario': ", "scenario"}},
+      {"syntax_in_values", kHead + "[[parameter]]\nkey = \"controller.C\"\nvalues = [\n  0.5,\n  0.7 0.9,\n]\n" + kOut,
+       {"@:8: field 'parameter[0].values': "}},
       // binary garbage and an empty file
-      {"garbage_nul", garbage(2000, true, 1), {"@:1:", "NUL byte"}},
-      {"garbage", garbage(2000, false, 2), {"@:1:"}},
+      {"garbage_nul", garbage(2000, 1, 5), {"@:1:", "NUL byte"}},
+      {"garbage", garbage(2000, 2), {"@:1:"}},
       {"empty", "", {"@:1:", "field 'sweep'", "missing the [sweep] table"}},
   };
-  for (const auto& c : cases) expect_refused(write(c.name, c.text), c.expected, c.name);
+  test::expect_all_refused(cases, dir(), ".toml", load);
 }
 
 // The parser does not load the scenario; robot counts of 0 and 10^7 are refused by the
@@ -134,10 +104,9 @@ TEST(SweepBadInput, RobotCountsAreCheckedPerRun) {
 }
 
 TEST(SweepBadInput, HugeFileIsRefusedBeforeReading) {
-  const std::string path = write("sparse_1gb", "[sweep]\nscenario = \"door\" # ");
-  ASSERT_EQ(::truncate(path.c_str(), off_t(1) << 30), 0);  // 1 GB, sparse
-  expect_refused(path, {"@", "larger than the 4194304 byte limit"}, "sparse_1gb");
-  fs::remove(path);
+  const std::string path = test::put_sparse(dir() + "/sparse_1gb.toml", "[sweep]\nscenario = \"door\" # ", 1LL << 30);
+  test::expect_refused([&] { load(path); }, path, {"@", "larger than the 4194304 byte limit"}, "sparse_1gb");
+  std::remove(path.c_str());
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/input_limits.h"
+#include "core/toml_parse.h"
 #include "core/toml_text.h"
 
 namespace gs::sweep {
@@ -220,12 +221,7 @@ ParameterDef parse_parameter(const Ctx& c, const toml::table& t, std::size_t k, 
 
 SweepDef parse_sweep(const std::string& text, const std::string& source) {
   Ctx c{source};
-  toml::table doc;
-  try {
-    doc = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    input_error(source, static_cast<long>(e.source().begin.line), "", std::string(e.description()));
-  }
+  toml::table doc = parse_toml_text(text, source);  // a syntax error names the field too
   c.only_keys(doc, "", {"sweep", "parameter", "outputs", "aggregate"});
   SweepDef d;
   d.source = source;
