@@ -22,6 +22,7 @@ add_library(gs_core STATIC
   ${GS_BUILTIN_CPP}
   kilobot.cpp
   physics.cpp
+  equalized_position_solver.cpp
   stats.cpp
   controllers/line.cpp
   controllers/task.cpp
@@ -46,7 +47,7 @@ target_link_libraries(gs_core_cli PRIVATE gs_core)
 add_subdirectory(sweep)
 
 gs_add_test(core_test
-  SOURCES csv_test.cpp scenario_test.cpp stats_test.cpp world_test.cpp controllers/controllers_test.cpp
+  SOURCES csv_test.cpp scenario_test.cpp stats_test.cpp world_test.cpp equalized_position_solver_test.cpp controllers/controllers_test.cpp
   LIBS gs_core)
 gs_add_test(core_run_test
   SOURCES run_test.cpp

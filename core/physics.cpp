@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "core/equalized_position_solver.h"
 #include "core/kilobot.h"
 
 namespace gs {
@@ -178,7 +179,13 @@ void Physics::step() {
     m.object->SetAngularVelocity(0);
   }
   m.listener.reset();
-  m.world.Step(float(m.sc.physics.dt_s), m.sc.physics.velocity_iterations, m.sc.physics.position_iterations);
+  const auto& p = m.sc.physics;
+  if (p.position_correction == PositionCorrection::equalized) {
+    m.world.Step(float(p.dt_s), p.velocity_iterations, 0);
+    detail::solve_equalized_positions(m.world, p.position_iterations);
+  } else {
+    m.world.Step(float(p.dt_s), p.velocity_iterations, p.position_iterations);
+  }
 }
 
 int Physics::robot_count() const { return static_cast<int>(impl_->robots.size()); }

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // gs::Physics: the thin adapter around Box2D 2.4.1. Nothing else in globalswarm includes
 // <box2d/box2d.h>, so a move to Box2D v3 (ids instead of pointers, sub-stepping) touches this
-// file and physics.cpp only.
+// file, physics.cpp and equalized_position_solver.cpp (the original's position correction) only.
 //
 // It builds the bodies of a Scenario in the original's creation order (walls, object, pivot,
 // robots: reference §2.1; creation order is part of Box2D's determinism), steps them, and

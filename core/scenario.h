@@ -71,6 +71,11 @@ enum class RobotDynamics { overdamped, damped };
 enum class RobotInput { force, lights };
 enum class LightChoice { nearest, share };
 enum class ObjectContact { quasistatic, damped, coulomb };
+/// How overlaps are pushed apart at the end of a step (core/equalized_position_solver.h).
+/// box2d: Box2D 2.4.1's own position iterations, which share a correction by inverse mass.
+/// equalized: Box2dWeb 2.1a's rule, the original simulations' engine: every dynamic body counts as
+/// mass 1, so a robot pressed into a heavy object moves the object as far as itself.
+enum class PositionCorrection { box2d, equalized };
 
 struct PhysicsDef {
   double dt_s = 1.0 / 60.0;
@@ -80,6 +85,8 @@ struct PhysicsDef {
   /// Off is faster (17 % for `door`, 20x for 1,000 robots piled into a corner), but in such
   /// dense pile-ups robots can then be pushed through the walls (the run stops with an error).
   bool continuous = true;
+  /// box2d or equalized (see PositionCorrection); the same position_iterations either way.
+  PositionCorrection position_correction = PositionCorrection::box2d;
   /// overdamped: every robot's velocity is reset before each force (the original's semantics);
   /// damped: velocities carry over, with robot_damping_per_s as Box2D linear damping.
   RobotDynamics robot_dynamics = RobotDynamics::overdamped;

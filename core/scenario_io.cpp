@@ -69,6 +69,8 @@ const EnumNames<RobotDynamics> kDynamics{{{RobotDynamics::overdamped, "overdampe
 const EnumNames<ObjectContact> kContact{{{ObjectContact::quasistatic, "quasistatic"},
                                          {ObjectContact::damped, "damped"},
                                          {ObjectContact::coulomb, "coulomb"}}};
+const EnumNames<PositionCorrection> kCorrection{{{PositionCorrection::box2d, "box2d"},
+                                                 {PositionCorrection::equalized, "equalized"}}};
 const EnumNames<RobotInput> kInput{{{RobotInput::force, "force"}, {RobotInput::lights, "lights"}}};
 const EnumNames<LightChoice> kLightChoice{{{LightChoice::nearest, "nearest"}, {LightChoice::share, "share"}}};
 const EnumNames<ControllerType> kController{{{ControllerType::mean, "mean"},
@@ -135,6 +137,8 @@ void visit_fields(V& v, Scenario& s) {
   v.integer("velocity_iterations", p.velocity_iterations, "", 1, 1000);
   v.integer("position_iterations", p.position_iterations, "", 1, 1000);
   v.boolean("continuous", p.continuous, "Box2D continuous collision against static bodies");
+  v.enumeration("position_correction", p.position_correction, kCorrection,
+                "\"box2d\" (2.4.1, by inverse mass) or \"equalized\" (Box2dWeb 2.1a, the original's)");
   v.enumeration("robot_dynamics", p.robot_dynamics, kDynamics, "");
   v.num("robot_damping_per_s", p.robot_damping_per_s, "1/s, Box2D 2.4 linear damping", 0.0, 1e4);
   v.enumeration("object_contact", p.object_contact, kContact, "object-ground contact model");
