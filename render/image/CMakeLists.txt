@@ -48,4 +48,4 @@ set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_image)
 # The bad-input catalogue of PNG files (issue 9).
 gs_add_test(image_png_bad_input_test
   SOURCES png_bad_input_test.cpp
-  LIBS gs_image)
+  LIBS gs_image gs_test_support)

@@ -7,6 +7,11 @@
 // buffer, row pointers, the AtomicFile) live in the callers and are sized between stages, so a
 // longjmp never skips a destructor. The error text is copied into a fixed char buffer.
 //
+// Positions: a PNG has no lines, so an error names the byte offset and the chunk instead:
+// "a.png: byte 33: chunk 'IDAT': <libpng's message>". Reads go through a callback that counts the
+// bytes and notes where each chunk starts (libpng tells it when it reads a chunk's header), so
+// the error callback knows both; the offset is that of the chunk's length field.
+//
 // Reading uses libpng's transformations (palette -> RGB, grey -> RGB, tRNS -> alpha, 16 -> 8 bit
 // by stripping the low byte, bit depths < 8 expanded), not the simplified png_image API, because
 // the latter applies gamma correction and so would change the stored pixel values.
@@ -17,6 +22,8 @@
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
+#include <fmt/format.h>
+
 #include <vector>
 
 #include "core/atomic_file.h"
@@ -32,27 +39,109 @@ constexpr std::size_t kMaxBytes = std::size_t{1} << 29; // decoded size limit (5
 // bytes of image data: a header claiming more is a truncated file or a decompression bomb, and
 // is refused before the pixel buffer is allocated.
 constexpr double kMaxDeflateRatio = 1032.0;
+// Largest ancillary chunk (text, ICC profile, ...) libpng may buffer; image data is not buffered whole.
+constexpr png_alloc_size_t kMaxChunkBytes = png_alloc_size_t{16} << 20;
 
 struct PngCtx {
   png_structp png = nullptr;
   png_infop info = nullptr;
   char message[256] = "";
+  // Reading: where we are in the file.
+  std::FILE* file = nullptr;
+  unsigned long long offset = 0;        // bytes read so far (the signature included)
+  unsigned long long chunk_offset = 0;  // where the chunk being read starts
+  unsigned long long chunk_length = 0;  // its declared data length
+  char chunk[5] = "";                   // its type ("" while its header is read)
+  long long file_size = -1;             // bytes in the file; -1 when not a regular file
+  char io_message[160] = "";            // a read failure, handed to png_error
+  char warning[160] = "";               // libpng's last warning in this chunk (the detail of an error)
 };
 
+// libpng states the detail of some errors in a warning just before ("Image width is zero in
+// IHDR", then "Invalid IHDR data"): a warning of the same chunk is appended to the error.
 void on_error(png_structp png, png_const_charp msg) {
   auto* ctx = static_cast<PngCtx*>(png_get_error_ptr(png));
-  std::snprintf(ctx->message, sizeof ctx->message, "%s", msg ? msg : "libpng error");
+  std::snprintf(ctx->message, sizeof ctx->message, ctx->warning[0] ? "%s (%s)" : "%s%s", msg ? msg : "libpng error",
+                ctx->warning);
   png_longjmp(png, 1);
 }
-void on_warning(png_structp, png_const_charp) {}  // warnings (e.g. bad sRGB profile) are ignored
+// Other warnings (e.g. a known incorrect sRGB profile) do not stop the reading.
+void on_warning(png_structp png, png_const_charp msg) {
+  auto* ctx = static_cast<PngCtx*>(png_get_error_ptr(png));
+  std::snprintf(ctx->warning, sizeof ctx->warning, "%s", msg ? msg : "");
+}
+
+// Stops the reading: the file ends at byte `end`, inside the chunk being read.
+[[noreturn]] void truncated(png_structp png, PngCtx* ctx, unsigned long long end) {
+  std::snprintf(ctx->io_message, sizeof ctx->io_message,
+                "truncated: the file ends at byte %llu, %llu bytes before the end of this chunk (%llu data bytes + CRC)",
+                end, ctx->chunk_offset + 12 + ctx->chunk_length - end, ctx->chunk_length);
+  png_error(png, ctx->io_message);
+}
+
+// libpng's read callback: counts bytes and notes each chunk's start, length and type. A short
+// read is a truncated file: it says where the file ends, and how much of the chunk is missing.
+void on_read(png_structp png, png_bytep data, png_size_t n) {
+  auto* ctx = static_cast<PngCtx*>(png_get_io_ptr(png));
+  const bool header = (png_get_io_state(png) & PNG_IO_MASK_LOC) == PNG_IO_CHUNK_HDR;
+  if (header) {
+    ctx->chunk_offset = ctx->offset;
+    ctx->chunk_length = 0;
+    ctx->chunk[0] = '\0';
+    ctx->warning[0] = '\0';
+  }
+  const std::size_t got = std::fread(data, 1, n, ctx->file);
+  ctx->offset += got;
+  if (header && got == 8) {
+    ctx->chunk_length = (png_uint_32(data[0]) << 24) | (png_uint_32(data[1]) << 16) | (png_uint_32(data[2]) << 8) | data[3];
+    for (int k = 0; k < 4; ++k) {
+      const char c = char(data[4 + k]);
+      ctx->chunk[k] = ((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z')) ? c : '?';
+    }
+    ctx->chunk[4] = '\0';
+    // A length beyond the end of the file is refused here, before libpng allocates for it
+    // (it buffers an ancillary chunk whole: a declared 2 GB tEXt would be 2 GB of memory). A
+    // length beyond 2^31 - 1 is libpng's to refuse ("PNG unsigned integer out of range").
+    if (ctx->chunk_length <= PNG_UINT_31_MAX) {
+      if (ctx->file_size >= 0 && ctx->chunk_offset + 12 + ctx->chunk_length > (unsigned long long)ctx->file_size)
+        truncated(png, ctx, (unsigned long long)ctx->file_size);
+      // The same bound on a chunk libpng would buffer whole when the file's end is unknown (a pipe).
+      if (ctx->chunk_length > kMaxChunkBytes && std::strcmp(ctx->chunk, "IDAT") != 0) {
+        std::snprintf(ctx->io_message, sizeof ctx->io_message,
+                      "the chunk declares %llu data bytes; at most %llu are read for a chunk other than IDAT",
+                      ctx->chunk_length, (unsigned long long)kMaxChunkBytes);
+        png_error(png, ctx->io_message);
+      }
+    }
+  }
+  if (got == n) return;
+  if (header) {
+    std::snprintf(ctx->io_message, sizeof ctx->io_message,
+                  "truncated: the file ends at byte %llu, inside a chunk's length and type", ctx->offset);
+    png_error(png, ctx->io_message);
+  }
+  truncated(png, ctx, ctx->offset);
+}
+
+// "PATH: byte N: FIELD: MESSAGE", the binary counterpart of gs::input_error's "FILE:LINE: field 'F': ".
+[[noreturn]] void fail(const std::string& path, unsigned long long byte, const std::string& field,
+                       const std::string& message) {
+  throw Error(fmt::format("{}: byte {}: {}: {}", path, byte, field, message));
+}
+// The chunk being read when libpng stopped.
+[[noreturn]] void fail_at_chunk(const std::string& path, const PngCtx& ctx) {
+  fail(path, ctx.chunk_offset, ctx.chunk[0] ? fmt::format("chunk '{}'", ctx.chunk) : std::string("chunk header"),
+       ctx.message);
+}
 
 // ---- read stages -------------------------------------------------------------------------
 // Stage 1: header and transformations. Returns false (message in ctx) on error.
-bool read_header(PngCtx* ctx, std::FILE* f, png_uint_32* w, png_uint_32* h, int* channels, std::size_t* raw_rowbytes) {
+bool read_header(PngCtx* ctx, png_uint_32* w, png_uint_32* h, int* channels, std::size_t* raw_rowbytes) {
   if (setjmp(png_jmpbuf(ctx->png))) return false;
-  png_init_io(ctx->png, f);
+  png_set_read_fn(ctx->png, ctx, on_read);
   png_set_sig_bytes(ctx->png, 8);
   png_set_user_limits(ctx->png, kMaxSide, kMaxSide);
+  png_set_chunk_malloc_max(ctx->png, kMaxChunkBytes);  // when the file's size is not known (a pipe)
   png_read_info(ctx->png, ctx->info);
   int bit_depth = 0, color_type = 0;
   png_get_IHDR(ctx->png, ctx->info, w, h, &bit_depth, &color_type, nullptr, nullptr, nullptr);
@@ -105,10 +194,18 @@ Image read_png(const std::string& path) {
   FileCloser file{std::fopen(path.c_str(), "rb")};
   if (!file.f) throw Error(path + ": cannot open PNG: " + std::strerror(errno));
   unsigned char sig[8] = {};
-  if (std::fread(sig, 1, 8, file.f) != 8 || png_sig_cmp(sig, 0, 8) != 0)
-    throw Error(path + ": not a PNG file (bad signature)");
+  const std::size_t sig_got = std::fread(sig, 1, 8, file.f);
+  if (sig_got == 0) fail(path, 0, "signature", "empty file, not a PNG file");
+  if (png_sig_cmp(sig, 0, sig_got) != 0) fail(path, 0, "signature", "not a PNG file (bad signature)");
+  if (sig_got < 8)
+    fail(path, sig_got, "signature",
+         fmt::format("truncated: the file ends after {} of the 8 signature bytes (not a PNG file)", sig_got));
 
   PngCtx ctx;
+  ctx.file = file.f;
+  ctx.offset = 8;
+  struct stat st {};
+  if (::fstat(::fileno(file.f), &st) == 0 && S_ISREG(st.st_mode)) ctx.file_size = st.st_size;
   ctx.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &ctx, on_error, on_warning);
   if (!ctx.png) throw Error(path + ": out of memory creating the PNG reader");
   ctx.info = png_create_info_struct(ctx.png);
@@ -121,22 +218,22 @@ Image read_png(const std::string& path) {
   png_uint_32 w = 0, h = 0;
   int channels = 0;
   std::size_t raw_rowbytes = 0;
-  if (!read_header(&ctx, file.f, &w, &h, &channels, &raw_rowbytes))
-    throw Error(path + ": corrupt PNG: " + ctx.message);
+  if (!read_header(&ctx, &w, &h, &channels, &raw_rowbytes)) fail_at_chunk(path, ctx);
+  // What the header declares is checked against the header (IHDR is always the first chunk, at byte 8).
+  const auto bad_header = [&](const std::string& why) { fail(path, 8, "chunk 'IHDR'", why); };
   if (channels != 3 && channels != 4)
-    throw Error(path + ": unsupported PNG layout (" + std::to_string(channels) + " channels after conversion)");
+    bad_header("unsupported PNG layout (" + std::to_string(channels) + " channels after conversion)");
   const std::size_t bytes = std::size_t{w} * h * static_cast<std::size_t>(channels);
   if (w == 0 || h == 0 || bytes > kMaxBytes)
-    throw Error(path + ": PNG too large or empty: " + std::to_string(w) + "x" + std::to_string(h) +
-                " (at most " + std::to_string(kMaxBytes >> 20) + " MiB decoded)");
-  struct stat st {};
-  if (::fstat(::fileno(file.f), &st) == 0 && S_ISREG(st.st_mode)) {
+    bad_header("PNG too large or empty: " + std::to_string(w) + "x" + std::to_string(h) + " (at most " +
+               std::to_string(kMaxBytes >> 20) + " MiB decoded)");
+  if (ctx.file_size >= 0) {
     const double stored = double(h) * double(raw_rowbytes + 1);  // + the filter byte of each row
-    if (stored > kMaxDeflateRatio * double(st.st_size) + 65536.0)
-      throw Error(path + ": PNG header claims " + std::to_string(w) + "x" + std::to_string(h) + " pixels (" +
-                  std::to_string(long(stored)) + " bytes of image data) but the file holds only " +
-                  std::to_string(long(st.st_size)) +
-                  " bytes, more than deflate can expand (1032:1): truncated, or a decompression bomb");
+    if (stored > kMaxDeflateRatio * double(ctx.file_size) + 65536.0)
+      bad_header("PNG header claims " + std::to_string(w) + "x" + std::to_string(h) + " pixels (" +
+                 std::to_string(long(stored)) + " bytes of image data) but the file holds only " +
+                 std::to_string(ctx.file_size) +
+                 " bytes, more than deflate can expand (1032:1): truncated, or a decompression bomb");
   }
 
   Image img;
@@ -146,7 +243,7 @@ Image read_png(const std::string& path) {
   img.pixels.resize(bytes);
   std::vector<png_bytep> rows(h);
   for (png_uint_32 y = 0; y < h; ++y) rows[y] = img.row(static_cast<int>(y));
-  if (!read_rows(&ctx, rows.data())) throw Error(path + ": corrupt or truncated PNG: " + ctx.message);
+  if (!read_rows(&ctx, rows.data())) fail_at_chunk(path, ctx);
   return img;
 }
 

@@ -1,28 +1,23 @@
 // SPDX-License-Identifier: MIT
 // The bad-input catalogue for PNG files (issue 9): read_png() refuses every malformed file with
-// gs::Error naming the file and the reason, without crashing, hanging or allocating for a
-// header's claims that the file cannot back (decompression bombs).
-#include <fcntl.h>
-#include <unistd.h>
-
+// gs::Error naming the file, the byte offset and the chunk (a PNG has no lines: "a.png: byte 33:
+// chunk 'IDAT': reason"), without crashing, hanging or allocating for a header's claims that the
+// file cannot back (decompression bombs).
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdint>
-#include <filesystem>
-#include <fstream>
+#include <cstdio>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/testing/bad_input.h"
 #include "render/image/image.h"
 
 namespace gs::render {
 namespace {
-
-namespace fs = std::filesystem;
 
 const std::string kSig("\x89PNG\r\n\x1a\n", 8);
 
@@ -45,14 +40,12 @@ std::string ihdr(std::uint32_t w, std::uint32_t h, int depth = 8, int colour = 2
   return chunk("IHDR", be32(w) + be32(h) + std::string{char(depth), char(colour), 0, 0, 0});
 }
 
-std::string dir() {
-  static const std::string d = [] {
-    auto p = fs::temp_directory_path() / ("gs_pngbad_" + std::to_string(::getpid()));
-    fs::create_directories(p);
-    return p.string();
-  }();
+const std::string& dir() {
+  static const std::string d = test::temp_dir("pngbad");
   return d;
 }
+
+void load(const std::string& path) { (void)read_png(path); }
 
 std::string valid_png() {
   Image img;
@@ -66,93 +59,78 @@ std::string valid_png() {
   return read_file(path);
 }
 
-struct Case {
-  const char* name;
-  std::string bytes;
-  std::vector<std::string> expected;  // "@" at the start = the file's path
-};
-
 TEST(PngBadInput, Catalogue) {
   const std::string good = valid_png();
   ASSERT_GT(good.size(), 3000u);
-  const std::size_t idat = good.find("IDAT");
-  ASSERT_NE(idat, std::string::npos);
-  std::mt19937 g(9);
-  std::string noise(3000, ' ');
-  for (auto& c : noise) c = char(g());
+  // The file our writer makes: signature (8 bytes), IHDR (25), one IDAT from byte 33, IEND.
+  ASSERT_EQ(good.substr(37, 4), "IDAT");
+  const std::uint32_t idat_len = (std::uint32_t(std::uint8_t(good[33])) << 24) | (std::uint32_t(std::uint8_t(good[34])) << 16) |
+                                 (std::uint32_t(std::uint8_t(good[35])) << 8) | std::uint8_t(good[36]);
+  const std::size_t iend_at = 33 + 12 + idat_len;
+  ASSERT_EQ(good.size(), iend_at + 12);
+  ASSERT_EQ(good.substr(iend_at + 4, 4), "IEND");
+  const std::string noise = test::garbage(3000, 9, 1500);
   const std::string iend = chunk("IEND", "");
-  const std::vector<Case> cases = {
-      // truncated files
-      {"only_signature", kSig, {"@:", "corrupt PNG"}},
-      {"cut_in_signature", kSig.substr(0, 5), {"@:", "not a PNG file"}},
-      {"cut_in_ihdr", good.substr(0, 20), {"@:", "corrupt PNG"}},
-      {"cut_in_idat", good.substr(0, idat + 200), {"@:", "truncated"}},
-      {"cut_before_iend", good.substr(0, good.size() - 12), {"@:", "truncated"}},
-      // wrong types: other formats under a .png name
-      {"jpeg", std::string("\xff\xd8\xff\xe0\0\x10JFIF\0", 11) + noise, {"@:", "not a PNG file (bad signature)"}},
-      {"gif", "GIF89a" + noise, {"@:", "not a PNG file"}},
-      {"text", "width,height\n40,30\n", {"@:", "not a PNG file"}},
-      {"bad_colour_type", kSig + ihdr(4, 4, 8, 5) + iend, {"@:", "corrupt PNG"}},
-      {"bad_bit_depth", kSig + ihdr(4, 4, 7, 2) + iend, {"@:", "corrupt PNG"}},
-      {"bad_crc", kSig + ihdr(4, 4).substr(0, 20) + "XXXX" + iend, {"@:", "corrupt PNG", "CRC"}},
+  const std::string head = kSig + ihdr(4, 4);  // 33 bytes
+  std::string bad_idat_crc = good;
+  bad_idat_crc[iend_at - 1] ^= 0x55;  // the last byte of IDAT's CRC
+  const std::vector<test::BadInput> cases = {
+      // truncated files: where the file ends, in which chunk, how much of it is missing
+      {"only_signature", kSig, {"@: byte 8: chunk header: truncated: the file ends at byte 8, inside a chunk's length and type"}},
+      {"cut_in_signature", kSig.substr(0, 5), {"@: byte 5: signature: truncated", "after 5 of the 8 signature bytes", "not a PNG file"}},
+      {"cut_in_chunk_header", good.substr(0, 12), {"@: byte 8: chunk header: truncated: the file ends at byte 12"}},
+      {"cut_in_ihdr", good.substr(0, 20),
+       {"@: byte 8: chunk 'IHDR': truncated: the file ends at byte 20, 13 bytes before the end of this chunk (13 data bytes + CRC)"}},
+      {"cut_in_idat", good.substr(0, 237),
+       {"@: byte 33: chunk 'IDAT': truncated: the file ends at byte 237, " + std::to_string(iend_at - 237) +
+        " bytes before the end of this chunk (" + std::to_string(idat_len) + " data bytes + CRC)"}},
+      {"cut_before_iend", good.substr(0, iend_at),
+       {"@: byte " + std::to_string(iend_at) + ": chunk header: truncated: the file ends at byte " + std::to_string(iend_at)}},
+      {"cut_in_iend", good.substr(0, good.size() - 2),
+       {"@: byte " + std::to_string(iend_at) + ": chunk 'IEND': truncated: the file ends at byte " + std::to_string(good.size() - 2) +
+        ", 2 bytes before the end of this chunk"}},
+      // wrong types: other formats under a .png name (a wrong signature)
+      {"jpeg", std::string("\xff\xd8\xff\xe0\0\x10JFIF\0", 11) + noise, {"@: byte 0: signature: not a PNG file (bad signature)"}},
+      {"gif", "GIF89a" + noise, {"@: byte 0: signature: not a PNG file"}},
+      {"text", "width,height\n40,30\n", {"@: byte 0: signature: not a PNG file"}},
+      {"signature_one_bit_off", std::string("\x89PNG\r\n\x1a\x0b", 8) + good.substr(8), {"@: byte 0: signature: not a PNG file"}},
+      {"bad_colour_type", kSig + ihdr(4, 4, 8, 5) + iend, {"@: byte 8: chunk 'IHDR': ", "color type"}},
+      {"bad_bit_depth", kSig + ihdr(4, 4, 7, 2) + iend, {"@: byte 8: chunk 'IHDR': ", "bit depth"}},
+      // bad CRCs: in the header, and in the image data of an otherwise valid file
+      {"bad_crc", kSig + ihdr(4, 4).substr(0, 21) + "XXXX" + iend, {"@: byte 8: chunk 'IHDR': ", "CRC error"}},
+      {"bad_idat_crc", bad_idat_crc, {"@: byte 33: chunk 'IDAT': ", "CRC error"}},
       // negative and zero sizes (IHDR fields are unsigned 31-bit), and absurd ones
-      {"width_zero", kSig + ihdr(0, 4) + iend, {"@:", "corrupt PNG"}},
-      {"height_negative", kSig + ihdr(4, 0x80000000u) + iend, {"@:", "corrupt PNG"}},
-      {"width_1e7", kSig + ihdr(10000000, 1) + iend, {"@:", "corrupt PNG"}},
-      // a header that claims far more pixels than the file can hold
-      {"too_large_decoded", kSig + ihdr(16000, 16000, 8, 2) + chunk("IDAT", "x") + iend, {"@:", "PNG too large", "512 MiB"}},
+      {"width_zero", kSig + ihdr(0, 4) + iend, {"@: byte 8: chunk 'IHDR': ", "Image width is zero"}},
+      {"height_negative", kSig + ihdr(4, 0x80000000u) + iend, {"@: byte 8: chunk 'IHDR': ", "out of range"}},
+      {"width_1e7", kSig + ihdr(10000000, 1) + iend, {"@: byte 8: chunk 'IHDR': ", "width exceeds user limit"}},
+      // huge declared sizes: a chunk claiming more data than a PNG chunk may hold, more than the file
+      // holds, or more than libpng keeps in memory for an ancillary chunk; and a header claiming
+      // far more pixels than the file can hold
+      {"chunk_length_beyond_31_bits", head + be32(0xfffffff0u) + "IDAT" + noise, {"@: byte 33: chunk 'IDAT': ", "out of range"}},
+      {"chunk_length_2gb", head + be32(0x7ffffff0u) + "tEXt" + noise, {"@: byte 33: chunk 'tEXt': "}},
+      {"idat_length_beyond_file", head + be32(0x10000000u) + "IDAT" + noise, {"@: byte 33: chunk 'IDAT': "}},
+      {"too_large_decoded", kSig + ihdr(16000, 16000, 8, 2) + chunk("IDAT", "x") + iend,
+       {"@: byte 8: chunk 'IHDR': PNG too large", "512 MiB"}},
       {"decompression_bomb", kSig + ihdr(10000, 10000, 8, 0) + chunk("IDAT", noise.substr(0, 50)) + iend,
-       {"@:", "claims 10000x10000 pixels", "more than deflate can expand", "decompression bomb"}},
+       {"@: byte 8: chunk 'IHDR': ", "claims 10000x10000 pixels", "more than deflate can expand", "decompression bomb"}},
       // binary garbage after a valid signature and header, including NUL bytes
-      {"garbage_after_signature", kSig + noise, {"@:", "corrupt PNG"}},
-      {"garbage_idat", kSig + ihdr(40, 30) + chunk("IDAT", noise) + iend, {"@:", "corrupt or truncated PNG"}},
-      {"nul_chunks", kSig + ihdr(4, 4) + std::string(64, '\0'), {"@:", "corrupt"}},
+      {"garbage_after_signature", kSig + noise, {"@: byte 8: chunk '", "': "}},
+      {"garbage_idat", kSig + ihdr(40, 30) + chunk("IDAT", noise) + iend, {"@: byte 33: chunk 'IDAT': "}},
+      {"nul_chunks", head + std::string(64, '\0'), {"@: byte 33: chunk '????': "}},
       // an empty file
-      {"empty", "", {"@:", "not a PNG file"}},
+      {"empty", "", {"@: byte 0: signature: empty file, not a PNG file"}},
   };
-  for (const auto& c : cases) {
-    const std::string path = dir() + "/" + c.name + ".png";
-    std::ofstream(path, std::ios::binary) << c.bytes;
-    const auto t0 = std::chrono::steady_clock::now();
-    try {
-      (void)read_png(path);
-      ADD_FAILURE() << c.name << ": accepted";
-    } catch (const Error& e) {
-      const std::string what = e.what();
-      for (std::string f : c.expected) {
-        if (f.rfind("@", 0) == 0) f = path + f.substr(1);
-        EXPECT_NE(what.find(f), std::string::npos) << c.name << ": '" << f << "' not in: " << what;
-      }
-    }
-    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0) << c.name;
-  }
+  test::expect_all_refused(cases, dir(), ".png", load);
   // The valid file itself decodes.
-  const std::string path = dir() + "/valid_again.png";
-  std::ofstream(path, std::ios::binary) << good;
+  const std::string path = test::put(dir() + "/valid_again.png", good);
   EXPECT_EQ(read_png(path).width, 40);
 }
 
 // A 1 GB file (sparse: a valid start, then NUL bytes) is refused at the first bad chunk, quickly.
 TEST(PngBadInput, OneGigabyteFileStopsEarly) {
-  const std::string path = dir() + "/sparse_1gb.png";
-  const std::string head = kSig + ihdr(40, 30);
-  {
-    int fd = ::open(path.c_str(), O_CREAT | O_TRUNC | O_WRONLY, 0644);
-    ASSERT_GE(fd, 0);
-    ASSERT_EQ(::write(fd, head.data(), head.size()), ssize_t(head.size()));
-    ASSERT_EQ(::ftruncate(fd, off_t(1) << 30), 0);
-    ::close(fd);
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  std::string what;
-  try {
-    (void)read_png(path);
-  } catch (const Error& e) {
-    what = e.what();
-  }
-  fs::remove(path);
-  EXPECT_NE(what.find(path + ": corrupt"), std::string::npos) << what;
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+  const std::string path = test::put_sparse(dir() + "/sparse_1gb.png", kSig + ihdr(40, 30), 1LL << 30);
+  test::expect_refused([&] { load(path); }, path, {"@: byte 33: chunk '????': "}, "sparse_1gb");
+  std::remove(path.c_str());
 }
 
 }  // namespace

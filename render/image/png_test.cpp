@@ -117,7 +117,7 @@ TEST(Png, RandomBytesAreAClearError) {
   // The same noise behind a valid signature reaches libpng itself.
   const std::string sig = (dir / "sig_noise.png").string();
   gs::write_file_atomic(sig, std::string("\x89PNG\r\n\x1a\n", 8) + noise);
-  expect_png_error(sig, "corrupt");
+  expect_png_error(sig, sig + ": byte 8: chunk '");  // the first chunk after the signature
   fs::remove_all(dir);
 }
 
@@ -129,9 +129,10 @@ TEST(Png, TruncatedFileIsAClearError) {
   const std::string cut = (dir / "cut.png").string();
   gs::write_file_atomic(cut, bytes.substr(0, bytes.size() / 2));
   expect_png_error(cut, "truncated");
+  expect_png_error(cut, ": chunk 'IDAT': ");
   // Cut inside the header too.
   gs::write_file_atomic(cut, bytes.substr(0, 20));
-  expect_png_error(cut, "corrupt");
+  expect_png_error(cut, cut + ": byte 8: chunk 'IHDR': truncated: the file ends at byte 20");
   fs::remove_all(dir);
 }
 
