@@ -6,12 +6,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 
 #include "core/error.h"
 #include "core/kilobot.h"
 #include "core/world.h"
+#include "fit/parallel_for.h"
 
 namespace gs::fit {
 namespace {
@@ -142,6 +144,22 @@ struct SegmentCost {
   Vec2 dpp, d0, d1;               // headings of the phase before the previous one, the previous, the next
   double T0 = 0;                  // duration of the previous phase, s
 
+  double dt = 0;                  // simulator step, s (0: the continuous first-order response)
+
+  // The amplitude of the transient. The simulator steps v_{k+1} = a v_k + (1 - a) s h with
+  // a = exp(-dt / tau) and x_{k+1} = x_k + dt v_{k+1} (Box2D's semi-implicit Euler with the
+  // kilobot damping, core/kilobot.h), so n steps after a change the position has moved
+  // s [h n dt + (v0 / s - h) c (1 - a^n)] with c = dt a / (1 - a) = dt / (exp(dt / tau) - 1),
+  // which is tau - dt / 2 + O(dt^2 / tau): the continuous response (c = tau) would read tau about
+  // half a step short. a^n = exp(-t / tau) at t = n dt, so the discrete model is the closed form
+  // below with tau replaced by c in the amplitude, exact at the simulator's step times.
+  template <class T>
+  T amplitude(const T& tau) const {
+    using std::expm1;
+    if (dt <= 0) return tau;
+    return dt / expm1(dt / tau);
+  }
+
   template <class T>
   void model(const T& s, const T& tau, std::size_t k, T& gx, T& gy) const {
     using std::exp;
@@ -149,12 +167,13 @@ struct SegmentCost {
     // the steady-state assumption is pushed back one phase); g is 0 at the change.
     const double tk = t[k];
     const T a0 = exp(-T0 / tau);
+    const T c = amplitude(tau);
     if (tk < 0) {
-      const T e = tau * (a0 - exp(-(tk + T0) / tau));
+      const T e = c * (a0 - exp(-(tk + T0) / tau));
       gx = s * (d0.x * tk + (dpp.x - d0.x) * e);
       gy = s * (d0.y * tk + (dpp.y - d0.y) * e);
     } else {
-      const T e = tau * (1.0 - exp(-tk / tau));
+      const T e = c * (1.0 - exp(-tk / tau));
       const T vx = d0.x + (dpp.x - d0.x) * a0, vy = d0.y + (dpp.y - d0.y) * a0;  // velocity / s at the change
       gx = s * (d1.x * tk + (vx - d1.x) * e);
       gy = s * (d1.y * tk + (vy - d1.y) * e);
@@ -200,7 +219,6 @@ Stage1Data select_segments(const Recording& rec, const Scenario& base, const std
   const bool has_obj = !rec.object.empty();
   const double half_l = (rig.object_length_m > 0 ? rig.object_length_m : base.object.length_m) / 2;
   const double half_w = (rig.object_width_m > 0 ? rig.object_width_m : base.object.width_m) / 2;
-  const double gap = 1.5 / hz;
   const double t_last = rec.robots.empty() ? 0 : rec.robots.back().t_s;
 
   // Spatial check of one sample: walls, other robots (interpolated), object.
@@ -241,6 +259,7 @@ Stage1Data select_segments(const Recording& rec, const Scenario& base, const std
       if (!free) continue;
       const Vec2 pref{tr.x[a], tr.y[a]};
       SegmentCost sc;
+      sc.dt = opt.sim_dt_s > 0 ? opt.sim_dt_s : base.physics.dt_s;
       sc.dpp = c >= 2 ? kilobot::light_direction(lights, pref, rec.lights[c - 2].mask) : Vec2{};
       sc.T0 = ch.t_s - rec.lights[c - 1].t_s;
       sc.d0 = kilobot::light_direction(lights, pref, m0);
@@ -283,7 +302,7 @@ struct Stage1Fit {
   double jtj_s = 0, jtj_tau = 0;
 };
 
-Stage1Fit solve_stage1(const Stage1Data& d, double s0, double tau0, double huber_a_per_res, int threads,
+Stage1Fit solve_stage1(const Stage1Data& d, double s0, double tau0, double huber_a_per_res,
                        bool covariance) {
   Stage1Fit f;
   f.s = s0;
@@ -306,7 +325,7 @@ Stage1Fit solve_stage1(const Stage1Data& d, double s0, double tau0, double huber
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
   so.max_num_iterations = 100;
-  so.num_threads = threads;
+  so.num_threads = 1;  // bit-identical results: Ceres sums the blocks in order
   so.logging_type = ceres::SILENT;
   ceres::Solver::Summary sum;
   ceres::Solve(so, &problem, &sum);
@@ -320,7 +339,6 @@ Stage1Fit solve_stage1(const Stage1Data& d, double s0, double tau0, double huber
       (J.cols[k] == 0 ? f.jtj_s : f.jtj_tau) += J.values[k] * J.values[k];
   ceres::Covariance::Options co;
   co.algorithm_type = ceres::DENSE_SVD;
-  co.num_threads = threads;
   ceres::Covariance cov(co);
   std::vector<std::pair<const double*, const double*>> blocks = {{&f.s, &f.s}, {&f.tau, &f.tau}};
   if (cov.Compute(blocks, &problem)) {
@@ -425,10 +443,91 @@ struct WindowReplay {
   }
 };
 
-struct WindowCost {
-  const WindowReplay* replay;
-  const PushWindow* w;
-  bool operator()(const double* mu, double* r) const { return replay->run(*w, mu[0], r); }
+// One window's replay at one friction: its residuals and the simulated object poses.
+struct ReplayResult {
+  std::vector<double> r;
+  std::vector<Pose> sim;
+};
+
+// The replays of all pushing windows, memoized by the exact friction value. The coarse grid, Ceres
+// (value and central differences), the covariance, the sandwich sd and the report all ask for
+// replays at the same few frictions: each (window, mu) is simulated once. A request for frictions
+// not yet seen replays every window at each of them on `jobs` threads; the results are stored per
+// (mu, window) and summed in window order, so nothing depends on the thread count.
+class ReplayCache {
+ public:
+  ReplayCache(const WindowReplay& rp, const std::vector<PushWindow>& wins, int jobs, double step_rel)
+      : rp_(rp), wins_(wins), jobs_(jobs), step_rel_(step_rel) {}
+
+  void prepare(const std::vector<double>& mus) {
+    std::vector<double> todo;
+    for (double mu : mus)
+      if (!cache_.count(mu) && std::find(todo.begin(), todo.end(), mu) == todo.end()) todo.push_back(mu);
+    if (todo.empty()) return;
+    const std::size_t W = wins_.size();
+    std::vector<std::vector<ReplayResult>> out(todo.size(), std::vector<ReplayResult>(W));
+    parallel_for(todo.size() * W, jobs_, [&](std::size_t i) {
+      const std::size_t m = i / W, w = i % W;
+      ReplayResult& o = out[m][w];
+      o.r.resize(3 * wins_[w].t_rec.size());
+      rp_.run(wins_[w], todo[m], o.r.data(), &o.sim);
+    });
+    for (std::size_t m = 0; m < todo.size(); ++m) cache_.emplace(todo[m], std::move(out[m]));
+    replays_ += long(todo.size() * W);
+  }
+  const ReplayResult& at(std::size_t w, double mu) {
+    prepare({mu});
+    return cache_.at(mu)[w];
+  }
+  /// Sum of squared residuals over all windows (plain, not robust), in window order.
+  double cost(double mu) {
+    prepare({mu});
+    double c = 0;
+    for (const auto& rr : cache_.at(mu))
+      for (double v : rr.r) c += v * v;
+    return c;
+  }
+  /// The central-difference step at mu (as Ceres' numeric differentiation chooses it).
+  double step(double mu) const {
+    return std::max(std::sqrt(std::numeric_limits<double>::epsilon()), std::abs(mu) * step_rel_);
+  }
+  long replays() const { return replays_; }
+
+ private:
+  const WindowReplay& rp_;
+  const std::vector<PushWindow>& wins_;
+  int jobs_;
+  double step_rel_;
+  std::map<double, std::vector<ReplayResult>> cache_;
+  long replays_ = 0;
+};
+
+// One window's residuals for Ceres, with the Jacobian by central differences of the replays. A
+// request with the Jacobian asks the cache for mu and mu +- h at once, so all three batches of
+// replays run in parallel (Ceres itself evaluates the blocks on one thread: its sums stay in order).
+class WindowCost : public ceres::CostFunction {
+ public:
+  WindowCost(ReplayCache* cache, std::size_t w, int n) : cache_(cache), w_(w) {
+    set_num_residuals(n);
+    mutable_parameter_block_sizes()->push_back(1);
+  }
+  bool Evaluate(double const* const* p, double* residuals, double** jacobians) const override {
+    const double mu = p[0][0];
+    const bool jac = jacobians && jacobians[0];
+    const double h = cache_->step(mu);
+    if (jac) cache_->prepare({mu, mu + h, mu - h});
+    const auto& r0 = cache_->at(w_, mu).r;
+    std::copy(r0.begin(), r0.end(), residuals);
+    if (jac) {
+      const auto &rp = cache_->at(w_, mu + h).r, &rm = cache_->at(w_, mu - h).r;
+      for (std::size_t k = 0; k < r0.size(); ++k) jacobians[0][k] = (rp[k] - rm[k]) / (2 * h);
+    }
+    return true;
+  }
+
+ private:
+  ReplayCache* cache_;
+  std::size_t w_;
 };
 
 // Velocity by a least-squares line through the samples within +-half_s of t.
@@ -492,11 +591,34 @@ void stage2(const Recording& rec, const Scenario& base, const std::map<int, Trac
         w.t_rec.push_back(o.t_s);
         w.rec.push_back({o.x_m, o.y_m, o.theta_rad});
       }
+    std::vector<Vec2> starts, vels;
     for (const auto& [id, tr] : tracks) {
       Vec2 p;
       if (!track_at(tr, w.t0, 0.5, p)) continue;
-      w.starts.push_back(p);
-      w.vels.push_back(track_velocity(tr, w.t0, 0.5));
+      starts.push_back(p);
+      vels.push_back(track_velocity(tr, w.t0, 0.5));
+    }
+    // Only robots that can take part in the push are replayed: those linked to the object by a
+    // chain of gaps each shorter than two robots' travel in the window (twice the fitted speed
+    // times its length, for margin). Box2D solves bodies out of contact with the object's island
+    // separately, so the others cannot affect it; they only cost time.
+    {
+      const double link = 2 * 2 * s.kilobot.speed_mps * opt.push_window_s, rr = s.robots.radius_m;
+      std::vector<char> in(starts.size(), 0);
+      std::vector<std::size_t> queue;
+      for (std::size_t i = 0; i < starts.size(); ++i)
+        if (rect_distance(w.obj0, rp.half_l, s.object.width_m / 2, starts[i]) - rr < link) in[i] = 1, queue.push_back(i);
+      while (!queue.empty()) {
+        const std::size_t i = queue.back();
+        queue.pop_back();
+        for (std::size_t j = 0; j < starts.size(); ++j)
+          if (!in[j] && norm(starts[j] - starts[i]) - 2 * rr < link) in[j] = 1, queue.push_back(j);
+      }
+      for (std::size_t i = 0; i < starts.size(); ++i)
+        if (in[i]) {
+          w.starts.push_back(starts[i]);
+          w.vels.push_back(vels[i]);
+        }
     }
     w.lights.push_back({w.t0, mask_at(rec.lights, w.t0)});
     for (const auto& l : rec.lights)
@@ -507,38 +629,29 @@ void stage2(const Recording& rec, const Scenario& base, const std::map<int, Trac
   if (wins.empty()) return fail(fmt::format("the object never moved more than {} m in a {} s window (no pushing segments)",
                                             opt.min_push_m, opt.push_window_s));
 
-  auto total_cost = [&](double mu) {
-    double c = 0;
-    for (const auto& w : wins) {
-      std::vector<double> r(3 * w.t_rec.size());
-      rp.run(w, mu, r.data());
-      for (double v : r) c += v * v;
-    }
-    return c;
-  };
+  ReplayCache cache(rp, wins, opt.jobs > 0 ? opt.jobs : default_jobs(), opt.step_rel);
   // Coarse grid first: contacts make the objective non-smooth (engineering notes §5).
+  std::vector<double> grid;
+  for (double mu = 0.02; mu < 5; mu *= 2) grid.push_back(mu);
+  cache.prepare(grid);
   double best_mu = 0.3, best = INFINITY;
-  for (double mu = 0.02; mu < 5; mu *= 2) {
-    const double c = total_cost(mu);
+  for (double mu : grid) {
+    const double c = cache.cost(mu);
     if (c < best) best = c, best_mu = mu;
   }
   double mu = best_mu;
   ceres::Problem::Options po;
   po.loss_function_ownership = ceres::TAKE_OWNERSHIP;
   ceres::Problem problem(po);
-  ceres::NumericDiffOptions nd;
-  nd.relative_step_size = opt.step_rel;
   long nres = 0;
   for (const auto& w : wins) nres += long(3 * w.t_rec.size());
   // Huber per window, as in stage 1: a window whose replay went its own way (a contact the
   // replay resolved differently) is down-weighted beyond huber_k residual sds of the grid's best.
   const double sigma2 = std::sqrt(best / std::max(1.0, double(nres) - 1.0 - 3.0 * double(wins.size())));
-  for (const auto& w : wins) {
-    const int n = int(3 * w.t_rec.size());
+  for (std::size_t i = 0; i < wins.size(); ++i) {
+    const int n = int(3 * wins[i].t_rec.size());
     ceres::LossFunction* loss = sigma2 > 0 ? new ceres::HuberLoss(opt.huber_k * sigma2 * std::sqrt(double(n))) : nullptr;
-    problem.AddResidualBlock(new ceres::NumericDiffCostFunction<WindowCost, ceres::CENTRAL, ceres::DYNAMIC, 1>(
-                                 new WindowCost{&rp, &w}, ceres::TAKE_OWNERSHIP, n, nd),
-                             loss, &mu);
+    problem.AddResidualBlock(new WindowCost(&cache, i, n), loss, &mu);
   }
   problem.SetParameterLowerBound(&mu, 0, 1e-3);
   problem.SetParameterUpperBound(&mu, 0, 10.0);
@@ -546,19 +659,26 @@ void stage2(const Recording& rec, const Scenario& base, const std::map<int, Trac
   so.linear_solver_type = ceres::DENSE_QR;
   so.max_num_iterations = 10;
   so.function_tolerance = 1e-5;
-  so.num_threads = opt.threads;
+  // Each evaluation with the Jacobian replays every window three times. With bounds, Ceres' trust
+  // region would add a line search along the projected step whose every trial evaluates the
+  // Jacobian (18 of 27 evaluations on a 4-window case); for one bounded parameter the projection
+  // is a clip and needs none. Steps below 0.1 % of mu (a tenth of the difference step) are noise.
+  so.max_num_line_search_step_size_iterations = 0;
+  so.parameter_tolerance = 1e-3;
+  so.num_threads = 1;  // the replays run in parallel in the cache; Ceres' sums stay in block order
   so.logging_type = ceres::SILENT;
   ceres::Solver::Summary sum;
   ceres::Solve(so, &problem, &sum);
-  if (total_cost(mu) > best) mu = best_mu;  // never worse than the grid (plain, not robust, cost)
+  if (cache.cost(mu) > best) mu = best_mu;  // never worse than the grid (plain, not robust, cost)
 
   ceres::Covariance::Options co;
   co.algorithm_type = ceres::DENSE_SVD;
+  co.num_threads = 1;
   ceres::Covariance cov(co);
   double sd = NAN;
   std::vector<std::pair<const double*, const double*>> blocks = {{&mu, &mu}};
   bool ok = cov.Compute(blocks, &problem);
-  const double cost = 0.5 * total_cost(mu);
+  const double cost = 0.5 * cache.cost(mu);
   if (ok) {
     double v;
     cov.GetCovarianceBlock(&mu, &mu, &v);
@@ -566,9 +686,8 @@ void stage2(const Recording& rec, const Scenario& base, const std::map<int, Trac
     // so the white-noise covariance is too optimistic: inflate it by the AR(1) factor
     // (1 + rho) / (1 - rho), rho = lag-1 autocorrelation of the residuals within windows.
     double num = 0, den = 0;
-    for (const auto& w : wins) {
-      std::vector<double> r(3 * w.t_rec.size());
-      rp.run(w, mu, r.data());
+    for (std::size_t i = 0; i < wins.size(); ++i) {
+      const auto& r = cache.at(i, mu).r;
       for (std::size_t k = 0; k < r.size(); ++k) {
         den += r[k] * r[k];
         if (k >= 3) num += r[k] * r[k - 3];
@@ -579,16 +698,13 @@ void stage2(const Recording& rec, const Scenario& base, const std::map<int, Trac
     sd = std::sqrt(v * 2 * cost / std::max(1.0, dof) * (1 + rho) / (1 - rho));
     // Cluster-robust (sandwich) variance with the windows as clusters: the residuals of one
     // window share the replay's start state, so they are not independent. The larger sd is kept.
-    const double h = opt.step_rel * mu;
+    const double h = cache.step(mu);
+    cache.prepare({mu, mu + h, mu - h});
     double jj = 0, gg = 0;
-    for (const auto& w : wins) {
-      const std::size_t n = 3 * w.t_rec.size();
-      std::vector<double> r0(n), rp1(n), rm1(n);
-      rp.run(w, mu, r0.data());
-      rp.run(w, mu + h, rp1.data());
-      rp.run(w, mu - h, rm1.data());
+    for (std::size_t i = 0; i < wins.size(); ++i) {
+      const auto &r0 = cache.at(i, mu).r, &rp1 = cache.at(i, mu + h).r, &rm1 = cache.at(i, mu - h).r;
       double g = 0;
-      for (std::size_t k = 0; k < n; ++k) {
+      for (std::size_t k = 0; k < r0.size(); ++k) {
         const double j = (rp1[k] - rm1[k]) / (2 * h);
         jj += j * j;
         g += j * r0[k];
@@ -603,10 +719,11 @@ void stage2(const Recording& rec, const Scenario& base, const std::map<int, Trac
              res.messages);
   cal.object_samples = long(nres / 3);
   cal.object_residual_rms_m = std::sqrt(2 * cost / double(nres));
-  for (const auto& w : wins) {
-    std::vector<double> r(3 * w.t_rec.size());
-    std::vector<Pose> sim;
-    rp.run(w, mu, r.data(), &sim);
+  for (std::size_t i = 0; i < wins.size(); ++i) {
+    const auto& w = wins[i];
+    const auto& rr = cache.at(i, mu);
+    const auto& r = rr.r;
+    const auto& sim = rr.sim;
     for (std::size_t k = 0; k < w.t_rec.size(); ++k) {
       res.object_t_s.push_back(w.t_rec[k]);
       res.object_x_m.push_back(w.rec[k].x_m - w.rec_settle.x_m);
@@ -617,6 +734,8 @@ void stage2(const Recording& rec, const Scenario& base, const std::map<int, Trac
       res.object_residuals_m.push_back(r[3 * k + 1]);
     }
   }
+  res.object_replays = cache.replays();
+  res.object_windows = long(wins.size());
 }
 
 // The simulator set up like the rig of the recording, in lights mode with the fitted robot
@@ -734,12 +853,12 @@ FitResult fit_recording(const Recording& rec, const Scenario& base, const FitOpt
   Stage1Fit best;
   best.cost = INFINITY;
   for (double tau0 : {0.1, 0.4, 1.5, 5.0}) {
-    Stage1Fit f = solve_stage1(d, 0.01, tau0, 0, opt.threads, false);
+    Stage1Fit f = solve_stage1(d, 0.01, tau0, 0, false);
     if (f.cost < best.cost) best = f;
   }
   const double N = 2.0 * double(d.samples), P = 2.0 + 2.0 * double(d.costs.size());
   const double sigma = std::sqrt(2 * best.cost / std::max(1.0, N - P));
-  Stage1Fit f = solve_stage1(d, best.s, best.tau, opt.huber_k * sigma, opt.threads, true);
+  Stage1Fit f = solve_stage1(d, best.s, best.tau, opt.huber_k * sigma, true);
   const double jmax = std::max(f.jtj_s, f.jtj_tau);
   set_status(cal.speed_mps, f.s, f.sd_s, f.cov_ok, f.jtj_s, jmax, 1e-5, 1.0, opt.max_rel_sd, "speed_mps", res.messages);
   set_status(cal.response_time_s, f.tau, f.sd_tau, f.cov_ok, f.jtj_tau, jmax, 0.01, 30.0, opt.max_rel_sd,

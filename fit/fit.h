@@ -37,6 +37,9 @@ struct FitOptions {
   double min_coverage = 0.6;      ///< fraction of the segment's frames that must be present
   long min_samples = 40;          ///< stage 1 needs at least this many position samples
   int min_segments = 4;
+  /// The simulator step the calibration is for, s (0 = the base scenario's physics.dt_s): stage 1
+  /// models the simulator's discrete response (see SegmentCost in fit.cpp), not the continuous one.
+  double sim_dt_s = 0;
   double huber_k = 3.0;           ///< Huber threshold, in residual sds (stage 1 and stage 2)
   double max_rel_sd = 0.25;       ///< larger relative sd: "not identifiable"
   // stage 2
@@ -45,7 +48,9 @@ struct FitOptions {
   double settle_s = 1.0;          ///< replay time before residuals count (velocities settle)
   double min_push_m = 0.005;      ///< the object must move this far in a pushing window
   double step_rel = 1e-2;         ///< numeric differentiation relative step
-  int threads = 1;
+  /// Threads replaying stage 2's pushing windows (0 = the hardware's threads). The result does not
+  /// depend on it: replays are independent and summed in window order, Ceres runs on one thread.
+  int jobs = 0;
   // report
   double replay_s = 0;            ///< replay this much of the recording with the fit (0 = none)
 };
@@ -77,6 +82,8 @@ struct FitResult {
   // stage 2: recorded and replayed object positions of the pushing windows
   std::vector<double> object_t_s, object_x_m, object_y_m, sim_x_m, sim_y_m;
   std::vector<double> object_residuals_m;
+  long object_windows = 0;                 ///< stage 2 pushing windows
+  long object_replays = 0;                 ///< window replays simulated (each (window, mu) once)
   std::vector<std::string> messages;       ///< what could not be identified, and why
   Replay replay;                           ///< when FitOptions::replay_s > 0
 };

@@ -44,7 +44,6 @@ void BM_Fit100Robots10Minutes(benchmark::State& state) {
   const auto& rec = big_recording();
   const gs::Scenario base = gs::load_scenario("kilobot");
   gs::fit::FitOptions opt;
-  opt.threads = 2;
   for (auto _ : state) {
     auto r = gs::fit::fit_recording(rec, base, opt);
     benchmark::DoNotOptimize(r.calibration.speed_mps.value);
@@ -124,13 +123,14 @@ void BM_Fit100Robots10MinutesWithObject(benchmark::State& state) {
   const auto& rec = push_recording();
   const gs::Scenario base = push_scenario();
   gs::fit::FitOptions opt;
-  opt.threads = 2;
   for (auto _ : state) {
     auto r = gs::fit::fit_recording(rec, base, opt);
     benchmark::DoNotOptimize(r.calibration.ground_friction.value);
     state.counters["samples"] = double(r.calibration.samples);
     state.counters["object_samples"] = double(r.calibration.object_samples);
     state.counters["mu"] = r.calibration.ground_friction.value.value_or(-1);
+    state.counters["windows"] = double(r.object_windows);
+    state.counters["replays"] = double(r.object_replays);
   }
   state.counters["detections"] = double(rec.robots.size());
 }

@@ -151,6 +151,36 @@ TEST(Fit, RecoversSpeedAndResponseTimeFromNoisyRecordings) {
   }
 }
 
+// Noise-free tracking: stage 1 models the simulator's discrete response, so the response time is
+// not read half a step short. The continuous first-order model (a step of 1e-9 s stands for it)
+// reads it about 2.5 % short. Without heading noise the recording is deterministic and the bias
+// is all that is left; with it (0.1 rad) the random error of 80 s of 8 robots is added.
+TEST(Fit, ResponseTimeIsUnbiasedOnNoiseFreeRecordings) {
+  for (double heading_noise : {0.0, 0.1}) {
+    Scenario sc = free_motion(0.01, 0.5, 80);
+    sc.kilobot.heading_noise_rad = heading_noise;
+    Recording rec = simulate(sc, "noise_free", 0, 0, 0);
+    const Scenario base = load_scenario("kilobot");
+    ASSERT_NEAR(base.physics.dt_s, 1.0 / 60, 1e-12);
+    const auto discrete = fit_recording(rec, base).calibration;
+    FitOptions cont;
+    cont.sim_dt_s = 1e-9;
+    const auto continuous = fit_recording(rec, base, cont).calibration;
+    ASSERT_TRUE(discrete.response_time_s.value && continuous.response_time_s.value);
+    ASSERT_TRUE(discrete.speed_mps.value && continuous.speed_mps.value);
+    const double tau_d = *discrete.response_time_s.value, tau_c = *continuous.response_time_s.value;
+    const double s_d = *discrete.speed_mps.value;
+    std::printf("noise-free, heading noise %.1f rad: tau discrete %.5f (%+.2f %%, sd %.2f %%), continuous %.5f "
+                "(%+.2f %%); speed discrete %.6f (%+.2f %%)\n",
+                heading_noise, tau_d, 100 * (tau_d / 0.5 - 1), 100 * *discrete.response_time_s.sd / 0.5, tau_c,
+                100 * (tau_c / 0.5 - 1), s_d, 100 * (s_d / 0.01 - 1));
+    EXPECT_LT(std::abs(tau_d / 0.5 - 1), 0.01) << heading_noise;
+    EXPECT_LT(std::abs(tau_d / 0.5 - 1), 0.5 * std::abs(tau_c / 0.5 - 1)) << heading_noise;
+    EXPECT_LT(std::abs(s_d / 0.01 - 1), 0.005) << heading_noise;
+    EXPECT_LT(tau_c / 0.5 - 1, -0.01) << heading_noise;  // the half-step lead of semi-implicit Euler
+  }
+}
+
 class FitPush : public ::testing::TestWithParam<PushCase> {};
 
 TEST_P(FitPush, RecoversObjectFrictionWithRobotParametersFixed) {
@@ -233,6 +263,39 @@ TEST(Fit, ObjectFrictionSurvivesATrackingGlitchInOneWindow) {
   ASSERT_TRUE(mu.value) << mu.status;
   EXPECT_NEAR(*mu.value, pc.mu, 0.10 * pc.mu);
   EXPECT_LT(std::abs(*mu.value - pc.mu), 3.5 * *mu.sd);
+}
+
+// Stage 2 replays its pushing windows on a thread pool; the calibration must not depend on how
+// many threads: the same bytes with 1 and 2 jobs.
+TEST(Fit, CalibrationDoesNotDependOnTheJobCount) {
+  const PushCase& pc = kPushCases[3];
+  Scenario s = pushing(pc);
+  Recording rec = simulate(s, "jobs", 0.002, 0.05, 0.01);
+  Scenario f = free_motion(0.01, 0.5, s.run.duration_s);
+  f.robots.count = 6;
+  f.robots.grid_columns = 6;
+  f.robots.grid_x0_m = 0.15;
+  f.robots.grid_y0_m = 0.15;
+  f.robots.grid_pitch_m = 0.15;
+  f.kilobot.program_masks = s.kilobot.program_masks;
+  f.kilobot.program_period_s = s.kilobot.program_period_s;
+  for (auto d : simulate(f, "jobs_free", 0.002, 0.05, 0.01).robots) {
+    d.id += 100;
+    rec.robots.push_back(d);
+  }
+  std::stable_sort(rec.robots.begin(), rec.robots.end(), [](const Detection& a, const Detection& b) { return a.t_s < b.t_s; });
+  FitOptions opt;
+  opt.min_samples = 20;
+  opt.min_segments = 2;
+  opt.jobs = 1;
+  const FitResult one = fit_recording(rec, s, opt);
+  opt.jobs = 2;
+  const FitResult two = fit_recording(rec, s, opt);
+  ASSERT_TRUE(one.calibration.ground_friction.value) << one.calibration.ground_friction.status;
+  EXPECT_GT(one.object_windows, 1);
+  EXPECT_EQ(to_toml(one.calibration), to_toml(two.calibration));
+  EXPECT_EQ(one.object_residuals_m, two.object_residuals_m);
+  EXPECT_EQ(one.object_replays, two.object_replays);
 }
 
 TEST(Fit, TooFewFreeMotionSamplesIsAnError) {
