@@ -139,20 +139,27 @@ unsigned mask_at(const std::vector<LightChange>& l, double t) {
 // ---- stage 1 ----
 
 // One segment's centred residuals (the start offset projected out), templated for autodiff.
+//
+// The model is the simulator's own discrete dynamics (core/kilobot.h, Box2D's semi-implicit Euler
+// with the kilobot damping): per step of dt, v_{k+1} = a v_k + (1 - a) s h_k with a = exp(-dt/tau)
+// and x_{k+1} = x_k + dt v_{k+1}, h_k the heading toward the lit lights from the robot's position.
+// Over m steps with a constant heading h, v / s goes from u to h + (u - h) a^m and the position
+// moves s [h m dt + (u - h) c (1 - a^m)], c = dt a / (1 - a) = dt / (exp(dt / tau) - 1): that is
+// tau - dt / 2 + O(dt^2 / tau), so the continuous first-order response (c = tau) reads tau about
+// half a step short. The segment is integrated over its knots (the recorded times and the light
+// change), a^m = exp(-L / tau) for an interval of length L, with the heading of each interval
+// taken at the recorded position at its start: a robot's heading turns as it moves (the lights
+// are a few metres away), which a single heading per phase would leave as a bias of ~0.8 % in tau.
 struct SegmentCost {
   std::vector<double> t, ox, oy;  // t from the change; observations centred on their mean
-  Vec2 dpp, d0, d1;               // headings of the phase before the previous one, the previous, the next
+  Vec2 dpp, d0;                   // headings of the phase before the previous one and the previous one
   double T0 = 0;                  // duration of the previous phase, s
-
   double dt = 0;                  // simulator step, s (0: the continuous first-order response)
+  // knots after the first sample: interval length, its heading, the sample ending it (-1: the change)
+  std::vector<double> L;
+  std::vector<Vec2> h;
+  std::vector<int> sample;
 
-  // The amplitude of the transient. The simulator steps v_{k+1} = a v_k + (1 - a) s h with
-  // a = exp(-dt / tau) and x_{k+1} = x_k + dt v_{k+1} (Box2D's semi-implicit Euler with the
-  // kilobot damping, core/kilobot.h), so n steps after a change the position has moved
-  // s [h n dt + (v0 / s - h) c (1 - a^n)] with c = dt a / (1 - a) = dt / (exp(dt / tau) - 1),
-  // which is tau - dt / 2 + O(dt^2 / tau): the continuous response (c = tau) would read tau about
-  // half a step short. a^n = exp(-t / tau) at t = n dt, so the discrete model is the closed form
-  // below with tau replaced by c in the amplitude, exact at the simulator's step times.
   template <class T>
   T amplitude(const T& tau) const {
     using std::expm1;
@@ -161,36 +168,33 @@ struct SegmentCost {
   }
 
   template <class T>
-  void model(const T& s, const T& tau, std::size_t k, T& gx, T& gy) const {
-    using std::exp;
-    // The previous phase starts from steady motion along dpp (its own transient is modelled, so
-    // the steady-state assumption is pushed back one phase); g is 0 at the change.
-    const double tk = t[k];
-    const T a0 = exp(-T0 / tau);
-    const T c = amplitude(tau);
-    if (tk < 0) {
-      const T e = c * (a0 - exp(-(tk + T0) / tau));
-      gx = s * (d0.x * tk + (dpp.x - d0.x) * e);
-      gy = s * (d0.y * tk + (dpp.y - d0.y) * e);
-    } else {
-      const T e = c * (1.0 - exp(-tk / tau));
-      const T vx = d0.x + (dpp.x - d0.x) * a0, vy = d0.y + (dpp.y - d0.y) * a0;  // velocity / s at the change
-      gx = s * (d1.x * tk + (vx - d1.x) * e);
-      gy = s * (d1.y * tk + (vy - d1.y) * e);
-    }
-  }
-  template <class T>
   bool operator()(const T* s, const T* tau, T* r) const {
     using std::exp;
     const std::size_t n = t.size();
+    const T c = amplitude(tau[0]);
+    // Velocity / s at the first sample: the previous phase started from steady motion along dpp
+    // (its own transient is modelled, so the steady-state assumption is pushed back one phase).
+    const T e0 = exp(-(t[0] + T0) / tau[0]);
+    T ux = d0.x + (dpp.x - d0.x) * e0, uy = d0.y + (dpp.y - d0.y) * e0;
+    T gx(0.0), gy(0.0);
+    r[0] = gx;
+    r[1] = gy;
+    for (std::size_t j = 0; j < L.size(); ++j) {
+      const T A = exp(-L[j] / tau[0]);
+      const T f = c * (1.0 - A);
+      gx += s[0] * (h[j].x * L[j] + (ux - h[j].x) * f);
+      gy += s[0] * (h[j].y * L[j] + (uy - h[j].y) * f);
+      ux = h[j].x + (ux - h[j].x) * A;
+      uy = h[j].y + (uy - h[j].y) * A;
+      if (sample[j] >= 0) {
+        r[2 * sample[j]] = gx;
+        r[2 * sample[j] + 1] = gy;
+      }
+    }
     T mx(0.0), my(0.0);
     for (std::size_t k = 0; k < n; ++k) {
-      T gx, gy;
-      model(s[0], tau[0], k, gx, gy);
-      r[2 * k] = gx;
-      r[2 * k + 1] = gy;
-      mx += gx;
-      my += gy;
+      mx += r[2 * k];
+      my += r[2 * k + 1];
     }
     mx /= double(n);
     my /= double(n);
@@ -263,8 +267,27 @@ Stage1Data select_segments(const Recording& rec, const Scenario& base, const std
       sc.dpp = c >= 2 ? kilobot::light_direction(lights, pref, rec.lights[c - 2].mask) : Vec2{};
       sc.T0 = ch.t_s - rec.lights[c - 1].t_s;
       sc.d0 = kilobot::light_direction(lights, pref, m0);
-      sc.d1 = kilobot::light_direction(lights, pref, m1);
-      if (norm(sc.d0 - sc.d1) < 1e-6) continue;
+      if (norm(sc.d0 - kilobot::light_direction(lights, pref, m1)) < 1e-6) continue;
+      // Knots: the recorded times and the change; each interval's heading from its start.
+      {
+        double tp = tr.t[a] - ch.t_s;
+        Vec2 pp = pref;
+        auto knot = [&](double tk, Vec2 pk, int sample) {
+          sc.L.push_back(tk - tp);
+          sc.h.push_back(kilobot::light_direction(lights, pp, tk <= 1e-9 ? m0 : m1));
+          sc.sample.push_back(sample);
+          tp = tk;
+          pp = pk;
+        };
+        for (std::size_t k = a + 1; k < b; ++k) {
+          const double tk = tr.t[k] - ch.t_s;
+          if (tp < -1e-9 && tk > 1e-9) {  // the change falls inside this interval
+            const double f = -tp / (tk - tp);
+            knot(0.0, pp + f * (Vec2{tr.x[k], tr.y[k]} - pp), -1);
+          }
+          knot(tk, {tr.x[k], tr.y[k]}, int(k - a));
+        }
+      }
       double mx = 0, my = 0;
       for (std::size_t k = a; k < b; ++k) {
         mx += tr.x[k];

@@ -153,7 +153,7 @@ TEST(Fit, RecoversSpeedAndResponseTimeFromNoisyRecordings) {
 
 // Noise-free tracking: stage 1 models the simulator's discrete response, so the response time is
 // not read half a step short. The continuous first-order model (a step of 1e-9 s stands for it)
-// reads it about 2.5 % short. Without heading noise the recording is deterministic and the bias
+// reads it about 1.7 % short. Without heading noise the recording is deterministic and the bias
 // is all that is left; with it (0.1 rad) the random error of 80 s of 8 robots is added.
 TEST(Fit, ResponseTimeIsUnbiasedOnNoiseFreeRecordings) {
   for (double heading_noise : {0.0, 0.1}) {
@@ -174,9 +174,10 @@ TEST(Fit, ResponseTimeIsUnbiasedOnNoiseFreeRecordings) {
                 "(%+.2f %%); speed discrete %.6f (%+.2f %%)\n",
                 heading_noise, tau_d, 100 * (tau_d / 0.5 - 1), 100 * *discrete.response_time_s.sd / 0.5, tau_c,
                 100 * (tau_c / 0.5 - 1), s_d, 100 * (s_d / 0.01 - 1));
-    EXPECT_LT(std::abs(tau_d / 0.5 - 1), 0.01) << heading_noise;
-    EXPECT_LT(std::abs(tau_d / 0.5 - 1), 0.5 * std::abs(tau_c / 0.5 - 1)) << heading_noise;
-    EXPECT_LT(std::abs(s_d / 0.01 - 1), 0.005) << heading_noise;
+    // Measured: -0.00 % (no heading noise) and -0.06 % (0.1 rad); the continuous model -1.7 %.
+    const double tol = heading_noise == 0 ? 0.001 : 0.005;
+    EXPECT_LT(std::abs(tau_d / 0.5 - 1), tol) << heading_noise;
+    EXPECT_LT(std::abs(s_d / 0.01 - 1), tol) << heading_noise;
     EXPECT_LT(tau_c / 0.5 - 1, -0.01) << heading_noise;  // the half-step lead of semi-implicit Euler
   }
 }
