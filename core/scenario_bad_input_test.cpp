@@ -122,6 +122,24 @@ TEST(ScenarioBounds, BoxTwoDRanges) {
       {"object_density_negative", "[object]\ndensity_kg_m2 = -1.0\n", {"@:2:", "object.density_kg_m2", "out of range", "massless"}},
       {"grid_overlap", "[robots]\ngrid_pitch_m = 0.37\n", {"@", "robots.grid_pitch_m", "0.37 m is less than a robot diameter (0.4 m)", "0.02 m, 5 % of a diameter"}},
       {"grid_pitch_zero", "[robots]\ngrid_pitch_m = 0.0\n", {"@", "robots.grid_pitch_m", "0 m is less than a robot diameter"}},
+      // a grid that runs into the walls: the row, where it reaches, and the free region of the centres
+      {"grid_beyond_right_wall",
+       "[workspace]\nwidth_m = 10.0\nheight_m = 10.0\n[robots]\ncount = 24\ngrid_x0_m = 1.0\ngrid_y0_m = 1.0\n"
+       "grid_columns = 12\ngrid_pitch_m = 0.85\n[object]\nkind = \"none\"\n",
+       {"@:9: field 'robots.grid_pitch_m': row 1 of the grid (12 robots, grid_x0_m + 11 x grid_pitch_m) reaches x = 10.35 m, "
+        "beyond the free region [0.2, 9.8] m of the robots' centres (workspace.wall_inset_m to width_m - wall_inset_m)"}},
+      {"grid_one_column_too_many",
+       "[workspace]\nwidth_m = 10.0\nheight_m = 10.0\n[robots]\ncount = 24\ngrid_x0_m = 1.0\ngrid_y0_m = 1.0\n"
+       "grid_columns = 13\ngrid_pitch_m = 0.8\n[object]\nkind = \"none\"\n",
+       {"@:9: field 'robots.grid_pitch_m': row 1 of the grid (13 robots, grid_x0_m + 12 x grid_pitch_m) reaches x = 10.6 m"}},
+      {"grid_beyond_top_wall", "[robots]\ngrid_columns = 6\n",
+       {"@:2: field 'robots.grid_columns': row 24 of the grid (the last: 144 robots in rows of grid_columns = 6, "
+        "grid_y0_m + 23 x grid_pitch_m) reaches y = 25.2 m, beyond the free region [0.2, 20.8] m of the robots' centres (workspace.wall_inset_m to height_m - wall_inset_m)"}},
+      {"grid_left_of_wall", "[robots]\n\ngrid_x0_m = -5.0\n",
+       {"@:3: field 'robots.grid_x0_m': row 1 of the grid starts at x = -5 m, outside the free region [0.2, 37.1333] m"}},
+      {"grid_below_wall", "[robots]\ngrid_y0_m = 0.1\n",
+       {"@:2: field 'robots.grid_y0_m': row 1 of the grid lies at y = 0.1 m, outside the free region [0.2, 20.8] m"}},
+      {"grid_workspace_too_small", "[workspace]\nwidth_m = 6.0\n", {"@:", "field 'robots.grid_x0_m'", "reaches x = 6.4 m"}},
       {"too_many_for_workspace", "[robots]\ncount = 20000\nradius_m = 0.2\n", {"@", "robots.count", "cannot fit", "densest packing holds at most 5490"}},
       {"random_too_dense",
        "[robots]\nlayout = \"random\"\ncount = 200\nbox_x0_m = 1.0\nbox_y0_m = 1.0\nbox_x1_m = 4.0\nbox_y1_m = 4.0\n",
@@ -140,6 +158,21 @@ TEST(ScenarioBounds, BoxTwoDRanges) {
   expect_all_refused(cases);
 }
 
+// The key named is the one set last: an override (as a sweep sets robots.count) over the file's
+// grid keys, named where it was set.
+TEST(ScenarioBounds, GridIntoTheWallByOverride) {
+  const std::string path = test::put(dir() + "/grid_override.toml", "[robots]\ngrid_y0_m = 16.0\n");
+  test::expect_refused([&] { load_scenario_file(path, {"run.seed=3", "robots.count=200"}); }, path,
+                       {"--set robots.count=200:1: field 'robots.count': row 17 of the grid", "reaches y = 22.4 m"},
+                       "override_after_file");
+  test::expect_refused([&] { load_scenario("door", {"robots.count=200"}); }, "",
+                       {"--set robots.count=200:1: field 'robots.count': row 17 of the grid", "reaches y = 22.4 m, beyond"},
+                       "override_on_builtin");
+  // The largest grid that fits is accepted: 12 columns x 12 rows of the door, up to y = 20.4 m.
+  EXPECT_NO_THROW(load_scenario("door", {"robots.count=144"}));
+  EXPECT_NO_THROW(load_scenario("door", {"robots.count=200", "robots.grid_columns=17"}));
+}
+
 // The limits must not refuse what the project ships.
 TEST(ScenarioBounds, BuiltinsStillValidate) {
   ASSERT_FALSE(builtin_scenarios().empty());
@@ -148,6 +181,10 @@ TEST(ScenarioBounds, BuiltinsStillValidate) {
   EXPECT_NO_THROW(load_scenario_text("[workspace]\nwidth_m = 600.0\nheight_m = 600.0\n[robots]\ncount = 200000\n"
                                      "radius_m = 0.5\ngrid_x0_m = 1.0\ngrid_y0_m = 1.0\ngrid_columns = 400\ngrid_pitch_m = 1.0\n",
                                      "limit.toml"));
+  // A grid whose last robot stands exactly on the free region's edge (x = 9.8 m) is accepted.
+  EXPECT_NO_THROW(load_scenario_text("[workspace]\nwidth_m = 10.0\nheight_m = 10.0\n[robots]\ncount = 24\ngrid_x0_m = 1.0\n"
+                                     "grid_y0_m = 1.0\ngrid_columns = 12\ngrid_pitch_m = 0.8\n[object]\nkind = \"none\"\n",
+                                     "edge.toml"));
   // A pitch a hair under the diameter (within what the solver resolves) is still accepted.
   EXPECT_NO_THROW(load_scenario_text("[robots]\ngrid_pitch_m = 0.38\n", "slop.toml"));
 }

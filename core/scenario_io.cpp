@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <initializer_list>
 #include <map>
 #include <set>
 #include <sstream>
@@ -270,6 +271,23 @@ struct Writer {
   }
 };
 
+// Where each field was last set ("robots.count" -> its file or --set override, and line), so
+// that validation, which sees only the finished Scenario, can name the line too.
+struct Origin {
+  std::string source;
+  long line = 0;
+  long order = 0;  // fields set later (overrides come after the file) have a larger order
+};
+struct Origins {
+  std::map<std::string, Origin> of;
+  long next = 0;
+  void set(const std::string& field, const std::string& source, long line) { of[field] = {source, line, ++next}; }
+  const Origin* find(const std::string& field) const {
+    auto it = of.find(field);
+    return it == of.end() ? nullptr : &it->second;
+  }
+};
+
 // ---- reader ----
 struct Reader {
   const toml::table& root;
@@ -277,6 +295,7 @@ struct Reader {
   std::string sec;
   const toml::table* table = nullptr;
   std::set<std::string> known;  // "section.key" and section names
+  Origins* origins = nullptr;
 
   std::string why(const char* key) const {
     auto it = range_reasons().find(sec + "." + key);
@@ -299,7 +318,9 @@ struct Reader {
   const toml::node* get(const char* key) {
     known.insert(sec + "." + key);
     if (!table) return nullptr;
-    return table->get(key);
+    const toml::node* n = table->get(key);
+    if (n && origins) origins->set(sec + "." + key, source, line_of(*n));
+    return n;
   }
   void num(const char* k, double& x, const char*, double lo, double hi) {
     auto* n = get(k);
@@ -395,15 +416,15 @@ struct Reader {
   }
 };
 
-void apply(const toml::table& doc, const std::string& source, Scenario& s) {
-  Reader r{doc, source, {}, nullptr, {}};
+void apply(const toml::table& doc, const std::string& source, Scenario& s, Origins& origins) {
+  Reader r{doc, source, {}, nullptr, {}, &origins};
   visit_fields(r, s);
   r.check_unknown(doc, "");
 }
 
 // Start layouts and sizes that Box2D cannot resolve. `bad(field, message)` throws.
 template <class Bad>
-void validate_bodies(const Scenario& s, Bad&& bad) {
+void validate_bodies(const Scenario& s, const Origins& origins, Bad&& bad) {
   const auto& w = s.workspace;
   const auto& r = s.robots;
   const double x_lo = w.wall_inset_m, x_hi = w.width_m - w.wall_inset_m;
@@ -434,8 +455,43 @@ void validate_bodies(const Scenario& s, Bad&& bad) {
           fmt::format("{} m is less than a robot diameter ({} m) minus the overlap Box2D's solver resolves at "
                       "the start ({:.3g} m, 5 % of a diameter): the robots would be thrown apart",
                       r.grid_pitch_m, 2 * r.radius_m, slop_m));
-    // Grids reaching into a wall are refused when the world is built (robot_start_positions),
-    // which names the robot; sweeps may set robots.count first and the workspace after.
+    // Robot i starts at (x0 + pitch (i % columns), y0 + pitch (i / columns)), computed as
+    // robot_start_positions does; a centre outside the free region (as World checks it) would
+    // start inside a wall. Row 1 is the longest (min(count, columns) robots), the last row the
+    // highest. The field named is the key placing that row that the input set last (an override
+    // of robots.count in a sweep rather than the file's grid_y0_m), else the row's start.
+    const long cols = std::min<long>(r.count, r.grid_columns);
+    const long rows = (long(r.count) + r.grid_columns - 1) / r.grid_columns;
+    const double x_end = r.grid_x0_m + r.grid_pitch_m * double(cols - 1);
+    const double y_end = r.grid_y0_m + r.grid_pitch_m * double(rows - 1);
+    const double lo = w.wall_inset_m - 1e-9;
+    auto key = [&](std::initializer_list<const char*> keys) {
+      const char* last = *keys.begin();
+      long order = 0;
+      for (const char* k : keys)
+        if (const Origin* o = origins.find(k); o && o->order > order) {
+          last = k;
+          order = o->order;
+        }
+      return std::string(last);
+    };
+    const std::string x_region = fmt::format("the free region [{:.6g}, {:.6g}] m of the robots' centres (workspace.wall_inset_m "
+                                             "to width_m - wall_inset_m)", x_lo, x_hi);
+    const std::string y_region = fmt::format("the free region [{:.6g}, {:.6g}] m of the robots' centres (workspace.wall_inset_m "
+                                             "to height_m - wall_inset_m)", y_lo, y_hi);
+    if (r.grid_x0_m < lo)
+      bad(key({"robots.grid_x0_m"}), fmt::format("row 1 of the grid starts at x = {} m, outside {}", r.grid_x0_m, x_region));
+    if (x_end > w.width_m - lo)
+      bad(key({"robots.grid_x0_m", "robots.grid_pitch_m", "robots.grid_columns", "robots.count"}),
+          fmt::format("row 1 of the grid ({} robots, grid_x0_m + {} x grid_pitch_m) reaches x = {:.6g} m, beyond {}", cols,
+                      cols - 1, x_end, x_region));
+    if (r.grid_y0_m < lo)
+      bad(key({"robots.grid_y0_m"}), fmt::format("row 1 of the grid lies at y = {} m, outside {}", r.grid_y0_m, y_region));
+    if (y_end > w.height_m - lo)
+      bad(key({"robots.grid_y0_m", "robots.grid_pitch_m", "robots.grid_columns", "robots.count"}),
+          fmt::format("row {} of the grid (the last: {} robots in rows of grid_columns = {}, grid_y0_m + {} x "
+                      "grid_pitch_m) reaches y = {:.6g} m, beyond {}",
+                      rows, r.count, r.grid_columns, rows - 1, y_end, y_region));
   } else {
     if (r.count > kMaxRandomLayoutRobots)
       bad("robots.count", fmt::format("{} robots in a random layout: at most {} (each robot is placed by rejection "
@@ -470,8 +526,12 @@ void validate_bodies(const Scenario& s, Bad&& bad) {
                                        std::hypot(free_w, free_h)));
 }
 
-void validate(const Scenario& s, const std::string& source) {
-  auto bad = [&](const std::string& field, const std::string& msg) { input_error(source, 0, field, msg); };
+void validate(const Scenario& s, const std::string& source, const Origins& origins) {
+  // The message names the line of the field's key where the input set it.
+  auto bad = [&](const std::string& field, const std::string& msg) {
+    if (const Origin* o = origins.find(field)) input_error(o->source, o->line, field, msg);
+    input_error(source, 0, field, msg);
+  };
   const auto& w = s.workspace;
   if (2 * w.wall_inset_m >= std::min(w.width_m, w.height_m)) bad("workspace.wall_inset_m", "walls leave no free region");
   const auto& c = s.controller;
@@ -485,7 +545,7 @@ void validate(const Scenario& s, const std::string& source) {
     bad("controller.orientation_law", "expected \"eq6\" or \"fixed-point\", found \"" + c.orientation_law + "\"");
   if (c.line_law != "paper" && c.line_law != "original")
     bad("controller.line_law", "expected \"paper\" or \"original\", found \"" + c.line_law + "\"");
-  validate_bodies(s, bad);
+  validate_bodies(s, origins, bad);
   const auto& rig = s.rig;
   const std::size_t nl = rig.light_x_m.size();
   if (nl != rig.light_y_m.size() || nl != rig.light_z_m.size() || (nl != 0 && nl != 8))
@@ -502,7 +562,8 @@ void validate(const Scenario& s, const std::string& source) {
 Scenario load_scenario_text(const std::string& text, const std::string& source,
                             const std::vector<std::string>& overrides) {
   Scenario s;
-  apply(parse_toml_text(text, source), source, s);
+  Origins origins;
+  apply(parse_toml_text(text, source), source, s, origins);
   for (const auto& o : overrides) {
     auto eq = o.find('=');
     std::string src = "--set " + o;
@@ -514,9 +575,9 @@ Scenario load_scenario_text(const std::string& text, const std::string& source,
     } catch (const toml::parse_error&) {
       doc = parse_toml_text(key + " = " + toml_string(value), src);  // a bare word is a string
     }
-    apply(doc, src, s);
+    apply(doc, src, s, origins);
   }
-  validate(s, source);
+  validate(s, source, origins);
   return s;
 }
 

@@ -44,9 +44,9 @@ TEST(Scenario, ErrorsNameFileLineAndKey) {
 }
 
 TEST(Scenario, SetOverridesAreCheckedLikeTheFile) {
-  Scenario s = load_scenario("door", {"controller.C=1.0", "robots.count=400", "controller.torque_law=original"});
+  Scenario s = load_scenario("door", {"controller.C=1.0", "robots.count=120", "controller.torque_law=original"});
   EXPECT_DOUBLE_EQ(s.controller.C, 1.0);
-  EXPECT_EQ(s.robots.count, 400);
+  EXPECT_EQ(s.robots.count, 120);
   EXPECT_EQ(s.controller.torque_law, "original");
   expect_error("", {"--set controller.Cx=1", "controller.Cx", "unknown key"}, {"controller.Cx=1"});
   expect_error("", {"--set robots.count=x"}, {"robots.count=x"});

@@ -137,7 +137,7 @@ name = "q"
 [[run]]
 id = "outside"
 scenario = "door"
-overrides = ["robots.grid_x0_m=-5.0", "run.duration_s=0.1"]
+overrides = ["noise.brownian_force_N=1e6", "physics.continuous=false", "run.duration_s=0.1"]
 seeds = [4]
 [[panel]]
   [[panel.series]]
@@ -151,7 +151,7 @@ seeds = [4]
   } catch (const Error& e) {
     std::string w = e.what();
     EXPECT_EQ(w.rfind("run 'outside' (seed 4, scenario door): ", 0), 0u) << w;
-    EXPECT_NE(w.find("outside the free region"), std::string::npos) << w;
+    EXPECT_NE(w.find("left the workspace"), std::string::npos) << w;  // at step 1: 1e6 N kicks robots through the walls
   }
   EXPECT_FALSE(std::filesystem::exists("/nonexistent-dir-never-created"));
 }
