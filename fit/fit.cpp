@@ -242,16 +242,22 @@ Stage1Data select_segments(const Recording& rec, const Scenario& base, const std
     return true;
   };
 
-  for (std::size_t c = 1; c < rec.lights.size(); ++c) {
+  // The light changes are independent: selected on `jobs` threads, each into its own part, the
+  // parts joined in change order (the same segments in the same order for any thread count).
+  std::vector<Stage1Data> parts(rec.lights.size());
+  const std::size_t changes = rec.lights.empty() ? 0 : rec.lights.size() - 1;
+  parallel_for(changes, opt.jobs > 0 ? opt.jobs : default_jobs(), [&](std::size_t ci) {
+    const std::size_t c = ci + 1;
+    Stage1Data& d = parts[c];
     const auto& ch = rec.lights[c];
     const unsigned m0 = rec.lights[c - 1].mask, m1 = ch.mask;
-    if (m0 == m1) continue;
-    if (ch.t_s - rec.lights[c - 1].t_s < opt.min_prev_phase_s) continue;
+    if (m0 == m1) return;
+    if (ch.t_s - rec.lights[c - 1].t_s < opt.min_prev_phase_s) return;
     double t_end = ch.t_s + opt.window_s;
     if (c + 1 < rec.lights.size()) t_end = std::min(t_end, rec.lights[c + 1].t_s);
     t_end = std::min(t_end, t_last);
     const double t_begin = ch.t_s - opt.pre_s;
-    if (t_end - ch.t_s < 1.0) continue;
+    if (t_end - ch.t_s < 1.0) return;
     const double expected = (t_end - t_begin) * hz;
     for (const auto& [id, tr] : tracks) {
       auto lo = std::lower_bound(tr.t.begin(), tr.t.end(), t_begin);
@@ -314,6 +320,13 @@ Stage1Data select_segments(const Recording& rec, const Scenario& base, const std
       d.mean_x.push_back(mx);
       d.mean_y.push_back(my);
     }
+  });
+  for (auto& q : parts) {
+    d.samples += q.samples;
+    for (auto& x : q.costs) d.costs.push_back(std::move(x));
+    for (auto& x : q.segs) d.segs.push_back(std::move(x));
+    d.mean_x.insert(d.mean_x.end(), q.mean_x.begin(), q.mean_x.end());
+    d.mean_y.insert(d.mean_y.end(), q.mean_y.begin(), q.mean_y.end());
   }
   return d;
 }

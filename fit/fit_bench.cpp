@@ -51,7 +51,7 @@ void BM_Fit100Robots10Minutes(benchmark::State& state) {
   }
   state.counters["detections"] = double(rec.robots.size());
 }
-BENCHMARK(BM_Fit100Robots10Minutes)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Fit100Robots10Minutes)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
 
 // Both stages: 94 robots in a 10-column pack push a 50 x 4 cm slat (0.3 friction) east in the E
 // phases of an E, N, W, S program (about 8 cm in 10 minutes), and 6 robots along the south edge,
@@ -131,9 +131,10 @@ void BM_Fit100Robots10MinutesWithObject(benchmark::State& state) {
     state.counters["mu"] = r.calibration.ground_friction.value.value_or(-1);
     state.counters["windows"] = double(r.object_windows);
     state.counters["replays"] = double(r.object_replays);
+    state.SetLabel(r.calibration.ground_friction.status);
   }
   state.counters["detections"] = double(rec.robots.size());
 }
-BENCHMARK(BM_Fit100Robots10MinutesWithObject)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Fit100Robots10MinutesWithObject)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
 
 }  // namespace
