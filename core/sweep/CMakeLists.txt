@@ -5,7 +5,11 @@ if(GS_WITH_MPI)
   find_package(MPI COMPONENTS C)
 endif()
 
-add_library(gs_sweep STATIC sweep_def.cpp journal.cpp results.cpp executor.cpp sweep.cpp mpi_env.cpp)
+# Everything but the MPI layer, compiled once: gs_sweep adds mpi_on.cpp or mpi_off.cpp, and the
+# no-MPI test below adds mpi_off.cpp in every build.
+add_library(gs_sweep_objects OBJECT sweep_def.cpp journal.cpp results.cpp executor.cpp sweep.cpp mpi_env.cpp)
+target_link_libraries(gs_sweep_objects PUBLIC gs_core)
+add_library(gs_sweep STATIC $<TARGET_OBJECTS:gs_sweep_objects>)
 target_link_libraries(gs_sweep PUBLIC gs_core)
 if(TARGET MPI::MPI_C)
   message(STATUS "globalswarm sweep: MPI support on (${MPI_C_LIBRARIES})")
@@ -23,6 +27,16 @@ endif()
 # The `sweep` command joins core's commands (gs_core_cli is linked whole into the binary).
 target_sources(gs_core_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sweep_command.cpp)
 target_link_libraries(gs_core_cli PUBLIC gs_sweep)
+
+# The build without MPI, tested in every build so that it cannot rot: a local sweep runs, and a
+# launch of several ranks (mpirun, srun) is refused with the fix named.
+if(GS_SWEEP_HAVE_MPI)
+  add_library(gs_sweep_nompi STATIC $<TARGET_OBJECTS:gs_sweep_objects> mpi_off.cpp)
+  target_link_libraries(gs_sweep_nompi PUBLIC gs_core)
+  gs_add_test(sweep_nompi_test SOURCES sweep_nompi_test.cpp LIBS gs_sweep_nompi)
+else()
+  gs_add_test(sweep_nompi_test SOURCES sweep_nompi_test.cpp LIBS gs_sweep)
+endif()
 
 gs_add_test(sweep_test SOURCES sweep_test.cpp LIBS gs_sweep)
 target_compile_definitions(sweep_test PRIVATE GS_SOURCE_ROOT="${GS_SOURCE_DIR}")

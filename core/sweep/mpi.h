@@ -30,13 +30,18 @@ bool built();
 /// more than one task).
 bool launched();
 /// The number of ranks the launcher's environment announces (1 if none); used only by a binary
-/// built without MPI, to say that it runs locally.
+/// built without MPI, which refuses a launch of more than one rank (each would run the whole sweep).
 int launcher_size();
 /// The rank the launcher's environment announces (0 if none); same use.
 int launcher_rank();
+/// True for an srun step of several tasks that has no MPI process management (srun --mpi=none,
+/// or a plain srun where MpiDefault=none): no PMIx, PMI or mpirun variables. MPI cannot join
+/// such tasks into one job, so the MPI path refuses it before MPI_Init.
+bool srun_without_pmi();
 
 /// MPI_Init_thread / MPI_Finalize. Throws gs::Error on a launch that gives one rank per task
-/// (srun without --mpi=pmix) or when MPI is not built.
+/// (srun without --mpi=pmix: srun_without_pmi() before MPI_Init, or size 1 after it) or when MPI
+/// is not built.
 class Session {
  public:
   Session();

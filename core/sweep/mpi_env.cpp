@@ -30,4 +30,10 @@ int launcher_rank() {
   return 0;
 }
 
+bool srun_without_pmi() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
+    if (std::getenv(v)) return false;
+  return env_int("SLURM_STEP_NUM_TASKS", 1) > 1;
+}
+
 }  // namespace gs::sweep::mpi

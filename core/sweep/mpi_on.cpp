@@ -38,6 +38,13 @@ void check(int rc, const char* what) {
 bool built() { return true; }
 
 Session::Session() {
+  // Open MPI 4.1 aborts such a launch in MPI_Init with a banner and exit code 1 on every task;
+  // other MPIs may instead start each task as a singleton. Either way, say what to do first.
+  if (srun_without_pmi())
+    throw Error(fmt::format("srun started {} tasks without MPI process management (srun --mpi=none, or a plain srun "
+                            "where MpiDefault=none), so each task would run the whole sweep: launch with "
+                            "`srun --mpi=pmix` (or export SLURM_MPI_TYPE=pmix), or run mpirun inside salloc/sbatch",
+                            std::getenv("SLURM_STEP_NUM_TASKS")));
   int provided = 0;
   check(MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);

@@ -151,15 +151,16 @@ SweepReport run_sweep_file(const std::string& path, const SweepOptions& opt) {
     base = resolve_base_scenario(def, std::filesystem::path(path).parent_path().string());
     return def;
   };
+  if (!mpi::built() && mpi::launched() && mpi::launcher_size() > 1)
+    // Every rank is its own process here: running anyway would run the whole sweep once per rank
+    // into the same DIR (or, on rank 0 only, leave the allocation idle). So every rank refuses
+    // before touching DIR, and the launcher reports the non-zero exit.
+    throw Error(fmt::format(
+        "sweep: this is rank {} of {} of an MPI launch (mpirun, mpiexec or srun), but this globalswarm was built "
+        "without MPI: every rank would run the whole sweep into {}. Rebuild with MPI (libopenmpi-dev, cmake "
+        "-DGS_WITH_MPI=ON), or run it once without the launcher: globalswarm sweep {} --out {} --jobs N",
+        mpi::launcher_rank(), mpi::launcher_size(), opt.out_dir, path, opt.out_dir));
   if (!mpi::launched() || !mpi::built()) {
-    if (mpi::launched() && mpi::launcher_size() > 1) {
-      if (mpi::launcher_rank() != 0) return {};
-      if (!opt.quiet)
-        fmt::print(stderr,
-                   "sweep: launched as {} MPI ranks, but this globalswarm was built without MPI (GS_WITH_MPI): "
-                   "rank 0 runs the whole sweep locally, the other ranks exit\n",
-                   mpi::launcher_size());
-    }
     std::string text, base;
     SweepDef def = load(text, base);
     return execute_sweep(def, text, base, opt);

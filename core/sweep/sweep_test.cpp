@@ -301,13 +301,25 @@ TEST(Mpi, LauncherDetectionFromTheEnvironment) {
   for (const char* v : vars) unsetenv(v);
   EXPECT_FALSE(mpi::launched());
   EXPECT_EQ(mpi::launcher_size(), 1);
+  EXPECT_FALSE(mpi::srun_without_pmi());
   setenv("SLURM_STEP_NUM_TASKS", "1", 1);  // a one-task srun step is not an MPI launch
   EXPECT_FALSE(mpi::launched());
-  setenv("SLURM_STEP_NUM_TASKS", "4", 1);
+  EXPECT_FALSE(mpi::srun_without_pmi());
+  setenv("SLURM_STEP_NUM_TASKS", "4", 1);  // srun --mpi=none -n 4
   setenv("SLURM_PROCID", "2", 1);
   EXPECT_TRUE(mpi::launched());
+  EXPECT_TRUE(mpi::srun_without_pmi());
   EXPECT_EQ(mpi::launcher_size(), 4);
   EXPECT_EQ(mpi::launcher_rank(), 2);
+  setenv("PMIX_RANK", "2", 1);  // srun --mpi=pmix -n 4
+  EXPECT_TRUE(mpi::launched());
+  EXPECT_FALSE(mpi::srun_without_pmi());
+  unsetenv("PMIX_RANK");
+  setenv("PMI_RANK", "2", 1);  // srun --mpi=pmi2 -n 4
+  EXPECT_FALSE(mpi::srun_without_pmi());
+  unsetenv("PMI_RANK");
+  setenv("OMPI_COMM_WORLD_SIZE", "4", 1);  // mpirun inside salloc (its daemons are srun tasks)
+  EXPECT_FALSE(mpi::srun_without_pmi());
   for (const char* v : vars) unsetenv(v);
   setenv("OMPI_COMM_WORLD_SIZE", "3", 1);
   setenv("OMPI_COMM_WORLD_RANK", "0", 1);
