@@ -31,6 +31,7 @@ pkg_check_modules(GS_REPORT_CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_library(gs_report STATIC
   claims.cpp
   report.cpp
+  sheet_figure.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/discrepancies.cpp
 )
 target_link_libraries(gs_report PUBLIC gs_reports gs_render PRIVATE box2d::box2d PkgConfig::GS_REPORT_CAIRO)
@@ -44,6 +45,18 @@ target_link_libraries(gs_reports_cli PUBLIC gs_reports gs_report)
 gs_add_test(reports_test
   SOURCES figure_def_test.cpp figure_build_test.cpp figure_run_test.cpp run_table_test.cpp
   LIBS gs_reports gs_image)
+
+# Contact-sheet definitions (kind = "sheet"): their times from made-up runs (CPU).
+gs_add_test(reports_sheet_test
+  SOURCES sheet_figure_test.cpp
+  LIBS gs_report)
+
+# Every contact-sheet definition renders (GL; exit 77 = skipped when no context can be made). A
+# plain add_test so that the exit code reaches ctest.
+add_executable(reports_sheet_gl_test sheet_figure_gl_test.cpp)
+target_link_libraries(reports_sheet_gl_test PRIVATE gs_report gs_image GTest::gtest)
+add_test(NAME reports_sheet_gl_test COMMAND reports_sheet_gl_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(reports_sheet_gl_test PROPERTIES LABELS gl SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # The bad-input catalogue of figure definitions (issue 9).
 gs_add_test(reports_figure_bad_input_test
@@ -66,7 +79,7 @@ add_test(NAME reports_report_quick
 set_tests_properties(reports_report_quick PROPERTIES LABELS cpu FIXTURES_SETUP gs_report_quick TIMEOUT 300)
 
 add_executable(report_test report_test.cpp)
-target_link_libraries(report_test PRIVATE gs_report GTest::gtest GTest::gtest_main)
+target_link_libraries(report_test PRIVATE gs_report gs_image GTest::gtest GTest::gtest_main)
 gtest_discover_tests(report_test
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   PROPERTIES LABELS cpu SKIP_RETURN_CODE 77 FIXTURES_REQUIRED gs_report_quick

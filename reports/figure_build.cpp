@@ -109,6 +109,10 @@ void add_sweep_series(const FigureSpec& spec, const SeriesSpec& s, const RunTabl
 }  // namespace
 
 plot::Figure build_figure(const FigureSpec& spec, const RunTables& all) {
+  if (spec.kind != FigureKind::plot)
+    throw Error(fmt::format("{}: figure '{}' is a contact sheet (kind = \"sheet\"), not a plot: it is drawn from saved runs "
+                            "with a GL context (reports/sheet_figure.h)",
+                            spec.source, spec.name));
   plot::Figure fig;
   fig.title = spec.title;
   fig.share_x = spec.share_x;

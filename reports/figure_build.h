@@ -21,7 +21,8 @@ using RunTables = std::map<std::string, std::vector<RunTable>>;
 /// Builds the plot. Series over several seeds become their per-row mean (over the common
 /// number of rows), with a mean ± sd (sample standard deviation) band when `band` is set.
 /// Spans come from the first seed's table. Throws gs::Error naming the definition's file, line
-/// and key when a run is missing or a plotted value is NaN or infinite.
+/// and key when a run is missing or a plotted value is NaN or infinite, and for a contact sheet
+/// (kind = "sheet": reports/sheet_figure.h draws those).
 plot::Figure build_figure(const FigureSpec& spec, const RunTables& tables);
 
 }  // namespace gs::reports

@@ -4,6 +4,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <toml++/toml.h>
 
@@ -141,21 +142,116 @@ void check_run(const Reader& r, const FigureSpec& f, const toml::table& t, const
   if (!f.find_run(id)) r.fail(t.get("run"), p + "run", fmt::format("no [[run]] has id '{}'", id));
 }
 
+// Largest tile side and sheet of a contact sheet (the sheet is held in memory as RGB).
+constexpr double kMaxTilePx = 4096, kMaxSheetPixels = 100e6;
+constexpr std::size_t kMaxSheetTimes = 64;
+
+/// An integer-valued number in [lo, hi] (TOML 3 or 3.0).
+int integer_in(const Reader& r, const toml::table& t, const char* key, const std::string& p, int def, int lo, int hi) {
+  const double v = r.num(t, key, p, def);
+  if (v < lo || v > hi || v != std::floor(v)) r.fail(t.get(key), p + key, fmt::format("must be an integer in [{}, {}]", lo, hi));
+  return static_cast<int>(v);
+}
+
+/// An array of finite numbers in [lo, hi]; absent: empty.
+std::vector<double> numbers_in(const Reader& r, const toml::table& t, const char* key, const std::string& p, double lo,
+                               double hi, const char* range) {
+  std::vector<double> out;
+  const toml::node* n = t.get(key);
+  if (!n) return out;
+  const toml::array* a = n->as_array();
+  if (!a) r.fail(n, p + key, fmt::format("must be an array of numbers {}", range));
+  if (a->size() > kMaxSheetTimes) r.fail(n, p + key, fmt::format("has {} entries; at most {}", a->size(), kMaxSheetTimes));
+  for (const toml::node& e : *a) {
+    double v;
+    if (e.is_integer()) v = static_cast<double>(e.as_integer()->get());
+    else if (e.is_floating_point()) v = e.as_floating_point()->get();
+    else r.fail(&e, p + key, fmt::format("must be an array of numbers {}", range));
+    if (!std::isfinite(v) || v < lo || v > hi) r.fail(&e, p + key, fmt::format("{} is not a finite number {}", v, range));
+    out.push_back(v);
+  }
+  return out;
+}
+
+void parse_sheet(const Reader& r, const toml::table& doc, const std::vector<const toml::table*>& runs, FigureSpec& f) {
+  const toml::node* n = doc.get("sheet");
+  if (!n) r.fail(&doc, "sheet", "a contact sheet (kind = \"sheet\") needs a [sheet] table");
+  if (!n->is_table()) r.fail(n, "sheet", "must be a table ([sheet])");
+  const toml::table& t = *n->as_table();
+  const std::string p = "sheet.";
+  r.known(t, {"tile_width_px", "tile_height_px", "times_s", "fractions", "round_s", "target_switches", "switch_min_gap", "row"}, p);
+  SheetSpec& s = f.sheet;
+  s.line = r.line(t);
+  s.tile_width_px = integer_in(r, t, "tile_width_px", p, s.tile_width_px, 16, int(kMaxTilePx));
+  s.tile_height_px = integer_in(r, t, "tile_height_px", p, s.tile_height_px, 16, int(kMaxTilePx));
+  s.times_s = numbers_in(r, t, "times_s", p, 0, 1e9, "(seconds, >= 0)");
+  s.fractions = numbers_in(r, t, "fractions", p, 0, 1, "in [0, 1] (of the run's length)");
+  s.round_s = r.num(t, "round_s", p, s.round_s);
+  if (s.round_s < 0) r.fail(t.get("round_s"), p + "round_s", "must be >= 0 (0: not rounded)");
+  s.target_switches = integer_in(r, t, "target_switches", p, 0, 0, int(kMaxSheetTimes));
+  s.switch_min_gap = r.num(t, "switch_min_gap", p, s.switch_min_gap);
+  if (s.switch_min_gap < 0 || s.switch_min_gap >= 1)
+    r.fail(t.get("switch_min_gap"), p + "switch_min_gap", "must be in [0, 1) (a fraction of the run's length)");
+  if (t.get("switch_min_gap") && s.target_switches == 0)
+    r.fail(t.get("switch_min_gap"), p + "switch_min_gap", "only used with target_switches > 0");
+  const std::size_t times = s.times_s.size() + s.fractions.size() + static_cast<std::size_t>(s.target_switches);
+  if (times == 0) r.fail(&t, p + "times_s", "a sheet needs at least one time: give times_s, fractions or target_switches");
+  if (times > kMaxSheetTimes)
+    r.fail(&t, p + "times_s", fmt::format("{} times (times_s, fractions and target_switches); at most {}", times, kMaxSheetTimes));
+
+  auto rows = r.tables(t, "row", p);
+  if (rows.empty()) r.fail(&t, p + "row", "at least one [[sheet.row]] is required");
+  std::set<std::string> used;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const toml::table& rt = *rows[i];
+    const std::string q = fmt::format("{}row[{}].", p, i + 1);
+    r.known(rt, {"run", "label"}, q);
+    SheetRowSpec row;
+    row.line = r.line(rt);
+    row.run = r.str(rt, "run", q, {}, true);
+    check_run(r, f, rt, q, row.run);
+    row.label = r.str(rt, "label", q);
+    used.insert(row.run);
+    s.rows.push_back(std::move(row));
+    // The sheet is one RGB image in memory: bound it before anything is rendered.
+    const double w = double(times) * (s.tile_width_px + 8) + 8, h = double(s.rows.size()) * (s.tile_height_px + 8) + 8;
+    if (w * h > kMaxSheetPixels)
+      r.fail(&rt, q + "run", fmt::format("the sheet would be {:.0f} x {:.0f} pixels, more than {:.0f} million", w, h, kMaxSheetPixels / 1e6));
+  }
+  for (std::size_t i = 0; i < f.runs.size(); ++i)
+    if (!used.count(f.runs[i].id))
+      r.fail(runs[i], fmt::format("run[{}].id", i + 1), fmt::format("run '{}' is on no [[sheet.row]]", f.runs[i].id));
+}
+
 }  // namespace
 
 FigureSpec parse_figure_spec(const std::string& text, const std::string& source) {
   Reader r(source);
   toml::table doc = parse_toml_text(text, source, 1);  // a syntax error names the field too ("run[1].id")
-  r.known(doc, {"figure", "run", "sweep", "panel"}, "");
+  r.known(doc, {"figure", "run", "sweep", "panel", "sheet"}, "");
   FigureSpec f;
   f.source = source;
 
   const toml::node* fig_node = doc.get("figure");
   if (!fig_node || !fig_node->is_table()) r.fail(&doc, "figure", "a [figure] table is required");
   const toml::table& ft = *fig_node->as_table();
-  r.known(ft, {"name", "title", "caption", "width_pt", "height_pt", "share_x", "quick_duration_s", "quick_seeds", "section",
-              "order"},
+  r.known(ft, {"name", "kind", "title", "caption", "width_pt", "height_pt", "share_x", "quick_duration_s", "quick_seeds",
+              "section", "order"},
           "figure.");
+  const std::string kind = r.str(ft, "kind", "figure.", "plot");
+  if (kind == "sheet") f.kind = FigureKind::sheet;
+  else if (kind != "plot") r.fail(ft.get("kind"), "figure.kind", fmt::format("'{}' is neither \"plot\" nor \"sheet\"", kind));
+  const bool sheet = f.kind == FigureKind::sheet;
+  if (sheet) {
+    // Keys that only mean something for a plot are refused, not ignored.
+    for (const char* k : {"width_pt", "height_pt", "share_x", "quick_seeds"})
+      if (ft.get(k)) r.fail(ft.get(k), std::string("figure.") + k, "a contact sheet (kind = \"sheet\") does not take this key; plots only");
+    for (const char* k : {"sweep", "panel"})
+      if (doc.get(k))
+        r.fail(doc.get(k), k, fmt::format("a contact sheet (kind = \"sheet\") has no [[{}]]s; its frames are given by [sheet]", k));
+  } else if (doc.get("sheet")) {
+    r.fail(doc.get("sheet"), "sheet", "only a contact sheet (figure.kind = \"sheet\") takes a [sheet] table");
+  }
   f.name = r.str(ft, "name", "figure.", {}, true);
   if (f.name.empty() || f.name.find_first_of("/\\ ") != std::string::npos)
     r.fail(ft.get("name"), "figure.name", "must be a non-empty file name without '/', '\\' or spaces");
@@ -217,7 +313,8 @@ FigureSpec parse_figure_spec(const std::string& text, const std::string& source)
   double simulations = 0;  // runs x seeds, bounded by kMaxFigureSimulations
   auto runs = r.tables(doc, "run", "");
   auto sweeps = r.tables(doc, "sweep", "");
-  if (runs.empty() && sweeps.empty()) r.fail(&doc, "run", "at least one [[run]] or [[sweep]] is required");
+  if (runs.empty() && sweeps.empty())
+    r.fail(&doc, "run", sheet ? "at least one [[run]] is required" : "at least one [[run]] or [[sweep]] is required");
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const toml::table& t = *runs[i];
     const std::string p = fmt::format("run[{}].", i + 1);
@@ -228,6 +325,9 @@ FigureSpec parse_figure_spec(const std::string& text, const std::string& source)
     run.scenario = r.str(t, "scenario", p, {}, true);
     read_overrides(t, p, run.overrides);
     read_seeds(t, p, run.seeds);
+    if (sheet && run.seeds.size() > 1)
+      r.fail(t.get("seeds") ? t.get("seeds") : t.get("seed_count"), p + (t.get("seeds") ? "seeds" : "seed_count"),
+             "a contact sheet's row shows one simulation: give at most one seed");
     simulations += double(std::max<std::size_t>(1, run.seeds.size()));
     if (simulations > kMaxFigureSimulations)
       r.fail(&t, p + "seed_count",
@@ -272,6 +372,11 @@ FigureSpec parse_figure_spec(const std::string& text, const std::string& source)
       f.runs.push_back(std::move(run));
     }
     f.sweeps.push_back(std::move(w));
+  }
+
+  if (sheet) {
+    parse_sheet(r, doc, runs, f);
+    return f;
   }
 
   // Panels.

@@ -11,6 +11,7 @@
 //
 //   [figure]
 //   name = "fig2"                 # output files DIR/fig2.{png,svg,pdf,csv}
+//   kind = "plot"                 # the default; "sheet": a contact sheet (below)
 //   title = "..."                 # optional
 //   caption = "..."               # for the report
 //   width_pt = 560                # optional; height_pt = 0 means automatic
@@ -53,6 +54,27 @@
 //     marker = "circle"                 # points are drawn as a line with markers
 // stat: final, mean, max, min, slope (least-squares dy/dt_s), time_to. With several seeds the
 // point is the mean over seeds (band = true: ± sample sd).
+//
+// Contact sheets (Figs. 6, 7, 9): kind = "sheet" in [figure]; frames of the runs at chosen
+// times, one row of tiles per [[sheet.row]], one column per time (a GL context is needed to
+// render one; reports/sheet_figure.h). [[run]]s as above, each with at most one seed; no
+// [[panel]], [[sweep]], width_pt, height_pt, share_x or quick_seeds.
+//   [figure]
+//   name = "fig7"   kind = "sheet"   title = "..."   caption = "..."   section   order
+//   quick_duration_s = 40
+//   [sheet]
+//   tile_width_px = 640   tile_height_px = 360   # each tile (default 640 x 360)
+//   times_s = [0, 12.5]              # explicit times, simulated seconds
+//   fractions = [0, 0.5, 1]          # of the run's length (the shortest row's last saved frame)
+//   round_s = 1                      # fraction times rounded to a multiple of this (0: exact)
+//   target_switches = 2              # the first N jumps (> 5°) of the controller's target
+//                                    # angle in the first row's run (Alg. 2's stages); a run with
+//                                    # fewer gets k/(N+1) of its length for the missing k-th
+//   switch_min_gap = 0.05            # a switch counts when it comes this fraction of the length
+//                                    # after the previous one chosen (or t = 0)
+//   [[sheet.row]]
+//   run = "naive"   label = "naive"  # a [[run]] id; the label prefixes each tile's time
+// The times are the union of the three kinds, sorted, equal ones once; at least one is needed.
 #pragma once
 
 #include <optional>
@@ -129,7 +151,29 @@ struct PanelSpec {
   std::vector<RefLineSpec> ref_lines;
 };
 
+/// One row of a contact sheet: a run's frames at the sheet's times.
+struct SheetRowSpec {
+  std::string run;    ///< a [[run]] id
+  std::string label;  ///< prefixes each tile's "t = 12.0 s"; empty: the time alone
+  long line = 0;
+};
+
+/// The [sheet] table of a kind = "sheet" definition (see the format above).
+struct SheetSpec {
+  int tile_width_px = 640, tile_height_px = 360;
+  std::vector<double> times_s;    ///< explicit times (s)
+  std::vector<double> fractions;  ///< of the run's length, in [0, 1]
+  double round_s = 0;             ///< fraction times rounded to a multiple of this; 0 = exact
+  int target_switches = 0;        ///< the first N switches of the controller's target angle
+  double switch_min_gap = 0.05;   ///< fraction of the length between a switch and the time before
+  std::vector<SheetRowSpec> rows;
+  long line = 0;
+};
+
+enum class FigureKind { plot, sheet };
+
 struct FigureSpec {
+  FigureKind kind = FigureKind::plot;
   std::string name, title, caption;
   double width_pt = 560, height_pt = 0;
   bool share_x = true;
@@ -139,16 +183,18 @@ struct FigureSpec {
   double order = 0;                ///< place within the section (the paper's figure number)
   std::vector<RunSpec> runs;      ///< [[run]]s and the runs that [[sweep]]s expand into
   std::vector<SweepSpec> sweeps;
-  std::vector<PanelSpec> panels;
+  std::vector<PanelSpec> panels;  ///< plots only
+  SheetSpec sheet;                ///< sheets only
   std::string source;  ///< file name (or "builtin:NAME") for error messages
 
   const RunSpec* find_run(const std::string& id) const;
   const SweepSpec* find_sweep(const std::string& id) const;
 };
 
-/// Parses a figure definition. Throws gs::Error "SOURCE:LINE: field 'KEY': message" for TOML
-/// syntax errors, unknown keys, wrong types, bad colours, unknown runs and unknown columns
-/// (columns are checked against run_table_columns()).
+/// Parses a figure definition (a plot or a contact sheet). Throws gs::Error "SOURCE:LINE: field
+/// 'KEY': message" for TOML syntax errors, unknown keys, keys of the other kind, wrong types,
+/// bad colours and values, unknown runs and unknown columns (columns are checked against
+/// run_table_columns()).
 FigureSpec parse_figure_spec(const std::string& toml_text, const std::string& source);
 
 /// Reads and parses a figure definition file.

@@ -197,7 +197,9 @@ TEST_P(EveryFigure, RendersAllFourFiles) {
 
 std::vector<std::string> builtin_names() {
   std::vector<std::string> v;
-  for (const BuiltinFigure& b : builtin_figures()) v.push_back(b.name);
+  // The plots; the contact sheets (kind = "sheet") need GL: reports_sheet_gl_test renders them.
+  for (const BuiltinFigure& b : builtin_figures())
+    if (load_figure_spec(b.name).kind == FigureKind::plot) v.push_back(b.name);
   return v;
 }
 

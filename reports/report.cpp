@@ -26,12 +26,12 @@
 #include "core/version.h"
 #include "reports/claims.h"
 #include "reports/figure_run.h"
+#include "reports/sheet_figure.h"
 #include "render/image/image.h"
 #include "render/live_frames.h"
 #include "render/png_pool.h"
 #include "render/renderer.h"
 #include "render/run_reader.h"
-#include "render/sheet.h"
 #include "render/video.h"
 
 namespace gs::reports {
@@ -39,24 +39,6 @@ namespace gs::reports {
 namespace fs = std::filesystem;
 
 namespace {
-
-// The contact sheets are made by this file (from the claim runs), not by figure definitions;
-// on the page they go among the paper's figures by their figure number.
-struct PageSheet {
-  const char* name;
-  double order;
-  const char* title;
-  const char* caption;
-};
-constexpr PageSheet kPageSheets[] = {
-    {"fig6", 6, "Fig. 6: line following (contact sheet)",
-     "The swarm, its mean and covariance ellipse, the object and the line at four times of the run runs/line."},
-    {"fig7", 7, "Fig. 7: naive (top) against perpendicular pushing (bottom)",
-     "Top: Alg. 1 (runs/pose-naive) pushes along the goal frame's axes; bottom: Alg. 2 (runs/pose) pushes perpendicular "
-     "to the long axis; the same times in both rows."},
-    {"fig9", 9, "Fig. 9: stages of pose control (Alg. 2)",
-     "The start, the first switches of the controller's target angle (the phases of Alg. 2) and later times of runs/pose."},
-};
 
 /// Every built-in figure definition, in the page's order: section "paper" first, then
 /// "beyond"; within a section by order, then name.
@@ -71,13 +53,6 @@ std::vector<FigureSpec> page_specs() {
   });
   return specs;
 }
-
-struct SheetDef {
-  std::string name, title, caption;
-  std::vector<std::string> runs;         ///< one row per run
-  std::vector<std::string> row_labels;
-  std::vector<double> times_s;
-};
 
 /// Runs a fixed command and returns its first output line ("" when it fails).
 std::string first_line_of(const char* command) {
@@ -94,95 +69,47 @@ std::string rel(const std::string& path, const std::string& root) {
   return fs::path(path).lexically_relative(root).generic_string();
 }
 
-/// Times at which the controller's target angle jumps (Alg. 2's phase switches).
-std::vector<double> target_switch_times(const render::RunData& run) {
-  std::vector<double> t;
-  std::optional<double> prev;
-  for (const auto& r : run.rows) {
-    if (!r.target_theta_rad) continue;
-    if (prev && std::abs(*r.target_theta_rad - *prev) > 5.0 * 3.14159265358979 / 180.0) t.push_back(r.t_s);
-    prev = r.target_theta_rad;
-  }
-  return t;
-}
-
 struct GlOutputs {
   std::vector<std::string> files, notes;
   std::string gl_renderer;
   std::set<std::string> sheets_made, videos_made;
 };
 
-GlOutputs render_gl_outputs(const ReportOptions& o, const std::vector<ClaimRun>& runs) {
+/// A contact-sheet definition and the run folder of each of its [[run]]s.
+struct PageSheet {
+  const FigureSpec* spec;
+  std::vector<std::string> run_dirs;  ///< parallel to spec->runs
+};
+
+GlOutputs render_gl_outputs(const ReportOptions& o, const std::vector<ClaimRun>& runs, const std::vector<PageSheet>& sheets) {
   GlOutputs out;
   std::unique_ptr<render::Renderer> renderer;
   try {
     renderer = std::make_unique<render::Renderer>(render::RendererOptions{});
     out.gl_renderer = renderer->description();
   } catch (const Error& e) {
-    out.notes.push_back(fmt::format("Contact sheets (Figs. 6, 7, 9) and videos were skipped: no OpenGL context could be made ({}).", e.what()));
+    std::string names;
+    for (const PageSheet& s : sheets) names += (names.empty() ? "" : ", ") + s.spec->name;
+    out.notes.push_back(fmt::format("Contact sheets ({}) and videos were skipped: no OpenGL context could be made ({}).", names, e.what()));
     return out;
   }
   const std::string runs_dir = o.out_dir + "/runs", fig_dir = o.out_dir + "/figures", vid_dir = o.out_dir + "/videos";
-  std::map<std::string, render::RunData> loaded;
-  auto run = [&](const std::string& name) -> const render::RunData& {
-    auto it = loaded.find(name);
-    if (it == loaded.end()) it = loaded.emplace(name, render::load_run(runs_dir + "/" + name)).first;
+  std::map<std::string, render::RunData> loaded;  // by folder
+  auto load = [&](const std::string& dir) -> const render::RunData& {
+    auto it = loaded.find(dir);
+    if (it == loaded.end()) it = loaded.emplace(dir, render::load_run(dir)).first;
     return it->second;
   };
+  auto run = [&](const std::string& name) -> const render::RunData& { return load(runs_dir + "/" + name); };
 
-  // ---- contact sheets ----
-  std::vector<SheetDef> sheets;
-  {
-    const double T = run("line").snapshots.back().t_s;
-    std::vector<double> t;
-    for (double f : {0.0, 0.3, 0.6, 1.0}) t.push_back(std::round(f * T));
-    sheets.push_back({"fig6", "Fig. 6: line following", "The swarm (dots), its mean and covariance ellipse, the object and the line, at four times of the line-following run.", {"line"}, {""}, t});
-  }
-  {
-    const double T = std::min(run("pose-naive").snapshots.back().t_s, run("pose").snapshots.back().t_s);
-    std::vector<double> t;
-    for (double f : {0.0, 1.0 / 3, 2.0 / 3, 1.0}) t.push_back(std::round(f * T));
-    sheets.push_back({"fig7", "Fig. 7: naive pushing (top) against pushing perpendicular to the long axis (bottom)",
-                      "Top row: Alg. 1 (pose-naive), pushing along the goal frame's axes; bottom row: Alg. 2 (pose), each push perpendicular to the object's long axis. The same times in both rows.",
-                      {"pose-naive", "pose"}, {"naive", "perpendicular"}, t});
-  }
-  {
-    const render::RunData& p = run("pose");
-    const double T = p.snapshots.back().t_s;
-    std::vector<double> t{0.0};
-    for (double s : target_switch_times(p))
-      if (t.size() < 3 && s > t.back() + 0.05 * T) t.push_back(s);
-    while (t.size() < 3) t.push_back(std::round(T * static_cast<double>(t.size()) / 3.0));
-    t.push_back(std::round(T * 0.75));
-    t.push_back(T);
-    std::sort(t.begin(), t.end());
-    t.erase(std::unique(t.begin(), t.end()), t.end());
-    sheets.push_back({"fig9", "Fig. 9: stages of pose control (Alg. 2)",
-                      "The start, the first switches of the controller's target angle (the phases of Alg. 2), and later times of the pose-control run.",
-                      {"pose"}, {""}, t});
-  }
-  for (const SheetDef& s : sheets) {
-    render::ViewSettings view;
-    view.width_px = 640;
-    view.height_px = 360;
-    view.draw_text = false;
-    std::vector<render::SheetTile> tiles;
-    for (std::size_t r = 0; r < s.runs.size(); ++r) {
-      const render::RunData& d = run(s.runs[r]);
-      render::ReplayCursor cursor(d);
-      for (double t : s.times_s) {
-        const std::size_t i = render::snapshot_at_time(d, t);
-        const std::string label = fmt::format("{}{}t = {:.1f} s", s.row_labels[r], s.row_labels[r].empty() ? "" : ", ",
-                                              d.snapshots[i].t_s);
-        tiles.push_back({renderer->render(cursor.scene(i), view), label});
-      }
-    }
-    render::SheetOptions so;
-    so.columns = static_cast<int>(s.times_s.size());
-    const std::string path = fig_dir + "/" + s.name + ".png";
-    render::write_png(path, render::compose_sheet(tiles, so), 6);
-    out.files.push_back(path);
-    out.sheets_made.insert(s.name);
+  // ---- contact sheets: the kind = "sheet" definitions ----
+  for (const PageSheet& s : sheets) {
+    std::vector<const render::RunData*> rows;
+    for (const SheetRowSpec& row : s.spec->sheet.rows)
+      for (std::size_t i = 0; i < s.spec->runs.size(); ++i)
+        if (s.spec->runs[i].id == row.run) rows.push_back(&load(s.run_dirs[i]));
+    out.files.push_back(write_sheet_png(render_sheet(*s.spec, rows, *renderer), fig_dir, s.spec->name));
+    out.sheets_made.insert(s.spec->name);
   }
 
   // ---- videos: one per task ----
@@ -311,15 +238,50 @@ ReportResult write_report(const ReportOptions& o) {
   co.quick = o.quick;
   const std::vector<ClaimRun> claim_list = claim_runs(co);
   std::vector<FigureJob> jobs;
-  for (std::size_t i = 0; i < specs.size(); ++i)
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    if (specs[i].kind != FigureKind::plot) continue;
     for (FigureJob& j : figure_jobs(specs[i], o.quick)) {
       j.run_id = fmt::format("f{}/{}", i, j.run_id);
       jobs.push_back(std::move(j));
     }
+  }
   for (const ClaimRun& c : claim_list) {
     // Remove what an earlier report left, so that every file is from this run.
     fs::remove_all(runs_dir + "/" + c.name);
     jobs.push_back(FigureJob{"claims/" + c.name, 0, c.scenario, runs_dir + "/" + c.name});
+  }
+  // The contact sheets' runs: a run that equals a claim run (the same resolved scenario) is
+  // drawn from that run's folder; any other is run into DIR/runs/<sheet>-<run id>/.
+  std::vector<PageSheet> sheets;
+  struct SheetOnlyRun {
+    std::string name;
+    Scenario scenario;
+    std::vector<std::string> overrides;
+  };
+  std::vector<SheetOnlyRun> sheet_only_runs;  // for the parameters table
+  {
+    std::map<std::string, std::string> claim_dirs;  // resolved scenario TOML -> folder
+    for (const ClaimRun& c : claim_list) claim_dirs.emplace(to_toml(c.scenario), runs_dir + "/" + c.name);
+    for (const FigureSpec& spec : specs) {
+      if (spec.kind != FigureKind::sheet) continue;
+      PageSheet ps{&spec, std::vector<std::string>(spec.runs.size())};
+      for (FigureJob& j : figure_jobs(spec, o.quick)) {
+        std::size_t i = 0;
+        while (spec.runs[i].id != j.run_id) ++i;
+        if (auto it = claim_dirs.find(to_toml(j.scenario)); it != claim_dirs.end()) {
+          ps.run_dirs[i] = it->second;
+          continue;
+        }
+        const std::string name = fmt::format("{}-{}", spec.name, j.run_id);
+        ps.run_dirs[i] = j.out_dir = runs_dir + "/" + name;
+        fs::remove_all(j.out_dir);
+        claim_dirs.emplace(to_toml(j.scenario), j.out_dir);
+        sheet_only_runs.push_back({name, j.scenario, spec.runs[i].overrides});
+        j.run_id = "sheets/" + name;
+        jobs.push_back(std::move(j));
+      }
+      sheets.push_back(std::move(ps));
+    }
   }
   // Longest first keeps both cores busy to the end.
   std::stable_sort(jobs.begin(), jobs.end(), [](const FigureJob& a, const FigureJob& b) {
@@ -345,6 +307,7 @@ ReportResult write_report(const ReportOptions& o) {
   }
   tables.clear();
   for (std::size_t i = 0; i < specs.size(); ++i) {
+    if (specs[i].kind != FigureKind::plot) continue;
     plot::Figure fig = build_figure(specs[i], per[i]);
     plot::validate(fig);
     for (std::string& p : write_figure_files(fig, fig_dir, specs[i].name)) result.files.push_back(rel(p, root));
@@ -359,7 +322,7 @@ ReportResult write_report(const ReportOptions& o) {
   lap("claims");
 
   // ---- contact sheets and videos ----
-  GlOutputs gl = render_gl_outputs(o, claim_list);
+  GlOutputs gl = render_gl_outputs(o, claim_list, sheets);
   for (const auto& f : gl.files) result.files.push_back(rel(f, root));
   result.notes = gl.notes;
   lap("sheets and videos");
@@ -383,35 +346,22 @@ ReportResult write_report(const ReportOptions& o) {
       "<a href=\"#versions\">software</a> · <a href=\"claims.json\">claims.json</a></p>\n");
 
   add("<h2 id=\"figures\">Figures</h2>\n");
-  // The paper's figures and the contact sheets by figure number, then the ones beyond the paper.
-  struct PageItem {
-    const FigureSpec* spec;
-    const PageSheet* sheet;
-    double order;
-  };
-  std::vector<PageItem> page;
-  for (const FigureSpec& s : specs)
-    if (s.section == "paper") page.push_back({&s, nullptr, s.order});
-  for (const PageSheet& s : kPageSheets) page.push_back({nullptr, &s, s.order});
-  std::stable_sort(page.begin(), page.end(), [](const PageItem& a, const PageItem& b) { return a.order < b.order; });
+  // Every definition in page order (page_specs()): the paper's figures and contact sheets by
+  // figure number, then the ones beyond the paper.
   bool beyond_heading = false;
-  for (const FigureSpec& s : specs)
-    if (s.section != "paper") page.push_back({&s, nullptr, s.order});
-  for (const PageItem& item : page) {
-    if (item.sheet) {
-      const PageSheet& ps = *item.sheet;
-      if (gl.sheets_made.count(ps.name))
-        add(fmt::format("<figure id=\"{0}\"><img src=\"figures/{0}.png\" alt=\"{1}\"><figcaption><b>{1}</b> {2} Runs: <a href=\"runs/\">runs/</a>.</figcaption></figure>\n",
-                        ps.name, ps.title, ps.caption));
-      else
-        add(fmt::format("<figure id=\"{0}\"><p class=\"note\"><b>{1}</b>: not rendered (no OpenGL context; see the note above).</p></figure>\n",
-                        ps.name, ps.title));
-      continue;
-    }
-    const FigureSpec& s = *item.spec;
+  for (const FigureSpec& s : specs) {
     if (s.section != "paper" && !beyond_heading) {
       add("<h2 id=\"beyond\">Beyond the paper</h2>\n");
       beyond_heading = true;
+    }
+    if (s.kind == FigureKind::sheet) {
+      if (gl.sheets_made.count(s.name))
+        add(fmt::format("<figure id=\"{0}\"><img src=\"figures/{0}.png\" alt=\"{1}\"><figcaption><b>{1}</b> {2} Runs: <a href=\"runs/\">runs/</a>.</figcaption></figure>\n",
+                        s.name, html_escape(s.title), html_escape(s.caption)));
+      else
+        add(fmt::format("<figure id=\"{0}\"><p class=\"note\"><b>{1}</b>: not rendered (no OpenGL context; see the note above).</p></figure>\n",
+                        s.name, html_escape(s.title)));
+      continue;
     }
     add(fmt::format("<figure id=\"{0}\"><img src=\"figures/{0}.png\" alt=\"{1}\"><figcaption><b>{1}</b> {2} "
                     "Files: <a href=\"figures/{0}.svg\">SVG</a>, <a href=\"figures/{0}.pdf\">PDF</a>, <a href=\"figures/{0}.csv\">CSV</a>.",
@@ -464,6 +414,11 @@ ReportResult write_report(const ReportOptions& o) {
                     "<a href=\"runs/{0}/summary.json\">summary.json</a>, <a href=\"runs/{0}/trajectory.csv\">trajectory.csv</a></td></tr>\n",
                     html_escape(c.name), html_escape(c.scenario.name), html_escape(list_overrides(c.overrides)), c.scenario.run.seed,
                     c.scenario.run.duration_s));
+  for (const SheetOnlyRun& r : sheet_only_runs)
+    add(fmt::format("<tr><td>{0}</td><td>{1}</td><td>{2}</td><td>{3}</td><td>{4:g}</td><td><a href=\"runs/{0}/scenario.toml\">scenario.toml</a>, "
+                    "<a href=\"runs/{0}/summary.json\">summary.json</a>, <a href=\"runs/{0}/trajectory.csv\">trajectory.csv</a></td></tr>\n",
+                    html_escape(r.name), html_escape(r.scenario.name), html_escape(list_overrides(r.overrides)), r.scenario.run.seed,
+                    r.scenario.run.duration_s));
   add("</table>\n<h3>Resolved presets</h3>\n");
   {
     // Every built-in scenario a run on this page starts from.

@@ -15,6 +15,7 @@
 #include "reports/claims.h"
 #include "reports/figure_def.h"
 #include "reports/report.h"
+#include "render/image/image.h"
 
 namespace fs = std::filesystem;
 using gs::reports::compute_claims;
@@ -59,6 +60,10 @@ std::string copy_runs(const std::string& name) {
   return dst.string();
 }
 
+bool is_sheet(const std::string& name) {
+  return gs::reports::load_figure_spec(name).kind == gs::reports::FigureKind::sheet;
+}
+
 void edit_summary(const std::string& path, const std::function<void(nlohmann::json&)>& edit) {
   nlohmann::json j = nlohmann::json::parse(gs::read_file(path));
   edit(j);
@@ -96,24 +101,44 @@ TEST(Report, HtmlRefersOnlyToFilesThatExist) {
   for (const std::string& name : gs::reports::report_figure_names()) listed.insert(name);
   EXPECT_EQ(listed, defined) << "report_figure_names() must list every reports/figures/*.toml";
   EXPECT_TRUE(defined.count("rig_door"));
-  for (const std::string& name : gs::reports::report_figure_names())
+  EXPECT_TRUE(defined.count("fig6") && defined.count("fig7") && defined.count("fig9"));
+  const bool gl = html.find("no OpenGL context could be made") == std::string::npos;
+  for (const std::string& name : gs::reports::report_figure_names()) {
+    if (is_sheet(name)) {
+      // A contact sheet is one PNG, on the page when a GL context could be made.
+      EXPECT_EQ(seen.count("figures/" + name + ".png"), gl ? 1u : 0u) << name;
+      continue;
+    }
     for (const char* ext : {".png", ".svg", ".pdf", ".csv"})
       EXPECT_TRUE(seen.count("figures/" + name + ext)) << name << ext << " is not on the page";
+  }
   EXPECT_TRUE(seen.count("claims.json"));
 }
 
 TEST(Report, WritesEveryFigureAndTheSheetsOrSaysWhyNot) {
   for (const std::string& name : gs::reports::report_figure_names())
     for (const char* ext : {".png", ".svg", ".pdf", ".csv"}) {
+      if (is_sheet(name)) continue;
       const fs::path p = fs::path(report_dir()) / "figures" / (name + ext);
       ASSERT_TRUE(fs::exists(p)) << p;
       EXPECT_GT(fs::file_size(p), 100u) << p;
     }
   const std::string html = gs::read_file(report_dir() + "/index.html");
   const bool gl = html.find("no OpenGL context could be made") == std::string::npos;
-  for (const char* sheet : {"fig6", "fig7", "fig9"}) {
-    const fs::path p = fs::path(report_dir()) / "figures" / (std::string(sheet) + ".png");
+  for (const std::string& name : gs::reports::report_figure_names()) {
+    if (!is_sheet(name)) continue;
+    const fs::path p = fs::path(report_dir()) / "figures" / (name + ".png");
     EXPECT_EQ(fs::exists(p), gl) << p;
+    if (!gl) continue;
+    // One line of tiles per [[sheet.row]], of the definition's tile size.
+    const auto spec = gs::reports::load_figure_spec(name);
+    const gs::render::Image img = gs::render::read_png(p.string());
+    EXPECT_EQ(img.height, static_cast<int>(spec.sheet.rows.size()) * (spec.sheet.tile_height_px + 8) + 8) << name;
+    EXPECT_EQ((img.width - 8) % (spec.sheet.tile_width_px + 8), 0) << name;
+    // The page shows it with the definition's title and caption.
+    EXPECT_NE(html.find("<b>" + gs::reports::html_escape(spec.title) + "</b> " + gs::reports::html_escape(spec.caption)),
+              std::string::npos)
+        << name;
   }
   if (gl && html.find("ffmpeg command is not available") == std::string::npos)
     for (const char* v : {"door_c0.625", "orientation", "translation_p30", "line", "pose-naive", "pose", "rig_door_c0.5_s1"}) {

@@ -48,10 +48,51 @@ overrides = ["controller.C=banana"]
   y = "tilt_deg"
 TOML
 
+expect_error sheet_key "$work/sheet_key.toml:9: field 'sheet.times': unknown key" <<'TOML'
+[figure]
+name = "broken"
+kind = "sheet"
+[[run]]
+id = "a"
+scenario = "door"
+[sheet]
+fractions = [0, 1]
+times = [3]
+[[sheet.row]]
+run = "a"
+TOML
+
+# A contact sheet needs GL: with a context it writes NAME.png only (its runs' scratch folder
+# removed); without one it fails at once with exit code 2 and says so.
+cat > "$work/sheet.toml" <<'TOML'
+[figure]
+name = "door_sheet"
+kind = "sheet"
+[[run]]
+id = "a"
+scenario = "door"
+overrides = ["run.duration_s=1"]
+[sheet]
+tile_width_px = 160
+tile_height_px = 90
+times_s = [0, 1]
+[[sheet.row]]
+run = "a"
+TOML
+"$bin" figure "$work/sheet.toml" --out "$work/out-sheet" --quiet 2> "$work/sheet.err"
+code=$?
+if [ "$code" -eq 0 ]; then
+  [ "$(ls -A "$work/out-sheet")" = "door_sheet.png" ] || fail "sheet: wrote $(ls -A "$work/out-sheet")"
+else
+  [ "$code" -eq 2 ] || fail "sheet: exit code $code"
+  grep -qF "figure 'door_sheet' is a contact sheet and needs an OpenGL context" "$work/sheet.err" || fail "sheet: $(cat "$work/sheet.err")"
+fi
+
 "$bin" figure no-such-figure --out "$work/x" 2> "$work/name.err"
 [ $? -eq 2 ] || fail "unknown name: exit code not 2"
 grep -qF "unknown figure 'no-such-figure' (built-in figures: " "$work/name.err" || fail "unknown name: $(cat "$work/name.err")"
 
 "$bin" figures > "$work/list.txt" || fail "figures failed"
 grep -q '^fig5 ' "$work/list.txt" || fail "figures does not list fig5"
+grep -q '^fig9 ' "$work/list.txt" || fail "figures does not list the sheet fig9"
 echo "ok"

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // `globalswarm figure NAME --out DIR`: runs a figure definition's simulations and writes
-// DIR/NAME.{png,svg,pdf,csv}. `globalswarm figures` lists the built-in definitions.
+// DIR/NAME.{png,svg,pdf,csv}, or DIR/NAME.png for a contact sheet (kind = "sheet", which needs an
+// OpenGL context: without one the command fails with exit code 2 before it simulates).
+// `globalswarm figures` lists the built-in definitions.
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
@@ -8,6 +10,7 @@
 
 #include "core/cli/registry.h"
 #include "reports/figure_run.h"
+#include "reports/sheet_figure.h"
 
 namespace {
 
@@ -22,7 +25,7 @@ void setup_figure(CLI::App& app) {
   auto* cmd = app.add_subcommand("figure", "Render one figure of the paper from fresh simulations");
   cmd->add_option("name", a->name, "A built-in figure (see `globalswarm figures`) or a figure definition .toml")
       ->required();
-  cmd->add_option("--out", a->out, "Output directory (created); writes NAME.png, .svg, .pdf and .csv")->required();
+  cmd->add_option("--out", a->out, "Output directory (created); writes NAME.png, .svg, .pdf and .csv (a contact sheet: NAME.png)")->required();
   cmd->add_flag("--quick", a->quick, "Shorter runs and fewer seeds (the definition's quick_duration_s, quick_seeds)");
   cmd->add_option("--jobs", a->jobs, "Parallel simulations (default: all cores)")->check(CLI::NonNegativeNumber);
   cmd->add_flag("--quiet", a->quiet, "No progress line");
@@ -32,7 +35,8 @@ void setup_figure(CLI::App& app) {
     opt.quick = a->quick;
     opt.jobs = a->jobs;
     opt.quiet = a->quiet;
-    for (const std::string& p : gs::reports::render_figure(spec, a->out, opt))
+    const bool sheet = spec.kind == gs::reports::FigureKind::sheet;
+    for (const std::string& p : sheet ? gs::reports::render_sheet_figure(spec, a->out, opt) : gs::reports::render_figure(spec, a->out, opt))
       if (!a->quiet) fmt::print("{}\n", p);
   });
 }
