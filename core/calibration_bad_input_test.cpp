@@ -3,7 +3,6 @@
 // read_calibration() with gs::Error naming the file, the line, the key and the reason.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -74,9 +73,8 @@ TEST(CalibrationBadInput, Catalogue) {
 }
 
 TEST(CalibrationBadInput, HugeFileIsRefusedBeforeReading) {
-  const std::string path = test::put_sparse(dir() + "/sparse_1gb.toml", "[robot]\nspeed_mps = 0.01\n# ", 1LL << 30);
-  test::expect_refused([&] { load(path); }, path, {"@", "larger than the 4194304 byte limit"}, "sparse_1gb");
-  std::remove(path.c_str());
+  test::expect_1gb_file_refused(dir() + "/sparse_1gb.toml", "[robot]\nspeed_mps = 0.01\n# ", load,
+                                {"@", "larger than the 4194304 byte limit"});
   const std::string line = write("long_line", "[robot]\nspeed_mps = 0.01\nspeed_mps_status = \"" + std::string(5 << 20, 's') + "\"\n");
   test::expect_refused([&] { load(line); }, line, {"@", "larger than the 4194304 byte limit"}, "long_line");
 }

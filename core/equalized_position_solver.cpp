@@ -21,6 +21,20 @@ struct BodyState {
   float m_eq, i_eq;    // 2.1a's equalized inverse mass (1 or 0) and inverse inertia (m / I)
   float inv_m, inv_i;  // real inverse mass and inertia (joints)
   bool moved = false;
+  // The transform at angle q_angle: recomputed only when the angle changed (a disc pushed along
+  // its normal keeps its angle), which saves most of the sines and cosines.
+  float q_angle;
+  b2Rot q;
+  b2Transform transform() {
+    if (a != q_angle) {
+      q.Set(a);
+      q_angle = a;
+    }
+    b2Transform xf;
+    xf.q = q;
+    xf.p = c - b2Mul(q, local_center);
+    return xf;
+  }
 };
 
 struct ContactPoints {
@@ -35,13 +49,6 @@ struct Hinge {
   int a, b;
   b2Vec2 local_anchor_a, local_anchor_b;  // relative to the body origins
 };
-
-b2Transform transform_of(const BodyState& s) {
-  b2Transform xf;
-  xf.q.Set(s.a);
-  xf.p = s.c - b2Mul(xf.q, s.local_center);
-  return xf;
-}
 
 // Box2D 2.4.1's b2PositionSolverManifold: the world normal (A to B), point and separation of
 // manifold point j at the bodies' current transforms.
@@ -89,6 +96,8 @@ int solve_equalized_positions(b2World& world, int iterations) {
     s.body = b;
     s.c = b->GetWorldCenter();
     s.a = b->GetAngle();
+    s.q_angle = s.a;
+    s.q.Set(s.a);
     s.local_center = b->GetLocalCenter();
     const bool dynamic = b->GetType() == b2_dynamicBody && b->GetMass() > 0.0f;
     s.inv_m = dynamic ? 1.0f / b->GetMass() : 0.0f;
@@ -139,7 +148,7 @@ int solve_equalized_positions(b2World& world, int iterations) {
       BodyState& A = bodies[std::size_t(pc.a)];
       BodyState& B = bodies[std::size_t(pc.b)];
       for (int j = 0; j < pc.count; ++j) {
-        const b2Transform xf_a = transform_of(A), xf_b = transform_of(B);
+        const b2Transform xf_a = A.transform(), xf_b = B.transform();
         b2Vec2 normal, point;
         float separation;
         point_geometry(pc, xf_a, xf_b, j, normal, point, separation);
@@ -164,9 +173,8 @@ int solve_equalized_positions(b2World& world, int iterations) {
     for (const Hinge& h : hinges) {
       BodyState& A = bodies[std::size_t(h.a)];
       BodyState& B = bodies[std::size_t(h.b)];
-      b2Rot qa(A.a), qb(B.a);
-      const b2Vec2 ra = b2Mul(qa, h.local_anchor_a - A.local_center);
-      const b2Vec2 rb = b2Mul(qb, h.local_anchor_b - B.local_center);
+      const b2Vec2 ra = b2Mul(A.transform().q, h.local_anchor_a - A.local_center);
+      const b2Vec2 rb = b2Mul(B.transform().q, h.local_anchor_b - B.local_center);
       const b2Vec2 C = B.c + rb - A.c - ra;
       hinges_ok = hinges_ok && C.Length() <= b2_linearSlop;
       const float ma = A.inv_m, mb = B.inv_m, ia = A.inv_i, ib = B.inv_i;
@@ -188,8 +196,8 @@ int solve_equalized_positions(b2World& world, int iterations) {
 
   for (BodyState& s : bodies) {
     if (!s.moved) continue;
-    b2Rot q(s.a);
-    s.body->SetTransform(s.c - b2Mul(q, s.local_center), s.a);
+    const b2Transform xf = s.transform();
+    s.body->SetTransform(xf.p, s.a);
   }
   return sweeps;
 }

@@ -158,8 +158,14 @@ TEST(RecordingBadInput, HugeLinesAreRefusedWhileReading) {
   // 1 GB of printable text cannot be made sparse: a FIFO that a writer fills lazily stands in
   // for it. The reader must stop at its limit, not wait for the end (nor hold it in memory).
   std::signal(SIGPIPE, SIG_IGN);  // the writer sees EPIPE when the reader gives up
-  auto serve = [](const std::string& fifo, const std::string& head, char fill) {
-    return std::thread([fifo, head, fill] {
+  // Replaces `file` of a fresh folder `name` by a FIFO fed `head` and then up to 1 GB of `fill`.
+  auto refused_from_fifo = [](const std::string& name, const std::string& file, const std::string& head, char fill,
+                              const std::vector<std::string>& expected) {
+    const std::string f = folder(name);
+    const std::string fifo = f + "/" + file;
+    fs::remove(fifo);
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+    std::thread w([fifo, head, fill] {
       int fd = ::open(fifo.c_str(), O_WRONLY);
       if (fd < 0) return;
       (void)!::write(fd, head.data(), head.size());
@@ -171,27 +177,12 @@ TEST(RecordingBadInput, HugeLinesAreRefusedWhileReading) {
       }
       ::close(fd);
     });
+    expect_refused(f, fifo, expected, name);
+    unblock(fifo);
+    w.join();
   };
-  {
-    const std::string f = folder("fifo_csv");
-    const std::string fifo = f + "/robots.csv";
-    fs::remove(fifo);
-    ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
-    std::thread w = serve(fifo, "t_s,id,x_m,y_m\n0,0,0.5,", '7');
-    expect_refused(f, fifo, {fifo + ":2:", "line longer than 1048576 bytes"}, "fifo_csv");
-    unblock(fifo);
-    w.join();
-  }
-  {
-    const std::string f = folder("fifo_toml");
-    const std::string fifo = f + "/rig.toml";
-    fs::remove(fifo);
-    ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
-    std::thread w = serve(fifo, "camera_hz = 10\n# ", 'c');
-    expect_refused(f, fifo, {fifo + ":", "larger than the 4194304 byte limit"}, "fifo_toml");
-    unblock(fifo);
-    w.join();
-  }
+  refused_from_fifo("fifo_csv", "robots.csv", "t_s,id,x_m,y_m\n0,0,0.5,", '7', {"@:2:", "line longer than 1048576 bytes"});
+  refused_from_fifo("fifo_toml", "rig.toml", "camera_hz = 10\n# ", 'c', {"@:", "larger than the 4194304 byte limit"});
 }
 
 }  // namespace

@@ -4,7 +4,6 @@
 // A second table holds the bounds that keep Box2D in its working range.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -102,10 +101,8 @@ TEST(ScenarioBadInput, HugeLineIsRefusedBeforeReading) {
     test::expect_refused([&] { load(path); }, path, {path, "larger than the 4194304 byte limit"}, "long_line");
   }
   // A sparse 1 GB file: the reader must stop after the limit (and so finish quickly).
-  const std::string path = test::put_sparse(dir() + "/sparse_1gb.toml", "[scenario]\ndescription = \"", 1LL << 30);
-  test::expect_refused([&] { load(path); }, path, {path, "larger than the 4194304 byte limit", "refused before reading"},
-                       "sparse_1gb");
-  std::remove(path.c_str());
+  test::expect_1gb_file_refused(dir() + "/sparse_1gb.toml", "[scenario]\ndescription = \"", load,
+                                {"@", "larger than the 4194304 byte limit", "refused before reading"});
 }
 
 // Values that would make Box2D misbehave, each refused with the reason (Box2D units: 1 m = 1 unit).

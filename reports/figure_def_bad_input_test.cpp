@@ -3,7 +3,6 @@
 // every malformed file with gs::Error naming the file, the line, the key and the reason.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -99,9 +98,8 @@ TEST(FigureBadInput, Catalogue) {
 }
 
 TEST(FigureBadInput, HugeFileIsRefusedBeforeReading) {
-  const std::string path = test::put_sparse(dir() + "/sparse_1gb.toml", "[figure]\nname = \"f\" # ", 1LL << 30);
-  test::expect_refused([&] { load(path); }, path, {"@", "larger than the 4194304 byte limit"}, "sparse_1gb");
-  std::remove(path.c_str());
+  test::expect_1gb_file_refused(dir() + "/sparse_1gb.toml", "[figure]\nname = \"f\" # ", load,
+                                {"@", "larger than the 4194304 byte limit"});
 }
 
 }  // namespace

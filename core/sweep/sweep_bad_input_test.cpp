@@ -3,7 +3,6 @@
 // load_sweep_file() with gs::Error naming the file, the line, the key and the reason.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -104,9 +103,8 @@ TEST(SweepBadInput, RobotCountsAreCheckedPerRun) {
 }
 
 TEST(SweepBadInput, HugeFileIsRefusedBeforeReading) {
-  const std::string path = test::put_sparse(dir() + "/sparse_1gb.toml", "[sweep]\nscenario = \"door\" # ", 1LL << 30);
-  test::expect_refused([&] { load(path); }, path, {"@", "larger than the 4194304 byte limit"}, "sparse_1gb");
-  std::remove(path.c_str());
+  test::expect_1gb_file_refused(dir() + "/sparse_1gb.toml", "[sweep]\nscenario = \"door\" # ", load,
+                                {"@", "larger than the 4194304 byte limit"});
 }
 
 }  // namespace

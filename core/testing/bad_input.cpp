@@ -73,6 +73,13 @@ void expect_refused(const std::function<void()>& load, const std::string& path,
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), max_seconds) << name;
 }
 
+void expect_1gb_file_refused(const std::string& path, const std::string& head,
+                             const std::function<void(const std::string&)>& load, const std::vector<std::string>& expected) {
+  put_sparse(path, head, 1LL << 30);
+  expect_refused([&] { load(path); }, path, expected, path);
+  std::filesystem::remove(path);
+}
+
 void expect_all_refused(const std::vector<BadInput>& cases, const std::string& dir, const std::string& ext,
                         const std::function<void(const std::string&)>& load, double max_seconds) {
   for (const auto& c : cases) {

@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
-#include <cstdio>
 #include <random>
 #include <string>
 #include <vector>
@@ -128,9 +127,7 @@ TEST(PngBadInput, Catalogue) {
 
 // A 1 GB file (sparse: a valid start, then NUL bytes) is refused at the first bad chunk, quickly.
 TEST(PngBadInput, OneGigabyteFileStopsEarly) {
-  const std::string path = test::put_sparse(dir() + "/sparse_1gb.png", kSig + ihdr(40, 30), 1LL << 30);
-  test::expect_refused([&] { load(path); }, path, {"@: byte 33: chunk '????': "}, "sparse_1gb");
-  std::remove(path.c_str());
+  test::expect_1gb_file_refused(dir() + "/sparse_1gb.png", kSig + ihdr(40, 30), load, {"@: byte 33: chunk '????': "});
 }
 
 }  // namespace
