@@ -20,6 +20,15 @@ const std::string kFig = "[figure]\nname = \"f\"\ntitle = \"F\"\n";
 const std::string kRun = "[[run]]\nid = \"a\"\nscenario = \"door\"\nseed_count = 2\n";
 const std::string kPanel = "[[panel]]\nx_label = \"t\"\ny_label = \"y\"\n  [[panel.series]]\n  run = \"a\"\n  y = \"tilt_deg\"\n";
 
+// A contact sheet: lines 1-3 [figure] with kind = "sheet"; a run from line 4; [sheet] from
+// line 7; one [[sheet.row]] from line 9.
+const std::string kSheetFig = "[figure]\nname = \"s\"\nkind = \"sheet\"\n";
+const std::string kSheetRun = "[[run]]\nid = \"a\"\nscenario = \"door\"\n";
+const std::string kSheet = "[sheet]\nfractions = [0, 1]\n";
+const std::string kRow = "[[sheet.row]]\nrun = \"a\"\n";
+/// kSheetFig + kSheetRun + "[sheet]" with `keys` (lines 8...) + kRow.
+std::string sheet_with(const std::string& keys) { return kSheetFig + kSheetRun + "[sheet]\n" + keys + kRow; }
+
 const std::string& dir() {
   static const std::string d = test::temp_dir("figbad");
   return d;
@@ -37,6 +46,7 @@ std::string values(int n) {
 
 TEST(FigureBadInput, Catalogue) {
   ASSERT_EQ(load_figure_spec_file(write("good", kFig + kRun + kPanel)).runs.size(), 1u);
+  ASSERT_EQ(load_figure_spec_file(write("good_sheet", kSheetFig + kSheetRun + kSheet + kRow)).sheet.rows.size(), 1u);
   const std::vector<test::BadInput> cases = {
       // truncated
       {"truncated_string", "[figure]\nname = \"f", {"@:2: field 'figure.name': "}},
@@ -89,6 +99,66 @@ TEST(FigureBadInput, Catalogue) {
        {"@:16: field 'panel[1].series[2].y': "}},
       {"syntax_in_second_run", kFig + kRun + "[[run]]\nid = \"b\"\nscenario = \"door\"\nseed_count = 2 2\n" + kPanel,
        {"@:11: field 'run[2].seed_count': "}},
+      // contact sheets (kind = "sheet"): unknown keys, wrong types, bad values, keys of the other kind
+      {"kind_unknown", "[figure]\nname = \"s\"\nkind = \"movie\"\n" + kSheetRun + kSheet + kRow,
+       {"@:3: field 'figure.kind': 'movie' is neither \"plot\" nor \"sheet\""}},
+      {"kind_number", "[figure]\nname = \"s\"\nkind = 6\n" + kSheetRun + kSheet + kRow, {"@:3: field 'figure.kind': must be a string"}},
+      {"sheet_unknown_key", kSheetFig + kSheetRun + kSheet + "times = [3]\n" + kRow, {"@:9: field 'sheet.times': unknown key"}},
+      {"sheet_row_unknown_key", kSheetFig + kSheetRun + kSheet + kRow + "colour = \"red\"\n",
+       {"@:11: field 'sheet.row[1].colour': unknown key"}},
+      {"sheet_tile_text", sheet_with("tile_width_px = \"wide\"\nfractions = [0]\n"), {"@:8: field 'sheet.tile_width_px': must be a number"}},
+      {"sheet_tile_fraction", sheet_with("tile_height_px = 90.5\nfractions = [0]\n"),
+       {"@:8: field 'sheet.tile_height_px': must be an integer in [16, 4096]"}},
+      {"sheet_tile_negative", sheet_with("tile_width_px = -640\nfractions = [0]\n"),
+       {"@:8: field 'sheet.tile_width_px': must be an integer in [16, 4096]"}},
+      {"sheet_tile_huge", sheet_with("tile_width_px = 100000\nfractions = [0]\n"),
+       {"@:8: field 'sheet.tile_width_px': must be an integer in [16, 4096]"}},
+      {"sheet_too_many_pixels", sheet_with("tile_width_px = 4096\ntile_height_px = 4096\ntimes_s = " + values(10) + "\n"),
+       {"@:11: field 'sheet.row[1].run': the sheet would be 41048 x 4112 pixels, more than 100 million"}},
+      {"sheet_fraction_above_1", sheet_with("fractions = [0, 1.5]\n"),
+       {"@:8: field 'sheet.fractions': 1.5 is not a finite number in [0, 1] (of the run's length)"}},
+      {"sheet_fraction_nan", sheet_with("fractions = [nan]\n"), {"@:8: field 'sheet.fractions': nan is not a finite number"}},
+      {"sheet_time_negative", sheet_with("times_s = [5, -1]\n"), {"@:8: field 'sheet.times_s': -1 is not a finite number (seconds, >= 0)"}},
+      {"sheet_time_inf", sheet_with("times_s = [inf]\n"), {"@:8: field 'sheet.times_s': inf is not a finite number"}},
+      {"sheet_time_text", sheet_with("times_s = [\"end\"]\n"), {"@:8: field 'sheet.times_s': must be an array of numbers"}},
+      {"sheet_times_not_array", sheet_with("times_s = 3\n"), {"@:8: field 'sheet.times_s': must be an array of numbers"}},
+      {"sheet_times_65", sheet_with("times_s = " + values(65) + "\n"), {"@:8: field 'sheet.times_s': has 65 entries; at most 64"}},
+      {"sheet_times_and_switches_65", sheet_with("times_s = " + values(60) + "\ntarget_switches = 5\n"),
+       {"@:7: field 'sheet.times_s': 65 times (times_s, fractions and target_switches); at most 64"}},
+      {"sheet_switches_negative", sheet_with("target_switches = -1\n"), {"@:8: field 'sheet.target_switches': must be an integer in [0, 64]"}},
+      {"sheet_switches_fraction", sheet_with("target_switches = 1.5\n"), {"@:8: field 'sheet.target_switches': must be an integer in [0, 64]"}},
+      {"sheet_switch_gap_1", sheet_with("target_switches = 2\nswitch_min_gap = 1\n"),
+       {"@:9: field 'sheet.switch_min_gap': must be in [0, 1) (a fraction of the run's length)"}},
+      {"sheet_switch_gap_alone", sheet_with("fractions = [0]\nswitch_min_gap = 0.1\n"),
+       {"@:9: field 'sheet.switch_min_gap': only used with target_switches > 0"}},
+      {"sheet_round_negative", sheet_with("fractions = [0]\nround_s = -1\n"), {"@:9: field 'sheet.round_s': must be >= 0 (0: not rounded)"}},
+      {"sheet_round_text", sheet_with("fractions = [0]\nround_s = \"1 s\"\n"), {"@:9: field 'sheet.round_s': must be a number"}},
+      {"sheet_no_times", sheet_with(""), {"@:7: field 'sheet.times_s': a sheet needs at least one time"}},
+      {"sheet_no_rows", kSheetFig + kSheetRun + kSheet, {"@:7: field 'sheet.row': at least one [[sheet.row]] is required"}},
+      {"sheet_rows_not_tables", kSheetFig + kSheetRun + kSheet + "row = 3\n", {"@:9: field 'sheet.row': must be an array of tables"}},
+      {"sheet_row_unknown_run", kSheetFig + kSheetRun + kSheet + "[[sheet.row]]\nrun = \"b\"\n",
+       {"@:10: field 'sheet.row[1].run': no [[run]] has id 'b'"}},
+      {"sheet_row_without_run", kSheetFig + kSheetRun + kSheet + "[[sheet.row]]\nlabel = \"x\"\n",
+       {"@:9: field 'sheet.row[1].run': is required"}},
+      {"sheet_row_label_number", kSheetFig + kSheetRun + kSheet + kRow + "label = 3\n", {"@:11: field 'sheet.row[1].label': must be a string"}},
+      {"sheet_run_on_no_row", kSheetFig + kSheetRun + "[[run]]\nid = \"b\"\nscenario = \"door\"\n" + kSheet + kRow,
+       {"@:7: field 'run[2].id': run 'b' is on no [[sheet.row]]"}},
+      {"sheet_two_seeds", kSheetFig + kSheetRun + "seeds = [1, 2]\n" + kSheet + kRow,
+       {"@:7: field 'run[1].seeds': a contact sheet's row shows one simulation: give at most one seed"}},
+      {"sheet_seed_count_2", kSheetFig + kSheetRun + "seed_count = 2\n" + kSheet + kRow,
+       {"@:7: field 'run[1].seed_count': a contact sheet's row shows one simulation"}},
+      {"sheet_no_runs", kSheetFig + kSheet + kRow, {"@:", "field 'run': at least one [[run]] is required"}},
+      {"sheet_missing", kSheetFig + kSheetRun, {"@:", "field 'sheet': a contact sheet (kind = \"sheet\") needs a [sheet] table"}},
+      {"sheet_not_table", "sheet = 3\n" + kSheetFig + kSheetRun, {"@:1: field 'sheet': must be a table ([sheet])"}},
+      {"sheet_with_panel", kSheetFig + kSheetRun + kSheet + kRow + kPanel, {"@:11: field 'panel': a contact sheet (kind = \"sheet\") has no [[panel]]s"}},
+      {"sheet_with_sweep", kSheetFig + "[[sweep]]\nid = \"s\"\nscenario = \"door\"\nparameter = \"controller.C\"\nvalues = [0.5]\n" + kSheet + kRow,
+       {"@:4: field 'sweep': a contact sheet (kind = \"sheet\") has no [[sweep]]s"}},
+      {"sheet_with_width_pt", "[figure]\nname = \"s\"\nkind = \"sheet\"\nwidth_pt = 560\n" + kSheetRun + kSheet + kRow,
+       {"@:4: field 'figure.width_pt': a contact sheet (kind = \"sheet\") does not take this key; plots only"}},
+      {"sheet_with_quick_seeds", "[figure]\nname = \"s\"\nkind = \"sheet\"\nquick_seeds = 1\n" + kSheetRun + kSheet + kRow,
+       {"@:4: field 'figure.quick_seeds': a contact sheet (kind = \"sheet\") does not take this key"}},
+      {"plot_with_sheet", kFig + kRun + kPanel + kSheet, {"@:14: field 'sheet': only a contact sheet (figure.kind = \"sheet\") takes a [sheet] table"}},
+      {"sheet_syntax", kSheetFig + kSheetRun + "[sheet]\nround_s = 1 1\n" + kRow, {"@:8: field 'sheet.round_s': "}},
       // binary garbage and an empty file
       {"garbage_nul", garbage(2000, 1, 3), {"@:1:", "NUL byte"}},
       {"garbage", garbage(2000, 2), {"@:1:"}},
