@@ -615,10 +615,25 @@ void stage2(const Recording& rec, const Scenario& base, const std::map<int, Trac
     PushWindow w;
     w.t0 = t0;
     w.t1 = t0 + opt.push_window_s;
-    Pose a, b;
+    Pose a;
     object_at(rec.object, w.t0, a);
-    object_at(rec.object, w.t1, b);
-    if (std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) + rp.half_l * std::abs(b.theta_rad - a.theta_rad) < opt.min_push_m)
+    // Did the object move in the part of the window that counts (after the settling time)? From
+    // the mean poses of its first and last second, not from two single samples: with tracking
+    // noise, single samples let through windows in which nothing pushed (the cost is flat in mu
+    // there, above the friction that holds the object).
+    auto mean_pose = [&](double ta, double tb, Pose& m) {
+      long n = 0;
+      m = {};
+      for (const auto& o : rec.object)
+        if (o.t_s >= ta - 1e-9 && o.t_s <= tb + 1e-9) m.x_m += o.x_m, m.y_m += o.y_m, m.theta_rad += o.theta_rad, ++n;
+      if (n == 0) return false;
+      m.x_m /= double(n), m.y_m /= double(n), m.theta_rad /= double(n);
+      return true;
+    };
+    const double t_count = w.t0 + opt.settle_s, avg_s = std::min(1.0, 0.5 * (w.t1 - t_count));
+    Pose ma, mb;
+    if (!mean_pose(t_count, t_count + avg_s, ma) || !mean_pose(w.t1 - avg_s, w.t1, mb)) continue;
+    if (std::hypot(mb.x_m - ma.x_m, mb.y_m - ma.y_m) + rp.half_l * std::abs(mb.theta_rad - ma.theta_rad) < opt.min_push_m)
       continue;
     w.obj0 = a;
     object_at(rec.object, w.t0 + opt.settle_s, w.rec_settle);

@@ -46,7 +46,7 @@ struct FitOptions {
   bool fit_object = true;
   double push_window_s = 5.0;
   double settle_s = 1.0;          ///< replay time before residuals count (velocities settle)
-  double min_push_m = 0.005;      ///< the object must move this far in a pushing window
+  double min_push_m = 0.002;      ///< the object must move this far in a pushing window (after settle_s, mean poses of the first and last second)
   double step_rel = 1e-2;         ///< numeric differentiation relative step
   /// Threads replaying stage 2's pushing windows (0 = the hardware's threads). The result does not
   /// depend on it: replays are independent and summed in window order, Ceres runs on one thread.

@@ -56,8 +56,10 @@ BENCHMARK(BM_Fit100Robots10Minutes)->Unit(benchmark::kSecond)->Iterations(1)->Me
 // Both stages: 94 robots in a 10-column pack push a 50 x 4 cm slat (0.3 friction) east in the E
 // phases of an E, N, W, S program (about 8 cm in 10 minutes), and 6 robots along the south edge,
 // simulated apart and merged (ids 100..105), give stage 1 its free motion. The counter `mu` is
-// the fitted friction (truth 0.3): first measured 0.52, with 252 s wall / 49.6 s CPU at load 12,
-// so with a dense pack stage 2 is neither within the 30 s target nor unbiased (see fit/README.md).
+// the fitted friction (truth 0.3, -1 = not identified), `windows` the pushing windows replayed.
+// The pack reaches the slat only near the end of each E phase: with the window selection from
+// mean poses (fit/README.md) only 2 windows hold motion and the friction is not identifiable; the
+// 10 windows of the former selection (two noisy samples 5 mm apart) were 9 that did not push.
 gs::Scenario push_scenario() {
   gs::Scenario s = gs::load_scenario("kilobot");
   s.object.kind = gs::ObjectKind::rectangle;
