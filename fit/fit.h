@@ -3,17 +3,20 @@
 //
 // Stage 1 (robots, smooth): free-motion segments, i.e. windows around each light change in which
 // a robot stays away from the walls, the other robots and the object. Within a segment the model
-// (core/kilobot.h) is closed form: before the change the robot moves at speed along the old
-// heading d0; after it, x(t) = x0 + s [d1 t + (d0 - d1) tau (1 - exp(-t / tau))], t from the
-// change. The segment's unknown start position is projected out (residuals are centred per
-// segment), leaving speed s and response time tau for Ceres (autodiff, Huber loss, bounds).
+// is the simulator's discrete response (core/kilobot.h; Box2D steps of dt, semi-implicit Euler),
+// in closed form between the recorded times with each interval's heading toward the lit lights
+// taken at its start: over a time L with heading h, v / s relaxes to h by exp(-L / tau) and the
+// transient's amplitude is dt / (exp(dt / tau) - 1) (about tau - dt / 2). The segment's unknown
+// start position is projected out (residuals are centred per segment), leaving speed s and
+// response time tau for Ceres (autodiff, Huber loss, bounds).
 // Covariance: DENSE_SVD, scaled by 2 final_cost / (N - P) with P counting the projected offsets.
 //
 // Stage 2 (object, non-smooth): pushing segments are replayed in the Box2D simulator from the
 // recorded robot and object states with the recorded lights, robot parameters fixed; the
 // object's ground friction mu is fitted by a coarse grid and then Ceres with central numeric
 // differences at a relative step of 1e-2 (a float32 simulator: 1e-6 gives zero derivatives) and
-// a Huber loss per window.
+// a Huber loss per window. Replays are memoized per (window, mu) and run on FitOptions::jobs
+// threads; the result does not depend on the thread count.
 #pragma once
 
 #include <string>
@@ -48,8 +51,9 @@ struct FitOptions {
   double settle_s = 1.0;          ///< replay time before residuals count (velocities settle)
   double min_push_m = 0.002;      ///< the object must move this far in a pushing window (after settle_s, mean poses of the first and last second)
   double step_rel = 1e-2;         ///< numeric differentiation relative step
-  /// Threads replaying stage 2's pushing windows (0 = the hardware's threads). The result does not
-  /// depend on it: replays are independent and summed in window order, Ceres runs on one thread.
+  /// Threads for stage 1's segment selection and stage 2's window replays (0 = the hardware's
+  /// threads). The result does not depend on it: the parts are joined and summed in order, and
+  /// Ceres runs on one thread.
   int jobs = 0;
   // report
   double replay_s = 0;            ///< replay this much of the recording with the fit (0 = none)

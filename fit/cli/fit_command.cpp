@@ -30,9 +30,9 @@ void setup_fit(CLI::App& app) {
                   "Scenario giving robot and object masses and contacts for stage 2 (default: kilobot)");
   cmd->add_option("--window", a->opt.window_s, "Free-motion window after each light change, s (default 4)");
   cmd->add_option("--jobs,-j", a->opt.jobs,
-                  "Threads replaying the pushing windows of stage 2 (default 0 = one per core); the result does "
-                  "not depend on it")
-      ->check(CLI::NonNegativeNumber);
+                  "Threads for stage 1's segment selection and stage 2's window replays (default 0 = one per "
+                  "core); the result does not depend on it")
+      ->check(CLI::Range(0, 1024));
   cmd->add_flag("--no-object", a->no_object, "Skip stage 2 (object friction)");
   cmd->add_flag("--quiet", a->quiet, "Print nothing but errors");
   cmd->callback([a] {
