@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/input_limits.h"
+#include "core/toml_parse.h"
 #include "core/toml_text.h"
 
 namespace gs {
@@ -46,12 +47,7 @@ std::string to_toml(const Calibration& c) {
 }
 
 Calibration read_calibration(const std::string& path) {
-  toml::table doc;
-  try {
-    doc = toml::parse(read_text_file(path), path);
-  } catch (const toml::parse_error& e) {
-    throw Error(fmt::format("{}:{}: {}", path, e.source().begin.line, e.description()));
-  }
+  const toml::table doc = parse_toml_text(read_text_file(path), path);
   Calibration c;
   auto line = [](const toml::node& n) { return long(n.source().begin.line); };
   auto number = [&](const toml::node& n, const std::string& key) {

@@ -38,9 +38,9 @@ TEST(CalibrationBadInput, Catalogue) {
   const std::string good(kGood);
   const std::vector<test::BadInput> cases = {
       // truncated
-      {"truncated_value", "[robot]\nspeed_mps = 0.01\nresponse_time_s = ", {"@:3:"}},
-      {"truncated_header", "[robot]\nspeed_mps = 0.01\n[obj", {"@:3:"}},
-      {"truncated_string", "[robot]\nspeed_mps = 0.01\nspeed_mps_status = \"fitt", {"@:3:"}},
+      {"truncated_value", "[robot]\nspeed_mps = 0.01\nresponse_time_s = ", {"@:3:", "field 'robot.response_time_s'"}},
+      {"truncated_header", "[robot]\nspeed_mps = 0.01\n[obj", {"@:3:", "field 'obj'"}},
+      {"truncated_string", "[robot]\nspeed_mps = 0.01\nspeed_mps_status = \"fitt", {"@:3:", "field 'robot.speed_mps_status'"}},
       // wrong types
       {"speed_text", "[robot]\nspeed_mps = \"fast\"\n", {"@:2:", "field 'robot.speed_mps'", "expected a number"}},
       {"status_number", "[robot]\nspeed_mps = 0.01\nspeed_mps_status = 1\n", {"@:3:", "field 'robot.speed_mps_status'", "expected a string"}},

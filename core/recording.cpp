@@ -12,6 +12,7 @@
 #include "core/atomic_file.h"
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/toml_parse.h"
 #include "core/input_limits.h"
 #include "core/kilobot.h"
 
@@ -51,15 +52,10 @@ double normal01(std::mt19937_64& g) {
 }  // namespace
 
 RecordingRig read_recording_rig(const std::string& path) {
-  toml::table doc;
-  try {
-    const std::string text = read_text_file(path);
-    if (text.find_first_not_of(" \t\r\n") == std::string::npos)
-      throw Error(path + ": empty file (delete it to use the default rig, or give its keys)");
-    doc = toml::parse(text, path);
-  } catch (const toml::parse_error& e) {
-    throw Error(fmt::format("{}:{}: {}", path, e.source().begin.line, e.description()));
-  }
+  const std::string text = read_text_file(path);
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw Error(path + ": empty file (delete it to use the default rig, or give its keys)");
+  const toml::table doc = parse_toml_text(text, path);
   RecordingRig r;
   std::set<std::string> known = {"table_width_m", "table_height_m", "light_square_m", "light_height_m", "light_x_m",
                                   "light_y_m",     "light_z_m",      "robot_radius_m", "camera_hz",

@@ -74,7 +74,7 @@ TEST(RecordingBadInput, Catalogue) {
       {"lights_cut", "lights.csv", "t_s,mask\n0,1\n5,1", {"@:3:", "cut off", "truncated"}},
       {"object_cut", "object.csv", "t_s,x_m,y_m,theta_rad\n0,0.7,0.6,0.1\n0.1,0.71", {"@:3:", "cut off"}},
       {"robots_header_cut", "robots.csv", "t_s,id,x_", {"@:1:", "missing column 'x_m'"}},
-      {"rig_cut", "rig.toml", "table_width_m = 1.5\ncamera_hz = ", {"@:2:"}},
+      {"rig_cut", "rig.toml", "table_width_m = 1.5\ncamera_hz = ", {"@:2:", "field 'camera_hz'"}},
       // wrong types
       {"robots_id_text", "robots.csv", "t_s,id,x_m,y_m\n0,zero,0.5,0.5\n", {"@:2:", "field 'id'", "expected an integer, found 'zero'"}},
       {"robots_id_fraction", "robots.csv", "t_s,id,x_m,y_m\n0,1.5,0.5,0.5\n", {"@:2:", "field 'id'", "expected an integer"}},
