@@ -53,19 +53,26 @@ void BM_Fit100Robots10Minutes(benchmark::State& state) {
 }
 BENCHMARK(BM_Fit100Robots10Minutes)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
 
-// Both stages: 94 robots in a 10-column pack push a 50 x 4 cm slat (0.3 friction) east in the E
-// phases of an E, N, W, S program (about 8 cm in 10 minutes), and 6 robots along the south edge,
-// simulated apart and merged (ids 100..105), give stage 1 its free motion. The counter `mu` is
-// the fitted friction (truth 0.3, -1 = not identified), `windows` the pushing windows replayed.
-// The pack reaches the slat only near the end of each E phase: with the window selection from
-// mean poses (fit/README.md) only 2 windows hold motion and the friction is not identifiable; the
-// 10 windows of the former selection (two noisy samples 5 mm apart) were 9 that did not push.
+// Both stages: 94 robots in a 10-column pack (4 cm pitch) start 1.4 cm west of a 50 x 4 cm slat
+// (0.3 friction, 1 g) and push it east under a program of E 10 s, N 5 s, W 5 s, S 5 s: each E
+// phase closes the 5 cm the N, W, S legs opened and then pushes, so each 25 s cycle holds one
+// pushing window (24 cycles; the slat moves 0.55 -> 1.47 m, 92 cm, stopping 1.4 cm short of the
+// east wall at the end). 6 free robots (two rows at y = 0.12 and 0.27 m, simulated apart and
+// merged as ids 100..105) add free motion for stage 1. 2 mm tracking noise, 5 % dropouts, 1 %
+// outliers, 1 mm object noise. Counters: `mu`, `mu_sd` (truth 0.3; -1 = not identified),
+// `windows` (pushing windows replayed), `replays`, `slat_travel_m`.
+// Measured (build-fit, Release, 2 shared cores): 25 windows, 800 replays, mu = 0.2958 (sd 0.0029,
+// -1.4 %), 48.5 s wall / 67.0 s CPU at load 3.1 and 66.1 s wall / 66.3 s CPU at load 2.7: over
+// the 30 s target (about 80 ms per replay of 94 robots for 5 s). Another tracking-noise seed
+// gives 0.3061 (0.0026). Not robust: the same bench shifted 10 cm west (pack 2.4 cm from the west
+// wall at the start) gives 0.165 (0.018) and 0.150 (0.011) for seeds 1 and 2, 45-50 % low, with
+// sds that do not cover the truth (fit/README.md).
 gs::Scenario push_scenario() {
   gs::Scenario s = gs::load_scenario("kilobot");
   s.object.kind = gs::ObjectKind::rectangle;
   s.object.length_m = 0.5;
   s.object.width_m = 0.04;
-  s.object.x_m = 0.74;
+  s.object.x_m = 0.55;
   s.object.y_m = 0.6;
   s.object.theta_rad = gs::kPi / 2;
   s.object.density_kg_m2 = 0.05;
@@ -75,7 +82,9 @@ gs::Scenario push_scenario() {
 }
 
 gs::Recording record(gs::Scenario s, const std::string& name) {
-  s.kilobot.program_masks = {4, 1, 64, 16};
+  // E 10 s, N 5 s, W 5 s, S 5 s: the pack pushes in the second half of each E phase and the N,
+  // W, S legs regather it 5 cm behind the slat, so every 25 s cycle holds one 5 s pushing window.
+  s.kilobot.program_masks = {4, 4, 1, 64, 16};
   s.kilobot.program_period_s = 5.0;
   s.kilobot.heading_noise_rad = 0.1;
   s.run.duration_s = 600;
@@ -98,19 +107,22 @@ const gs::Recording& push_recording() {
     gs::Scenario s = push_scenario();
     s.robots.count = 94;
     s.robots.layout = gs::Layout::grid;
-    s.robots.grid_x0_m = 0.3;
+    s.robots.grid_x0_m = 0.14;  // the pack's east rim 1 cm from the slat's west face
     s.robots.grid_y0_m = 0.4;
     s.robots.grid_columns = 10;
     s.robots.grid_pitch_m = 0.04;
     gs::Recording r = record(s, "gs_fit_bench_push");
+    // 6 free robots in strips along the south and north edges, clear of the pack (which moves
+    // between y = 0.38 and 0.82), give stage 1 its free motion.
     gs::Scenario f = gs::load_scenario("kilobot");
     f.robots.count = 6;
     f.robots.layout = gs::Layout::grid;
-    f.robots.grid_x0_m = 0.15;
-    f.robots.grid_y0_m = 0.15;
-    f.robots.grid_columns = 6;
+    f.robots.grid_x0_m = 0.08;
+    f.robots.grid_y0_m = 0.12;
+    f.robots.grid_columns = 3;
     f.robots.grid_pitch_m = 0.15;
-    for (auto d : record(f, "gs_fit_bench_push_free").robots) {
+    gs::Recording fs = record(f, "gs_fit_bench_push_free");
+    for (auto d : fs.robots) {
       d.id += 100;
       r.robots.push_back(d);
     }
@@ -131,11 +143,15 @@ void BM_Fit100Robots10MinutesWithObject(benchmark::State& state) {
     state.counters["samples"] = double(r.calibration.samples);
     state.counters["object_samples"] = double(r.calibration.object_samples);
     state.counters["mu"] = r.calibration.ground_friction.value.value_or(-1);
+    state.counters["mu_sd"] = r.calibration.ground_friction.sd.value_or(-1);
+    state.counters["speed_mps"] = r.calibration.speed_mps.value.value_or(-1);
+    state.counters["tau_s"] = r.calibration.response_time_s.value.value_or(-1);
     state.counters["windows"] = double(r.object_windows);
     state.counters["replays"] = double(r.object_replays);
     state.SetLabel(r.calibration.ground_friction.status);
   }
   state.counters["detections"] = double(rec.robots.size());
+  state.counters["slat_travel_m"] = rec.object.back().x_m - rec.object.front().x_m;
 }
 BENCHMARK(BM_Fit100Robots10MinutesWithObject)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
 
