@@ -66,7 +66,8 @@ BENCHMARK(BM_Fit100Robots10Minutes)->Unit(benchmark::kSecond)->Iterations(1)->Me
 // the 30 s target (about 80 ms per replay of 94 robots for 5 s). Another tracking-noise seed
 // gives 0.3061 (0.0026). Not robust: the same bench shifted 10 cm west (pack 2.4 cm from the west
 // wall at the start) gives 0.165 (0.018) and 0.150 (0.011) for seeds 1 and 2, 45-50 % low, with
-// sds that do not cover the truth (fit/README.md).
+// sds that do not cover the truth: there the replays fit twice as badly and the cost is flat
+// within 5 % from mu 0.08 to 0.32 (fit/README.md).
 gs::Scenario push_scenario() {
   gs::Scenario s = gs::load_scenario("kilobot");
   s.object.kind = gs::ObjectKind::rectangle;
