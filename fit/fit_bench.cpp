@@ -12,6 +12,25 @@
 
 namespace {
 
+// Simulates `s` for 10 minutes and reads it back as a recording with the fit tests' tracking
+// faults: 2 mm noise, 5 % dropouts, 1 % outliers, and object_noise_m on the object's pose.
+gs::Recording simulate_recording(gs::Scenario s, const std::string& name, double object_noise_m) {
+  s.kilobot.heading_noise_rad = 0.1;
+  s.run.duration_s = 600;
+  gs::RecordOptions ro;
+  ro.dir = (std::filesystem::temp_directory_path() / name).string();
+  ro.noise_m = 0.002;
+  ro.dropout = 0.05;
+  ro.outliers = 0.01;
+  ro.object_noise_m = object_noise_m;
+  auto obs = gs::make_recorder(s, ro);
+  gs::RunOptions o;
+  o.quiet = true;
+  o.observers.push_back(obs.get());
+  gs::run_scenario(s, o);
+  return gs::read_recording(ro.dir);
+}
+
 const gs::Recording& big_recording() {
   static const gs::Recording rec = [] {
     gs::Scenario s = gs::load_scenario("kilobot");
@@ -23,19 +42,7 @@ const gs::Recording& big_recording() {
     s.robots.grid_pitch_m = 0.11;
     s.kilobot.program_masks = {1, 4, 16, 64, 2, 32, 8, 128};
     s.kilobot.program_period_s = 5.0;
-    s.kilobot.heading_noise_rad = 0.1;
-    s.run.duration_s = 600;
-    gs::RecordOptions ro;
-    ro.dir = (std::filesystem::temp_directory_path() / "gs_fit_bench_rec").string();
-    ro.noise_m = 0.002;
-    ro.dropout = 0.05;
-    ro.outliers = 0.01;
-    auto obs = gs::make_recorder(s, ro);
-    gs::RunOptions o;
-    o.quiet = true;
-    o.observers.push_back(obs.get());
-    gs::run_scenario(s, o);
-    return gs::read_recording(ro.dir);
+    return simulate_recording(s, "gs_fit_bench_rec", 0.0);
   }();
   return rec;
 }
@@ -87,20 +94,7 @@ gs::Recording record(gs::Scenario s, const std::string& name) {
   // W, S legs regather it 5 cm behind the slat, so every 25 s cycle holds one 5 s pushing window.
   s.kilobot.program_masks = {4, 4, 1, 64, 16};
   s.kilobot.program_period_s = 5.0;
-  s.kilobot.heading_noise_rad = 0.1;
-  s.run.duration_s = 600;
-  gs::RecordOptions ro;
-  ro.dir = (std::filesystem::temp_directory_path() / name).string();
-  ro.noise_m = 0.002;
-  ro.dropout = 0.05;
-  ro.outliers = 0.01;
-  ro.object_noise_m = 0.001;
-  auto obs = gs::make_recorder(s, ro);
-  gs::RunOptions o;
-  o.quiet = true;
-  o.observers.push_back(obs.get());
-  gs::run_scenario(s, o);
-  return gs::read_recording(ro.dir);
+  return simulate_recording(s, name, 0.001);
 }
 
 const gs::Recording& push_recording() {
