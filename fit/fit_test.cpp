@@ -107,6 +107,26 @@ Recording simulate(Scenario s, const std::string& name, double noise, double dro
   return read_recording(ro.dir);
 }
 
+// A pushing recording plus stage 1's data: 6 free robots along the south edge under the same
+// lights (simulated apart, merged as ids 100..105), 2 mm noise, 5 % dropouts, 1 % outliers.
+Recording pushing_with_free_robots(const Scenario& s, const std::string& name) {
+  Recording rec = simulate(s, name, 0.002, 0.05, 0.01);
+  Scenario f = free_motion(0.01, 0.5, s.run.duration_s);
+  f.robots.count = 6;
+  f.robots.grid_columns = 6;
+  f.robots.grid_x0_m = 0.15;
+  f.robots.grid_y0_m = 0.15;
+  f.robots.grid_pitch_m = 0.15;
+  f.kilobot.program_masks = s.kilobot.program_masks;
+  f.kilobot.program_period_s = s.kilobot.program_period_s;
+  for (auto d : simulate(f, name + "_free", 0.002, 0.05, 0.01).robots) {
+    d.id += 100;
+    rec.robots.push_back(d);
+  }
+  std::stable_sort(rec.robots.begin(), rec.robots.end(), [](const Detection& a, const Detection& b) { return a.t_s < b.t_s; });
+  return rec;
+}
+
 void expect_recovered(const CalibratedValue& v, double truth, double rel_tol, const char* name) {
   ASSERT_TRUE(v.value) << name << ": " << v.status;
   ASSERT_TRUE(v.sd) << name;
@@ -187,23 +207,7 @@ class FitPush : public ::testing::TestWithParam<PushCase> {};
 TEST_P(FitPush, RecoversObjectFrictionWithRobotParametersFixed) {
   const PushCase& pc = GetParam();
   Scenario s = pushing(pc);
-  Recording rec = simulate(s, std::string("push_") + pc.name, 0.002, 0.05, 0.01);
-  // Stage 1 data: 6 free robots along the south edge under the same lights (simulated apart,
-  // merged as ids 100..105).
-  Scenario f = free_motion(0.01, 0.5, s.run.duration_s);
-  f.robots.count = 6;
-  f.robots.grid_columns = 6;
-  f.robots.grid_x0_m = 0.15;
-  f.robots.grid_y0_m = 0.15;
-  f.robots.grid_pitch_m = 0.15;
-  f.kilobot.program_masks = s.kilobot.program_masks;
-  f.kilobot.program_period_s = s.kilobot.program_period_s;
-  Recording free = simulate(f, std::string("push_free_") + pc.name, 0.002, 0.05, 0.01);
-  for (auto d : free.robots) {
-    d.id += 100;
-    rec.robots.push_back(d);
-  }
-  std::stable_sort(rec.robots.begin(), rec.robots.end(), [](const Detection& a, const Detection& b) { return a.t_s < b.t_s; });
+  Recording rec = pushing_with_free_robots(s, std::string("push_") + pc.name);
   ASSERT_FALSE(rec.object.empty());
   EXPECT_GT(rec.object.back().x_m - rec.object.front().x_m, 0.015);  // it was pushed east
   FitOptions opt;
@@ -237,21 +241,7 @@ TEST(Fit, ObjectFrictionSurvivesATrackingGlitchInOneWindow) {
   // in a pushing window: that window's replay cannot match it.
   const PushCase& pc = kPushCases[0];
   Scenario s = pushing(pc);
-  Recording rec = simulate(s, "glitch", 0.002, 0.05, 0.01);
-  Scenario f = free_motion(0.01, 0.5, s.run.duration_s);
-  f.robots.count = 6;
-  f.robots.grid_columns = 6;
-  f.robots.grid_x0_m = 0.15;
-  f.robots.grid_y0_m = 0.15;
-  f.robots.grid_pitch_m = 0.15;
-  f.kilobot.program_masks = s.kilobot.program_masks;
-  f.kilobot.program_period_s = s.kilobot.program_period_s;
-  Recording free = simulate(f, "glitch_free", 0.002, 0.05, 0.01);
-  for (auto d : free.robots) {
-    d.id += 100;
-    rec.robots.push_back(d);
-  }
-  std::stable_sort(rec.robots.begin(), rec.robots.end(), [](const Detection& a, const Detection& b) { return a.t_s < b.t_s; });
+  Recording rec = pushing_with_free_robots(s, "glitch");
   for (auto& o : rec.object)
     if (o.t_s > 17.5 && o.t_s < 18.5) o.x_m += 0.02;
   FitOptions opt;
@@ -271,20 +261,7 @@ TEST(Fit, ObjectFrictionSurvivesATrackingGlitchInOneWindow) {
 TEST(Fit, CalibrationDoesNotDependOnTheJobCount) {
   const PushCase& pc = kPushCases[3];
   Scenario s = pushing(pc);
-  Recording rec = simulate(s, "jobs", 0.002, 0.05, 0.01);
-  Scenario f = free_motion(0.01, 0.5, s.run.duration_s);
-  f.robots.count = 6;
-  f.robots.grid_columns = 6;
-  f.robots.grid_x0_m = 0.15;
-  f.robots.grid_y0_m = 0.15;
-  f.robots.grid_pitch_m = 0.15;
-  f.kilobot.program_masks = s.kilobot.program_masks;
-  f.kilobot.program_period_s = s.kilobot.program_period_s;
-  for (auto d : simulate(f, "jobs_free", 0.002, 0.05, 0.01).robots) {
-    d.id += 100;
-    rec.robots.push_back(d);
-  }
-  std::stable_sort(rec.robots.begin(), rec.robots.end(), [](const Detection& a, const Detection& b) { return a.t_s < b.t_s; });
+  Recording rec = pushing_with_free_robots(s, "jobs");
   FitOptions opt;
   opt.min_samples = 20;
   opt.min_segments = 2;
