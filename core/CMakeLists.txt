@@ -48,7 +48,8 @@ add_subdirectory(sweep)
 
 gs_add_test(core_test
   SOURCES csv_test.cpp scenario_test.cpp stats_test.cpp world_test.cpp equalized_position_solver_test.cpp controllers/controllers_test.cpp
-  LIBS gs_core)
+          equalized_position_solver_cache_test.cpp
+  LIBS gs_core box2d::box2d)
 gs_add_test(core_run_test
   SOURCES run_test.cpp
   LIBS gs_core)

@@ -83,21 +83,30 @@ void point_geometry(const ContactPoints& pc, const b2Transform& xf_a, const b2Tr
 
 }  // namespace
 
-int solve_equalized_positions(b2World& world, int iterations) {
-  if (iterations <= 0) return 0;
-  // Index the bodies (a world of a few hundred to a few thousand bodies; rebuilt every step so
-  // that nothing outlives the world).
-  std::vector<BodyState> bodies;
-  bodies.reserve(std::size_t(world.GetBodyCount()));
+struct EqualizedPositionSolver::Impl {
+  int body_count = -1, joint_count = -1;  // the world's counts when it was indexed
+  // Per body in the world's list order: its constant part (masses, local centre); the positions
+  // are filled in every step.
+  std::vector<BodyState> initial;
   std::unordered_map<const b2Body*, int> index;
-  index.reserve(std::size_t(world.GetBodyCount()) * 2);
+  std::vector<Hinge> hinges;
+  // Scratch, kept to save the allocations.
+  std::vector<BodyState> bodies;
+  std::vector<ContactPoints> contacts;
+
+  void build(b2World& world);
+};
+
+void EqualizedPositionSolver::Impl::build(b2World& world) {
+  body_count = world.GetBodyCount();
+  joint_count = world.GetJointCount();
+  initial.clear();
+  initial.reserve(std::size_t(body_count));
+  index.clear();
+  index.reserve(std::size_t(body_count) * 2);
   for (b2Body* b = world.GetBodyList(); b; b = b->GetNext()) {
     BodyState s{};
     s.body = b;
-    s.c = b->GetWorldCenter();
-    s.a = b->GetAngle();
-    s.q_angle = s.a;
-    s.q.Set(s.a);
     s.local_center = b->GetLocalCenter();
     const bool dynamic = b->GetType() == b2_dynamicBody && b->GetMass() > 0.0f;
     s.inv_m = dynamic ? 1.0f / b->GetMass() : 0.0f;
@@ -105,37 +114,65 @@ int solve_equalized_positions(b2World& world, int iterations) {
     s.inv_i = dynamic && !b->IsFixedRotation() && inertia_about_center > 0.0f ? 1.0f / inertia_about_center : 0.0f;
     s.m_eq = dynamic ? 1.0f : 0.0f;
     s.i_eq = dynamic ? b->GetMass() * s.inv_i : 0.0f;
-    index.emplace(b, int(bodies.size()));
-    bodies.push_back(s);
+    index.emplace(b, int(initial.size()));
+    initial.push_back(s);
   }
-
-  std::vector<ContactPoints> contacts;
-  for (b2Contact* c = world.GetContactList(); c; c = c->GetNext()) {
-    if (!c->IsTouching() || !c->IsEnabled()) continue;
-    const b2Fixture *fa = c->GetFixtureA(), *fb = c->GetFixtureB();
-    if (fa->IsSensor() || fb->IsSensor()) continue;
-    const b2Manifold* m = c->GetManifold();
-    if (m->pointCount == 0) continue;
-    ContactPoints pc;
-    pc.a = index.at(fa->GetBody());
-    pc.b = index.at(fb->GetBody());
-    if (bodies[std::size_t(pc.a)].m_eq == 0.0f && bodies[std::size_t(pc.b)].m_eq == 0.0f) continue;
-    pc.type = m->type;
-    pc.local_normal = m->localNormal;
-    pc.local_point = m->localPoint;
-    pc.count = m->pointCount;
-    for (int j = 0; j < m->pointCount; ++j) pc.local_points[j] = m->points[j].localPoint;
-    pc.radius_a = fa->GetShape()->m_radius;
-    pc.radius_b = fb->GetShape()->m_radius;
-    contacts.push_back(pc);
-  }
-
-  std::vector<Hinge> hinges;
+  hinges.clear();
   for (b2Joint* j = world.GetJointList(); j; j = j->GetNext()) {
     if (j->GetType() != e_revoluteJoint) continue;  // the friction joint has no position constraint
     auto* r = static_cast<b2RevoluteJoint*>(j);
     hinges.push_back({index.at(j->GetBodyA()), index.at(j->GetBodyB()), r->GetLocalAnchorA(), r->GetLocalAnchorB()});
   }
+}
+
+EqualizedPositionSolver::EqualizedPositionSolver(b2World& world) : impl_(std::make_unique<Impl>()) {
+  impl_->build(world);
+}
+
+EqualizedPositionSolver::~EqualizedPositionSolver() = default;
+
+int solve_equalized_positions(b2World& world, int iterations) {
+  EqualizedPositionSolver solver(world);
+  return solver.solve(world, iterations);
+}
+
+int EqualizedPositionSolver::solve(b2World& world, int iterations) {
+  if (iterations <= 0) return 0;
+  Impl& m = *impl_;
+  if (world.GetBodyCount() != m.body_count || world.GetJointCount() != m.joint_count) m.build(world);
+  // The bodies' positions at the end of Box2D's step.
+  std::vector<BodyState>& bodies = m.bodies;
+  bodies = m.initial;
+  for (BodyState& s : bodies) {
+    s.c = s.body->GetWorldCenter();
+    s.a = s.body->GetAngle();
+    s.q_angle = s.a;
+    s.q.Set(s.a);
+  }
+
+  std::vector<ContactPoints>& contacts = m.contacts;
+  contacts.clear();
+  for (b2Contact* c = world.GetContactList(); c; c = c->GetNext()) {
+    if (!c->IsTouching() || !c->IsEnabled()) continue;
+    const b2Fixture *fa = c->GetFixtureA(), *fb = c->GetFixtureB();
+    if (fa->IsSensor() || fb->IsSensor()) continue;
+    const b2Manifold* manifold = c->GetManifold();
+    if (manifold->pointCount == 0) continue;
+    ContactPoints pc;
+    pc.a = m.index.at(fa->GetBody());
+    pc.b = m.index.at(fb->GetBody());
+    if (bodies[std::size_t(pc.a)].m_eq == 0.0f && bodies[std::size_t(pc.b)].m_eq == 0.0f) continue;
+    pc.type = manifold->type;
+    pc.local_normal = manifold->localNormal;
+    pc.local_point = manifold->localPoint;
+    pc.count = manifold->pointCount;
+    for (int j = 0; j < manifold->pointCount; ++j) pc.local_points[j] = manifold->points[j].localPoint;
+    pc.radius_a = fa->GetShape()->m_radius;
+    pc.radius_b = fb->GetShape()->m_radius;
+    contacts.push_back(pc);
+  }
+
+  const std::vector<Hinge>& hinges = m.hinges;
   if (contacts.empty() && hinges.empty()) return 0;
 
   int sweeps = 0;

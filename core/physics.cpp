@@ -58,6 +58,8 @@ struct Physics::Impl {
   b2Body* object = nullptr;
   std::vector<b2Body*> robots;
   ImpulseListener listener;
+  // physics.position_correction = equalized: the pass, with its body index built once.
+  std::unique_ptr<detail::EqualizedPositionSolver> equalized;
 };
 
 Physics::Physics(const Scenario& s, const std::vector<Vec2>& starts) : impl_(std::make_unique<Impl>()) {
@@ -168,6 +170,8 @@ Physics::Physics(const Scenario& s, const std::vector<Vec2>& starts) : impl_(std
     b->CreateFixture(&fd);
     m.robots.push_back(b);
   }
+  if (p.position_correction == PositionCorrection::equalized)
+    m.equalized = std::make_unique<detail::EqualizedPositionSolver>(m.world);
 }
 
 Physics::~Physics() = default;
@@ -182,7 +186,7 @@ void Physics::step() {
   const auto& p = m.sc.physics;
   if (p.position_correction == PositionCorrection::equalized) {
     m.world.Step(float(p.dt_s), p.velocity_iterations, 0);
-    detail::solve_equalized_positions(m.world, p.position_iterations);
+    m.equalized->solve(m.world, p.position_iterations);
   } else {
     m.world.Step(float(p.dt_s), p.velocity_iterations, p.position_iterations);
   }
