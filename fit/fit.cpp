@@ -485,7 +485,7 @@ struct ReplayResult {
   std::vector<Pose> sim;
 };
 
-// The replays of all pushing windows, memoized by the exact friction value. The coarse grid, Ceres
+// The replays of all pushing windows, memoized by the exact friction value. The bracket search, Ceres
 // (value and central differences), the covariance, the sandwich sd and the report all ask for
 // replays at the same few frictions: each (window, mu) is simulated once. A request for frictions
 // not yet seen replays every window at each of them on `jobs` threads; the results are stored per
@@ -565,6 +565,78 @@ class WindowCost : public ceres::CostFunction {
   ReplayCache* cache_;
   std::size_t w_;
 };
+
+// The friction that starts Ceres, and its plain cost. The lattice 0.02 * 2^k (k = 0..7, 0.02 to
+// 2.56) spans kilobot-sized objects on any table; a full scan of it cost 8 replays per window,
+// a quarter of the fit. Instead: k = 2, 4, 6 (0.08, 0.32, 1.28) at once, then the best one's two
+// neighbours, then one more step outward while the best lies on the scanned range's edge, which
+// brackets the minimum in 5 to 7 lattice points for a unimodal cost. Last, the vertex of the
+// parabola through the best point and its neighbours, kept only if it is better (in mu, not log mu:
+// on the dense-pack bench the vertex in mu is 0.297 for a minimum near 0.30, in log mu 0.249).
+struct Bracket {
+  double mu, cost;
+};
+Bracket bracket_minimum(ReplayCache& cache) {
+  constexpr int kLast = 7;
+  auto lattice = [](int k) { return 0.02 * std::ldexp(1.0, k); };
+  std::map<int, double> c;  // lattice index -> plain cost
+  auto scan = [&](std::vector<int> ks) {
+    std::vector<double> mus;
+    std::erase_if(ks, [&](int k) { return k < 0 || k > kLast || c.count(k); });
+    for (int k : ks) mus.push_back(lattice(k));
+    cache.prepare(mus);
+    for (int k : ks) c[k] = cache.cost(lattice(k));
+  };
+  auto argmin = [&] {
+    return std::min_element(c.begin(), c.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
+  };
+  scan({2, 4, 6});
+  int kb = argmin();
+  scan({kb - 1, kb + 1});
+  for (kb = argmin(); (kb > 0 && !c.count(kb - 1)) || (kb < kLast && !c.count(kb + 1)); kb = argmin())
+    scan({kb - 1, kb + 1});
+  Bracket b{lattice(kb), c[kb]};
+  if (kb == 0 || kb == kLast) return b;
+  const double x0 = lattice(kb - 1), x1 = lattice(kb), x2 = lattice(kb + 1);
+  const double f0 = c[kb - 1], f1 = c[kb], f2 = c[kb + 1];
+  const double num = (x1 - x0) * (x1 - x0) * (f1 - f2) - (x1 - x2) * (x1 - x2) * (f1 - f0);
+  const double den = (x1 - x0) * (f1 - f2) - (x1 - x2) * (f1 - f0);
+  if (!(den < 0 || den > 0)) return b;
+  const double v = std::clamp(x1 - 0.5 * num / den, x0, x2);
+  const double fv = cache.cost(v);
+  if (fv < b.cost) b = {v, fv};
+  return b;
+}
+
+// The sd of mu from the plain cost S (sum of squared residuals) at mu and mu +- d rather than from
+// the Jacobian at the difference step: the curvature H = S''/2 stands for J^T J, and the sd is the
+// larger of the white-noise estimate sigma^2 / H (sigma^2 = S / dof, inflated by the residuals'
+// AR(1) factor) and the cluster-robust one with the windows as clusters, whose per-window
+// gradients J_w^T r_w are (S_w(mu + d) - S_w(mu - d)) / 4d. Not convex (H <= 0): no sd.
+struct ProfileSd {
+  bool convex = false;
+  double sd = NAN;
+};
+ProfileSd profile_sd(ReplayCache& cache, double mu, double d, std::size_t windows, double dof, double rho) {
+  cache.prepare({mu - d, mu, mu + d});
+  const double s0 = cache.cost(mu), sp = cache.cost(mu + d), sm = cache.cost(mu - d);
+  const double H = 0.5 * (sp - 2 * s0 + sm) / (d * d);
+  if (!(H > 0)) return {};
+  auto window_cost = [](const ReplayResult& rr) {
+    double c = 0;
+    for (double v : rr.r) c += v * v;
+    return c;
+  };
+  const double var_white = s0 / dof / H * (1 + rho) / (1 - rho);
+  double gg = 0;
+  for (std::size_t w = 0; w < windows; ++w) {
+    const double g = (window_cost(cache.at(w, mu + d)) - window_cost(cache.at(w, mu - d))) / (4 * d);
+    gg += g * g;
+  }
+  const double G = double(windows);
+  const double var_cluster = G > 1 ? G / (G - 1) * gg / (H * H) : 0.0;
+  return {true, std::sqrt(std::max(var_white, var_cluster))};
+}
 
 // Velocity by a least-squares line through the samples within +-half_s of t.
 Vec2 track_velocity(const Track& tr, double t, double half_s) {
@@ -681,15 +753,10 @@ void stage2(const Recording& rec, const Scenario& base, const std::map<int, Trac
                                             opt.min_push_m, opt.push_window_s));
 
   ReplayCache cache(rp, wins, opt.jobs > 0 ? opt.jobs : default_jobs(), opt.step_rel);
-  // Coarse grid first: contacts make the objective non-smooth (engineering notes §5).
-  std::vector<double> grid;
-  for (double mu = 0.02; mu < 5; mu *= 2) grid.push_back(mu);
-  cache.prepare(grid);
-  double best_mu = 0.3, best = INFINITY;
-  for (double mu : grid) {
-    const double c = cache.cost(mu);
-    if (c < best) best = c, best_mu = mu;
-  }
+  // Contacts make the objective non-smooth (engineering notes §5), so Ceres starts from a bracket
+  // found on a coarse lattice and refined by a parabola.
+  const Bracket start = bracket_minimum(cache);
+  double best_mu = start.mu, best = start.cost;
   double mu = best_mu;
   ceres::Problem::Options po;
   po.loss_function_ownership = ceres::TAKE_OWNERSHIP;
@@ -697,7 +764,7 @@ void stage2(const Recording& rec, const Scenario& base, const std::map<int, Trac
   long nres = 0;
   for (const auto& w : wins) nres += long(3 * w.t_rec.size());
   // Huber per window, as in stage 1: a window whose replay went its own way (a contact the
-  // replay resolved differently) is down-weighted beyond huber_k residual sds of the grid's best.
+  // replay resolved differently) is down-weighted beyond huber_k residual sds of the bracket's best.
   const double sigma2 = std::sqrt(best / std::max(1.0, double(nres) - 1.0 - 3.0 * double(wins.size())));
   for (std::size_t i = 0; i < wins.size(); ++i) {
     const int n = int(3 * wins[i].t_rec.size());
@@ -708,8 +775,12 @@ void stage2(const Recording& rec, const Scenario& base, const std::map<int, Trac
   problem.SetParameterUpperBound(&mu, 0, 10.0);
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
-  so.max_num_iterations = 10;
-  so.function_tolerance = 1e-5;
+  // The cost is rough at the 0.1-0.3 % level between nearby frictions (contacts resolved a step
+  // earlier or later), so smaller relative decreases are noise, and more than a few iterations
+  // from the bracket's vertex only chase it (10 iterations moved the dense-pack bench's second
+  // noise seed from 0.281 to 0.274 and cost 2.8x the replays).
+  so.max_num_iterations = 5;
+  so.function_tolerance = 1e-3;
   // Each evaluation with the Jacobian replays every window three times. With bounds, Ceres' trust
   // region would add a line search along the projected step whose every trial evaluates the
   // Jacobian (18 of 27 evaluations on a 4-window case); for one bounded parameter the projection
@@ -720,13 +791,14 @@ void stage2(const Recording& rec, const Scenario& base, const std::map<int, Trac
   so.logging_type = ceres::SILENT;
   ceres::Solver::Summary sum;
   ceres::Solve(so, &problem, &sum);
-  if (cache.cost(mu) > best) mu = best_mu;  // never worse than the grid (plain, not robust, cost)
+  if (cache.cost(mu) > best) mu = best_mu;  // never worse than the bracket (plain, not robust, cost)
 
   ceres::Covariance::Options co;
   co.algorithm_type = ceres::DENSE_SVD;
   co.num_threads = 1;
   ceres::Covariance cov(co);
   double sd = NAN;
+  bool profile_flat = false;
   std::vector<std::pair<const double*, const double*>> blocks = {{&mu, &mu}};
   bool ok = cov.Compute(blocks, &problem);
   const double cost = 0.5 * cache.cost(mu);
@@ -764,10 +836,23 @@ void stage2(const Recording& rec, const Scenario& base, const std::map<int, Trac
     }
     const double G = double(wins.size());
     if (jj > 0 && G > 1) sd = std::max(sd, std::sqrt(G / (G - 1) * gg) / jj);
+    // The same two estimates from the cost's profile over +-10 % of mu. Contacts make single
+    // residuals jump with mu, so at the difference step the Jacobian is steep and noisy while the
+    // summed cost changes slowly: on the dense-pack bench J^T J was 15x the cost's half curvature
+    // over +-10 %, and the local sds (about 1 %) did not cover errors of 1.4-2 % between noise seeds.
+    const ProfileSd prof = profile_sd(cache, mu, 0.1 * mu, wins.size(), std::max(1.0, dof), rho);
+    if (prof.convex) sd = std::max(sd, prof.sd);
+    profile_flat = !prof.convex;
     ok = std::isfinite(sd);
   }
   set_status(cal.ground_friction, mu, sd, ok, ok ? 1.0 : 0.0, 1.0, 1e-3, 10.0, opt.max_rel_sd, "ground_friction",
              res.messages);
+  if (profile_flat && cal.ground_friction.value) {
+    cal.ground_friction.value.reset();
+    cal.ground_friction.sd.reset();
+    fail(fmt::format("the cost is not convex within +-10 % of mu = {:.3g} (flat: the pushes do not tell frictions "
+                     "apart)", mu));
+  }
   cal.object_samples = long(nres / 3);
   cal.object_residual_rms_m = std::sqrt(2 * cost / double(nres));
   for (std::size_t i = 0; i < wins.size(); ++i) {

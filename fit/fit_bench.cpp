@@ -68,13 +68,12 @@ BENCHMARK(BM_Fit100Robots10Minutes)->Unit(benchmark::kSecond)->Iterations(1)->Me
 // merged as ids 100..105) add free motion for stage 1. 2 mm tracking noise, 5 % dropouts, 1 %
 // outliers, 1 mm object noise. Counters: `mu`, `mu_sd` (truth 0.3; -1 = not identified),
 // `windows` (pushing windows replayed), `replays`, `slat_travel_m`.
-// Measured (build-fit, Release, 2 shared cores): 25 windows, 800 replays, mu = 0.2958 (sd 0.0029,
-// -1.4 %), 48.5 s wall / 67.0 s CPU at load 3.1 and 66.1 s wall / 66.3 s CPU at load 2.7: over
-// the 30 s target (about 80 ms per replay of 94 robots for 5 s). Another tracking-noise seed
-// gives 0.3061 (0.0026). Not robust: the same bench shifted 10 cm west (pack 2.4 cm from the west
-// wall at the start) gives 0.165 (0.018) and 0.150 (0.011) for seeds 1 and 2, 45-50 % low, with
-// sds that do not cover the truth: there the replays fit twice as badly and the cost is flat
-// within 5 % from mu 0.08 to 0.32 (fit/README.md).
+// Measured (build-fit, Release, 2 cores, load 1.5): 25 windows, 275 replays, mu = 0.2966 (sd
+// 0.0177, -1.1 %), 8.5-9.6 s wall / 16.5-18.6 s CPU: under the 30 s target (about 65 ms of CPU
+// per replay of 94 robots for 5 s, 11 frictions per window). Another tracking-noise seed gives
+// 0.2812 (0.0153). The same bench shifted 10 cm west (pack 2.4 cm from the west wall at the
+// start) has a cost that is flat within 5 % from mu 0.08 to 0.32, and the fit reports the
+// friction as not identifiable (fit/README.md).
 gs::Scenario push_scenario() {
   gs::Scenario s = gs::load_scenario("kilobot");
   s.object.kind = gs::ObjectKind::rectangle;
