@@ -54,6 +54,11 @@ struct Hinge {
 // manifold point j at the bodies' current transforms.
 void point_geometry(const ContactPoints& pc, const b2Transform& xf_a, const b2Transform& xf_b, int j,
                     b2Vec2& normal, b2Vec2& point, float& separation) {
+  // Box2D has exactly these three manifold types; the defaults only keep the compiler from seeing
+  // an unset output for a fourth.
+  normal.SetZero();
+  point.SetZero();
+  separation = 0.0f;
   switch (pc.type) {
     case b2Manifold::e_circles: {
       b2Vec2 pa = b2Mul(xf_a, pc.local_point), pb = b2Mul(xf_b, pc.local_points[0]);
