@@ -1,13 +1,14 @@
 # fit: calibrating the kilobot model to recordings with Ceres (see fit/README.md).
 find_package(Ceres 2.1 REQUIRED)
 
-add_library(gs_fit STATIC fit.cpp report.cpp)
+add_library(gs_fit STATIC fit.cpp friction_bracket.cpp report.cpp)
 target_link_libraries(gs_fit PUBLIC gs_core PRIVATE Ceres::ceres)
 
 add_library(gs_fit_cli OBJECT cli/fit_command.cpp)
 target_link_libraries(gs_fit_cli PRIVATE gs_fit gs_core Ceres::ceres)
 
 gs_add_test(fit_test SOURCES fit_test.cpp LIBS gs_fit)
+gs_add_test(fit_bracket_test SOURCES friction_bracket_test.cpp LIBS gs_fit)
 
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fit_bench.cpp)
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_fit)

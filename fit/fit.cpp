@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "core/kilobot.h"
 #include "core/world.h"
+#include "fit/friction_bracket.h"
 #include "fit/parallel_for.h"
 
 namespace gs::fit {
@@ -566,48 +567,6 @@ class WindowCost : public ceres::CostFunction {
   std::size_t w_;
 };
 
-// The friction that starts Ceres, and its plain cost. The lattice 0.02 * 2^k (k = 0..7, 0.02 to
-// 2.56) spans kilobot-sized objects on any table; a full scan of it cost 8 replays per window,
-// a quarter of the fit. Instead: k = 2, 4, 6 (0.08, 0.32, 1.28) at once, then the best one's two
-// neighbours, then one more step outward while the best lies on the scanned range's edge, which
-// brackets the minimum in 5 to 7 lattice points for a unimodal cost. Last, the vertex of the
-// parabola through the best point and its neighbours, kept only if it is better (in mu, not log mu:
-// on the dense-pack bench the vertex in mu is 0.297 for a minimum near 0.30, in log mu 0.249).
-struct Bracket {
-  double mu, cost;
-};
-Bracket bracket_minimum(ReplayCache& cache) {
-  constexpr int kLast = 7;
-  auto lattice = [](int k) { return 0.02 * std::ldexp(1.0, k); };
-  std::map<int, double> c;  // lattice index -> plain cost
-  auto scan = [&](std::vector<int> ks) {
-    std::vector<double> mus;
-    std::erase_if(ks, [&](int k) { return k < 0 || k > kLast || c.count(k); });
-    for (int k : ks) mus.push_back(lattice(k));
-    cache.prepare(mus);
-    for (int k : ks) c[k] = cache.cost(lattice(k));
-  };
-  auto argmin = [&] {
-    return std::min_element(c.begin(), c.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
-  };
-  scan({2, 4, 6});
-  int kb = argmin();
-  scan({kb - 1, kb + 1});
-  for (kb = argmin(); (kb > 0 && !c.count(kb - 1)) || (kb < kLast && !c.count(kb + 1)); kb = argmin())
-    scan({kb - 1, kb + 1});
-  Bracket b{lattice(kb), c[kb]};
-  if (kb == 0 || kb == kLast) return b;
-  const double x0 = lattice(kb - 1), x1 = lattice(kb), x2 = lattice(kb + 1);
-  const double f0 = c[kb - 1], f1 = c[kb], f2 = c[kb + 1];
-  const double num = (x1 - x0) * (x1 - x0) * (f1 - f2) - (x1 - x2) * (x1 - x2) * (f1 - f0);
-  const double den = (x1 - x0) * (f1 - f2) - (x1 - x2) * (f1 - f0);
-  if (!(den < 0 || den > 0)) return b;
-  const double v = std::clamp(x1 - 0.5 * num / den, x0, x2);
-  const double fv = cache.cost(v);
-  if (fv < b.cost) b = {v, fv};
-  return b;
-}
-
 // The sd of mu from the plain cost S (sum of squared residuals) at mu and mu +- d rather than from
 // the Jacobian at the difference step: the curvature H = S''/2 stands for J^T J, and the sd is the
 // larger of the white-noise estimate sigma^2 / H (sigma^2 = S / dof, inflated by the residuals'
@@ -755,7 +714,12 @@ void stage2(const Recording& rec, const Scenario& base, const std::map<int, Trac
   ReplayCache cache(rp, wins, opt.jobs > 0 ? opt.jobs : default_jobs(), opt.step_rel);
   // Contacts make the objective non-smooth (engineering notes §5), so Ceres starts from a bracket
   // found on a coarse lattice and refined by a parabola.
-  const Bracket start = bracket_minimum(cache);
+  const FrictionStart start = bracket_friction([&](const std::vector<double>& mus) {
+    cache.prepare(mus);
+    std::vector<double> c;
+    for (double m : mus) c.push_back(cache.cost(m));
+    return c;
+  });
   double best_mu = start.mu, best = start.cost;
   double mu = best_mu;
   ceres::Problem::Options po;
@@ -843,6 +807,12 @@ void stage2(const Recording& rec, const Scenario& base, const std::map<int, Trac
     const ProfileSd prof = profile_sd(cache, mu, 0.1 * mu, wins.size(), std::max(1.0, dof), rho);
     if (prof.convex) sd = std::max(sd, prof.sd);
     profile_flat = !prof.convex;
+    // Stage 1's uncertainty, which the replays take as exact: a robot pressed against the object
+    // pushes with about m s / tau, so mu scales with s / tau and inherits its relative sd (s and
+    // tau taken as independent; stage 1 does not keep their covariance).
+    const double rel_s = cal.speed_mps.sd.value_or(0) / *cal.speed_mps.value;
+    const double rel_tau = cal.response_time_s.sd.value_or(0) / *cal.response_time_s.value;
+    sd = std::hypot(sd, mu * std::hypot(rel_s, rel_tau));
     ok = std::isfinite(sd);
   }
   set_status(cal.ground_friction, mu, sd, ok, ok ? 1.0 : 0.0, 1.0, 1e-3, 10.0, opt.max_rel_sd, "ground_friction",
