@@ -256,6 +256,27 @@ TEST(Fit, ObjectFrictionSurvivesATrackingGlitchInOneWindow) {
   EXPECT_LT(std::abs(*mu.value - pc.mu), 3.5 * *mu.sd);
 }
 
+// An object so light that its friction hardly resists the push (6 mg, a hundredth of the slat's
+// mass): the robots move it the same way at any friction in range, the cost is flat, and the
+// fit must say so instead of returning the bracket's best point.
+TEST(Fit, AFrictionThePushesCannotTellApartIsNotIdentifiable) {
+  PushCase pc = kPushCases[0];
+  pc.density_kg_m2 = 0.0005;
+  Scenario s = pushing(pc);
+  Recording rec = pushing_with_free_robots(s, "featherweight");
+  ASSERT_GT(rec.object.back().x_m - rec.object.front().x_m, 0.015);  // it was pushed
+  FitOptions opt;
+  opt.min_samples = 20;
+  opt.min_segments = 2;
+  const FitResult r = fit_recording(rec, s, opt);
+  const auto& mu = r.calibration.ground_friction;
+  std::printf("featherweight: %s, %ld windows\n", mu.status.c_str(), r.object_windows);
+  EXPECT_GT(r.object_windows, 1);
+  EXPECT_TRUE(r.calibration.speed_mps.value);
+  EXPECT_FALSE(mu.value) << "fitted " << mu.value.value_or(NAN) << " (sd " << mu.sd.value_or(NAN) << ")";
+  EXPECT_EQ(mu.status.rfind("not identifiable: ", 0), 0u) << mu.status;
+}
+
 // Stage 2 replays its pushing windows on a thread pool; the calibration must not depend on how
 // many threads: the same bytes with 1 and 2 jobs.
 TEST(Fit, CalibrationDoesNotDependOnTheJobCount) {
