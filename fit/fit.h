@@ -41,7 +41,7 @@ struct FitOptions {
   long min_samples = 40;          ///< stage 1 needs at least this many position samples
   int min_segments = 4;
   /// The simulator step the calibration is for, s (0 = the base scenario's physics.dt_s): stage 1
-  /// models the simulator's discrete response (see SegmentCost in fit.cpp), not the continuous one.
+  /// models the simulator's discrete response (see SegmentCost in robot_stage.cpp), not the continuous one.
   double sim_dt_s = 0;
   double huber_k = 3.0;           ///< Huber threshold, in residual sds (stage 1 and stage 2)
   double max_rel_sd = 0.25;       ///< larger relative sd: "not identifiable"

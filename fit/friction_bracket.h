@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Where stage 2's friction fit starts (fit/fit.cpp).
+// Where stage 2's friction fit starts (fit/object_stage.cpp).
 //
 // Why this exists: each friction tried costs a replay of every pushing window (about 65 ms of CPU
 // per 5 s window of a 94-robot pack), and contacts make the cost rough at the 0.1-0.3 % level
