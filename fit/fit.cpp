@@ -117,8 +117,7 @@ void replay_recording(const Recording& rec, const Scenario& base, const std::map
 FitResult fit_recording(const Recording& rec, const Scenario& base, const FitOptions& opt) {
   FitResult res;
   auto& cal = res.calibration;
-  long dropped = 0;
-  const auto tracks = detail::clean_tracks(rec, opt.outlier_m, dropped);
+  const auto tracks = detail::clean_tracks(rec, opt.outlier_m);
   if (!rec.robots.empty()) cal.time_span_s = rec.robots.back().t_s - rec.robots.front().t_s;
   detail::fit_robots(rec, base, tracks, opt, res);
 

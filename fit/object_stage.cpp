@@ -403,14 +403,12 @@ void fit_object(const Recording& rec, const Scenario& base, const std::map<int, 
     sd = std::hypot(sd, mu * std::hypot(rel_s, rel_tau));
     ok = std::isfinite(sd);
   }
-  set_status(cal.ground_friction, mu, sd, ok, ok ? 1.0 : 0.0, 1.0, 1e-3, 10.0, opt.max_rel_sd, "ground_friction",
-             res.messages);
-  if (profile_flat && cal.ground_friction.value) {
-    cal.ground_friction.value.reset();
-    cal.ground_friction.sd.reset();
+  if (profile_flat)
     fail(fmt::format("the cost is not convex within +-10 % of mu = {:.3g} (flat: the pushes do not tell frictions "
                      "apart)", mu));
-  }
+  else
+    set_status(cal.ground_friction, mu, sd, ok, ok ? 1.0 : 0.0, 1.0, 1e-3, 10.0, opt.max_rel_sd, "ground_friction",
+               res.messages);
   cal.object_samples = long(nres / 3);
   cal.object_residual_rms_m = std::sqrt(2 * cost / double(nres));
   for (std::size_t i = 0; i < wins.size(); ++i) {

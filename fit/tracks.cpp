@@ -24,7 +24,7 @@ void use_recorded_rig(const Recording& rec, Scenario& s) {
 
 // The cleaned tracks: detections per id in time order, gross outliers dropped (a detection far
 // from the median of its +-5 neighbours).
-std::map<int, Track> clean_tracks(const Recording& rec, double outlier_m, long& dropped) {
+std::map<int, Track> clean_tracks(const Recording& rec, double outlier_m) {
   std::map<int, Track> raw;
   for (const auto& d : rec.robots) {
     auto& tr = raw[d.id];
@@ -54,10 +54,7 @@ std::map<int, Track> clean_tracks(const Recording& rec, double outlier_m, long& 
         const double mx = med(bx), my = med(by);
         keep = std::hypot(tr.x[std::size_t(k)] - mx, tr.y[std::size_t(k)] - my) <= outlier_m;
       }
-      if (!keep) {
-        ++dropped;
-        continue;
-      }
+      if (!keep) continue;
       c.t.push_back(tr.t[std::size_t(k)]);
       c.x.push_back(tr.x[std::size_t(k)]);
       c.y.push_back(tr.y[std::size_t(k)]);

@@ -23,8 +23,8 @@ struct Track {
 };
 
 /// The cleaned tracks by id: gross outliers dropped (a detection more than outlier_m from the
-/// median of its +-5 neighbours); `dropped` counts them.
-std::map<int, Track> clean_tracks(const Recording& rec, double outlier_m, long& dropped);
+/// median of its +-5 neighbours).
+std::map<int, Track> clean_tracks(const Recording& rec, double outlier_m);
 
 /// Position of a track at time t by linear interpolation, if a sample lies within max_gap_s.
 bool track_at(const Track& tr, double t, double max_gap_s, Vec2& p);
