@@ -16,7 +16,6 @@
 namespace gs {
 namespace {
 
-
 void write_value(std::string& out, const char* key, const CalibratedValue& v, const char* unit) {
   if (v.value) out += fmt::format("{} = {}  # {}\n", key, toml_double(*v.value), unit);
   if (v.sd) out += fmt::format("{}_sd = {}  # standard deviation, {}\n", key, toml_double(*v.sd), unit);
@@ -40,7 +39,8 @@ std::string to_toml(const Calibration& c) {
   o += fmt::format("segments = {}  # stage 1 free-motion segments\n", c.segments);
   o += fmt::format("time_span_s = {}  # of the recorded robot data\n", toml_double(c.time_span_s));
   if (c.has_object) {
-    o += fmt::format("object_residual_rms_m = {}  # stage 2 object position residual RMS\n", toml_double(c.object_residual_rms_m));
+    o += fmt::format("object_residual_rms_m = {}  # stage 2 object position residual RMS\n",
+                     toml_double(c.object_residual_rms_m));
     o += fmt::format("object_samples = {}\n", c.object_samples);
   }
   return o;
@@ -112,8 +112,10 @@ Calibration read_calibration(const std::string& path) {
     if (auto* n = t->get("object_samples")) c.object_samples = count(*n, "fit.object_samples");
   }
   if (!c.speed_mps.value && !c.response_time_s.value && !c.ground_friction.value)
-    throw Error(fmt::format("{}: no identified value to apply ([robot] speed_mps, response_time_s, [object] "
-                            "ground_friction)", path));
+    throw Error(
+        fmt::format("{}: no identified value to apply ([robot] speed_mps, response_time_s, [object] "
+                    "ground_friction)",
+                    path));
   return c;
 }
 

@@ -19,7 +19,7 @@
 namespace gs {
 
 struct CalibratedValue {
-  std::optional<double> value, sd;  ///< absent when not identified
+  std::optional<double> value, sd;    ///< absent when not identified
   std::string status = "not fitted";  ///< "fitted", "not identifiable: ...", "not fitted"
 };
 
@@ -27,13 +27,13 @@ struct Calibration {
   CalibratedValue speed_mps, response_time_s;
   bool has_object = false;
   CalibratedValue ground_friction;
-  double residual_rms_m = 0;        ///< stage 1, free-motion position residuals
-  long samples = 0;                 ///< stage 1 position samples used (each gives x and y)
-  long segments = 0;                ///< stage 1 free-motion segments
-  double time_span_s = 0;           ///< of the recording's robot data
-  double object_residual_rms_m = 0; ///< stage 2
+  double residual_rms_m = 0;         ///< stage 1, free-motion position residuals
+  long samples = 0;                  ///< stage 1 position samples used (each gives x and y)
+  long segments = 0;                 ///< stage 1 free-motion segments
+  double time_span_s = 0;            ///< of the recording's robot data
+  double object_residual_rms_m = 0;  ///< stage 2
   long object_samples = 0;
-  std::string recording;            ///< provenance
+  std::string recording;  ///< provenance
 };
 
 std::string to_toml(const Calibration& c);

@@ -33,30 +33,30 @@ Scenario door_with(int n) {
   const int cols = int(std::ceil(std::sqrt(double(n))));
   const double side = 0.4 * cols + 2.0;
   const double width = std::max(37.333333333333336, side + 25.0), height = std::max(21.0, side + 1.0);
-  return load_scenario("door", {"robots.count=" + std::to_string(n), "robots.grid_columns=" + std::to_string(cols),
-                                "robots.grid_x0_m=1.0", "robots.grid_y0_m=1.0",
-                                "workspace.width_m=" + std::to_string(width),
-                                "workspace.height_m=" + std::to_string(height),
-                                "object.pivot_x_m=" + std::to_string(side + 12.0),
-                                "controller.hysteresis.corner_y_m=" + std::to_string(height),
-                                // A large grid starts above V_max = 9 m^2: without this it would
-                                // regather at once, and 1,000 robots piled into a corner make
-                                // Box2D's time-of-impact pass take ~230 ms per step.
-                                "controller.hysteresis.enabled=false",
-                                // The preset's K_p = 12 N/m drives a large swarm, whose mean starts
-                                // 20-35 m from its goal, at 30-50 m/s. Box2D 2.4.1 stretches each
-                                // moving proxy's fat AABB by 4x its displacement per step, so at that
-                                // speed every disc overlaps hundreds of others: 250,000 contacts and
-                                // seconds per step at 10,000 robots (measured). A tenth of the gain
-                                // keeps the swarm at the door preset's speeds (about 5 m/s).
-                                "controller.kp_N_per_m=1.2"});
+  return load_scenario(
+      "door", {"robots.count=" + std::to_string(n), "robots.grid_columns=" + std::to_string(cols),
+               "robots.grid_x0_m=1.0", "robots.grid_y0_m=1.0", "workspace.width_m=" + std::to_string(width),
+               "workspace.height_m=" + std::to_string(height), "object.pivot_x_m=" + std::to_string(side + 12.0),
+               "controller.hysteresis.corner_y_m=" + std::to_string(height),
+               // A large grid starts above V_max = 9 m^2: without this it would
+               // regather at once, and 1,000 robots piled into a corner make
+               // Box2D's time-of-impact pass take ~230 ms per step.
+               "controller.hysteresis.enabled=false",
+               // The preset's K_p = 12 N/m drives a large swarm, whose mean starts
+               // 20-35 m from its goal, at 30-50 m/s. Box2D 2.4.1 stretches each
+               // moving proxy's fat AABB by 4x its displacement per step, so at that
+               // speed every disc overlaps hundreds of others: 250,000 contacts and
+               // seconds per step at 10,000 robots (measured). A tenth of the gain
+               // keeps the swarm at the door preset's speeds (about 5 m/s).
+               "controller.kp_N_per_m=1.2"});
 }
 
 long steps_for(int n) { return n <= 144 ? 1200 : (n <= 1000 ? 300 : 40); }
 
 void report(benchmark::State& state, long steps, const Scenario& s) {
   const double total_steps = double(steps) * double(state.iterations());
-  state.counters["per_step"] = benchmark::Counter(total_steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["per_step"] =
+      benchmark::Counter(total_steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["x_real_time"] = benchmark::Counter(total_steps * s.physics.dt_s, benchmark::Counter::kIsRate);
 }
 
@@ -133,19 +133,18 @@ void BM_DoorBox2DOnly(benchmark::State& state) {
 /// floor contact and the hinge then pull against each other and Box2D's position iterations
 /// never meet their stop test. preset_floor = false puts the floor 0.2 m lower, clear of the door.
 struct PackedPushDef {
-  double force_N = 14.0;        ///< on every disc, every step
-  bool reset_velocity = true;   ///< the preset's overdamped model: disc velocities zeroed each step
-  bool preset_floor = true;     ///< floor surface at y = 0.2 m (the preset) or at y = 0
+  double force_N = 14.0;       ///< on every disc, every step
+  bool reset_velocity = true;  ///< the preset's overdamped model: disc velocities zeroed each step
+  bool preset_floor = true;    ///< floor surface at y = 0.2 m (the preset) or at y = 0
   int discs = 144;
-  int discs_per_column = 12;    ///< along the door, at 0.4 m pitch; columns 0.35 m apart
+  int discs_per_column = 12;  ///< along the door, at 0.4 m pitch; columns 0.35 m apart
   int velocity_iterations = 10, position_iterations = 10;
   double dt_s = 1.0 / 60.0;
 };
 
 class PackedPush {
  public:
-  explicit PackedPush(const PackedPushDef& def)
-      : def_(def), world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
+  explicit PackedPush(const PackedPushDef& def) : def_(def), world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
     world_->SetContinuousPhysics(true);
     const float width_m = 37.333333f, height_m = 21.0f, inset_m = 0.2f, t_m = 2.0f;
     const float floor_m = def.preset_floor ? inset_m : 0.0f;

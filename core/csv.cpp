@@ -94,12 +94,13 @@ bool CsvReader::next() {
   while (read_line(buf_)) {
     if (buf_.empty() || buf_[0] == '#') continue;
     if (require_lf_ && !last_had_lf_)
-      throw Error(input_location(path_, line_, "") + " the last line is cut off (no line feed at its end): "
+      throw Error(input_location(path_, line_, "") +
+                  " the last line is cut off (no line feed at its end): "
                   "the file is truncated");
     split(buf_);
     if (cells_.size() != header_.size())
-      throw Error(input_location(path_, line_, "") + " expected " + std::to_string(header_.size()) +
-                  " cells, found " + std::to_string(cells_.size()));
+      throw Error(input_location(path_, line_, "") + " expected " + std::to_string(header_.size()) + " cells, found " +
+                  std::to_string(cells_.size()));
     return true;
   }
   return false;

@@ -45,8 +45,8 @@ class CsvReader {
 
   std::string_view cell(int col) const { return cells_[static_cast<std::size_t>(col)]; }
   /// Strict conversions; the error names file, line and column.
-  double number(int col) const;           // finite double
-  std::int64_t integer(int col) const;    // decimal integer
+  double number(int col) const;                          // finite double
+  std::int64_t integer(int col) const;                   // decimal integer
   std::optional<double> optional_number(int col) const;  // empty cell -> nullopt
 
  private:

@@ -15,8 +15,8 @@ namespace {
 
 struct BodyState {
   b2Body* body;
-  b2Vec2 c;            // world centre of mass
-  float a;             // angle
+  b2Vec2 c;  // world centre of mass
+  float a;   // angle
   b2Vec2 local_center;
   float m_eq, i_eq;    // 2.1a's equalized inverse mass (1 or 0) and inverse inertia (m / I)
   float inv_m, inv_i;  // real inverse mass and inertia (joints)
@@ -52,8 +52,8 @@ struct Hinge {
 
 // Box2D 2.4.1's b2PositionSolverManifold: the world normal (A to B), point and separation of
 // manifold point j at the bodies' current transforms.
-void point_geometry(const ContactPoints& pc, const b2Transform& xf_a, const b2Transform& xf_b, int j,
-                    b2Vec2& normal, b2Vec2& point, float& separation) {
+void point_geometry(const ContactPoints& pc, const b2Transform& xf_a, const b2Transform& xf_b, int j, b2Vec2& normal,
+                    b2Vec2& point, float& separation) {
   // Box2D has exactly these three manifold types; the defaults only keep the compiler from seeing
   // an unset output for a fourth.
   normal.SetZero();

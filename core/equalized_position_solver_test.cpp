@@ -95,7 +95,8 @@ double door_angle_after_4s_deg(PositionCorrection mode, double* hinge_error_m) {
   for (int k = 0; k < 240; ++k) {
     w.step();
     const Pose o = w.measurement().object;
-    worst = std::max(worst, std::abs(std::hypot(o.x_m - s.object.pivot_x_m, o.y_m - s.object.pivot_y_m) - s.object.length_m / 2));
+    worst = std::max(
+        worst, std::abs(std::hypot(o.x_m - s.object.pivot_x_m, o.y_m - s.object.pivot_y_m) - s.object.length_m / 2));
   }
   if (hinge_error_m) *hinge_error_m = worst;
   return std::abs(w.measurement().object.theta_rad - theta0) * 180.0 / std::numbers::pi;

@@ -22,7 +22,6 @@ class Error : public std::runtime_error {
 std::string input_location(const std::string& file, long line, const std::string& field);
 
 /// Throws gs::Error("FILE:LINE: field 'FIELD': MESSAGE").
-[[noreturn]] void input_error(const std::string& file, long line, const std::string& field,
-                              const std::string& message);
+[[noreturn]] void input_error(const std::string& file, long line, const std::string& field, const std::string& message);
 
 }  // namespace gs

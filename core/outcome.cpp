@@ -21,8 +21,10 @@ void OutcomeTracker::observe(const TrajectoryRow& r) {
     max_rotation_deg_ = std::max(max_rotation_deg_, deg(first_.object.theta_rad - r.object.theta_rad));
   } else if (type == ControllerType::orientation || type == ControllerType::pose_prev) {
     if (targets_.empty() || targets_.back()["target_rad"].get<double>() != r.target_theta_rad)
-      targets_.push_back({{"target_rad", r.target_theta_rad}, {"target_deg", deg(r.target_theta_rad)},
-                          {"start_s", t}, {"reached_s", nullptr}});
+      targets_.push_back({{"target_rad", r.target_theta_rad},
+                          {"target_deg", deg(r.target_theta_rad)},
+                          {"start_s", t},
+                          {"reached_s", nullptr}});
     auto& g = targets_.back();
     const double err = std::abs(r.object.theta_rad - r.target_theta_rad);
     if (g["reached_s"].is_null() && err < tol_.orientation_rad) g["reached_s"] = t;

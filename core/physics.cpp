@@ -80,9 +80,9 @@ Physics::Physics(const Scenario& s, const std::vector<Vec2>& starts) : impl_(std
   struct Box {
     double cx, cy, hx, hy;
   } walls[] = {
-      {w.width_m / 2, in - t, w.width_m / 2 + 2 * t, t},             // bottom
-      {w.width_m / 2, w.height_m - in + t, w.width_m / 2 + 2 * t, t},  // top
-      {in - t, w.height_m / 2, t, w.height_m / 2 + 2 * t},            // left
+      {w.width_m / 2, in - t, w.width_m / 2 + 2 * t, t},                // bottom
+      {w.width_m / 2, w.height_m - in + t, w.width_m / 2 + 2 * t, t},   // top
+      {in - t, w.height_m / 2, t, w.height_m / 2 + 2 * t},              // left
       {w.width_m - in + t, w.height_m / 2, t, w.height_m / 2 + 2 * t},  // right
   };
   for (const auto& b : walls) {
@@ -205,9 +205,7 @@ Pose Physics::object_pose() const {
   auto c = impl_->object->GetWorldCenter();
   return {c.x, c.y, impl_->object->GetAngle()};
 }
-Vec2 Physics::object_velocity() const {
-  return impl_->object ? from_b2(impl_->object->GetLinearVelocity()) : Vec2{};
-}
+Vec2 Physics::object_velocity() const { return impl_->object ? from_b2(impl_->object->GetLinearVelocity()) : Vec2{}; }
 double Physics::object_mass_kg() const { return impl_->object ? impl_->object->GetMass() : 0.0; }
 
 void Physics::touching(std::vector<std::pair<int, int>>& pairs, std::vector<int>& on_object) const {

@@ -32,8 +32,8 @@ class Physics {
   void step();
 
   int robot_count() const;
-  Vec2 robot_position(int i) const;   ///< m
-  Vec2 robot_velocity(int i) const;   ///< m/s
+  Vec2 robot_position(int i) const;  ///< m
+  Vec2 robot_velocity(int i) const;  ///< m/s
   void set_robot_velocity(int i, Vec2 v_mps);
   void apply_robot_force(int i, Vec2 f_N);  ///< at the centre, waking the body
   double robot_mass_kg() const;

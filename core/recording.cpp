@@ -30,7 +30,8 @@ double toml_number(const toml::node& n, const std::string& file, const std::stri
   else if (auto i = n.as_integer()) v = double(i->get());
   else input_error(file, long(n.source().begin.line), key, "expected a number");
   if (!std::isfinite(v)) input_error(file, long(n.source().begin.line), key, "must be finite (found nan or inf)");
-  if (v < lo || v > hi) input_error(file, long(n.source().begin.line), key, fmt::format("{} is out of range [{}, {}]", v, lo, hi));
+  if (v < lo || v > hi)
+    input_error(file, long(n.source().begin.line), key, fmt::format("{} is out of range [{}, {}]", v, lo, hi));
   return v;
 }
 
@@ -39,7 +40,8 @@ std::vector<double> toml_list(const toml::node& n, const std::string& file, cons
   if (!a) input_error(file, long(n.source().begin.line), key, "expected an array of 8 numbers (N..NW)");
   std::vector<double> out;
   for (auto& e : *a) out.push_back(toml_number(e, file, key, -1e6, 1e6));
-  if (out.size() != 8) input_error(file, long(n.source().begin.line), key, fmt::format("expected 8 values (N..NW), found {}", out.size()));
+  if (out.size() != 8)
+    input_error(file, long(n.source().begin.line), key, fmt::format("expected 8 values (N..NW), found {}", out.size()));
   return out;
 }
 
@@ -57,9 +59,9 @@ RecordingRig read_recording_rig(const std::string& path) {
     throw Error(path + ": empty file (delete it to use the default rig, or give its keys)");
   const toml::table doc = parse_toml_text(text, path);
   RecordingRig r;
-  std::set<std::string> known = {"table_width_m", "table_height_m", "light_square_m", "light_height_m", "light_x_m",
-                                  "light_y_m",     "light_z_m",      "robot_radius_m", "camera_hz",
-                                  "object_length_m", "object_width_m"};
+  std::set<std::string> known = {"table_width_m", "table_height_m",  "light_square_m", "light_height_m",
+                                 "light_x_m",     "light_y_m",       "light_z_m",      "robot_radius_m",
+                                 "camera_hz",     "object_length_m", "object_width_m"};
   for (auto& [k, n] : doc) {
     const std::string key(k.str());
     if (!known.count(key)) input_error(path, long(n.source().begin.line), key, "unknown key");
@@ -82,7 +84,8 @@ RecordingRig read_recording_rig(const std::string& path) {
 }
 
 Recording read_recording(const std::string& dir) {
-  if (!std::filesystem::is_directory(dir)) throw Error(fmt::format("{}: not a recording folder (no such directory)", dir));
+  if (!std::filesystem::is_directory(dir))
+    throw Error(fmt::format("{}: not a recording folder (no such directory)", dir));
   Recording rec;
   for (const char* f : {"robots.csv", "lights.csv"})
     if (!exists(dir + "/" + f))
@@ -104,16 +107,19 @@ Recording read_recording(const std::string& dir) {
       d.y_m = csv.number(cy);
       if (cth >= 0) d.theta_rad = csv.number(cth);
       if (d.t_s < last_t)
-        input_error(csv.path(), csv.line(), "t_s", fmt::format("time goes backwards ({} after {})", num(d.t_s), num(last_t)));
+        input_error(csv.path(), csv.line(), "t_s",
+                    fmt::format("time goes backwards ({} after {})", num(d.t_s), num(last_t)));
       if (d.t_s != last_t) frame_ids.clear();
       if (id < std::numeric_limits<int>::min() || id > std::numeric_limits<int>::max())
         input_error(csv.path(), csv.line(), "id", fmt::format("id {} is out of range", id));
       if (!frame_ids.insert(id).second)
-        input_error(csv.path(), csv.line(), "id", fmt::format("duplicate id {} in the frame at t_s = {}", id, num(d.t_s)));
+        input_error(csv.path(), csv.line(), "id",
+                    fmt::format("duplicate id {} in the frame at t_s = {}", id, num(d.t_s)));
       if (frame_ids.size() > std::size_t(kMaxRobots))
         input_error(csv.path(), csv.line(), "id",
                     fmt::format("more than {} robots in the frame at t_s = {} (the limit of robots in a scenario; "
-                                "README, \"Input limits\")", kMaxRobots, num(d.t_s)));
+                                "README, \"Input limits\")",
+                                kMaxRobots, num(d.t_s)));
       d.id = int(id);
       last_t = d.t_s;
       rec.robots.push_back(d);
@@ -130,7 +136,8 @@ Recording read_recording(const std::string& dir) {
       l.t_s = csv.number(ct);
       const std::int64_t m = csv.integer(cm);
       if (l.t_s < last_t)
-        input_error(csv.path(), csv.line(), "t_s", fmt::format("time goes backwards ({} after {})", num(l.t_s), num(last_t)));
+        input_error(csv.path(), csv.line(), "t_s",
+                    fmt::format("time goes backwards ({} after {})", num(l.t_s), num(last_t)));
       if (m < 0 || m > 255)
         input_error(csv.path(), csv.line(), "mask",
                     fmt::format("{} has unknown light bits: a mask is 0..255 (bit 0 = N ... bit 7 = NW)", m));
@@ -164,7 +171,8 @@ void write_recording(const std::string& dir, const Recording& rec) {
     AtomicFile f(dir + "/robots.csv");
     f.write(rec.has_theta ? "t_s,id,x_m,y_m,theta_rad\n" : "t_s,id,x_m,y_m\n");
     for (const auto& d : rec.robots) {
-      if (rec.has_theta) fmt::print(f.stream(), "{},{},{},{},{}\n", num(d.t_s), d.id, num(d.x_m), num(d.y_m), num(d.theta_rad));
+      if (rec.has_theta)
+        fmt::print(f.stream(), "{},{},{},{},{}\n", num(d.t_s), d.id, num(d.x_m), num(d.y_m), num(d.theta_rad));
       else fmt::print(f.stream(), "{},{},{},{}\n", num(d.t_s), d.id, num(d.x_m), num(d.y_m));
     }
     f.commit();
@@ -178,7 +186,8 @@ void write_recording(const std::string& dir, const Recording& rec) {
   if (!rec.object.empty()) {
     AtomicFile f(dir + "/object.csv");
     fmt::print(f.stream(), "t_s,x_m,y_m,theta_rad\n");
-    for (const auto& o : rec.object) fmt::print(f.stream(), "{},{},{},{}\n", num(o.t_s), num(o.x_m), num(o.y_m), num(o.theta_rad));
+    for (const auto& o : rec.object)
+      fmt::print(f.stream(), "{},{},{},{}\n", num(o.t_s), num(o.x_m), num(o.y_m), num(o.theta_rad));
     f.commit();
   }
   const auto lights = kilobot::light_positions(rec.rig.rig);
@@ -189,17 +198,17 @@ void write_recording(const std::string& dir, const Recording& rec) {
     ys += sep + num(lights[k].y_m);
     zs += sep + num(lights[k].z_m);
   }
-  write_file_atomic(dir + "/rig.toml",
-                    fmt::format("# globalswarm recording rig: table frame, origin at the south-west corner, x east, y north.\n"
-                                "# Lights in order N, NE, E, SE, S, SW, W, NW (mask bits 0..7).\n"
-                                "table_width_m = {}\ntable_height_m = {}\nlight_x_m = [{}]\nlight_y_m = [{}]\n"
-                                "light_z_m = [{}]\nrobot_radius_m = {}\ncamera_hz = {}\n{}",
-                                num(rec.rig.rig.table_width_m), num(rec.rig.rig.table_height_m), xs, ys, zs,
-                                num(rec.rig.robot_radius_m), num(rec.rig.camera_hz),
-                                rec.rig.object_length_m > 0
-                                    ? fmt::format("object_length_m = {}\nobject_width_m = {}\n",
-                                                  num(rec.rig.object_length_m), num(rec.rig.object_width_m))
-                                    : std::string()));
+  write_file_atomic(
+      dir + "/rig.toml",
+      fmt::format("# globalswarm recording rig: table frame, origin at the south-west corner, x east, y north.\n"
+                  "# Lights in order N, NE, E, SE, S, SW, W, NW (mask bits 0..7).\n"
+                  "table_width_m = {}\ntable_height_m = {}\nlight_x_m = [{}]\nlight_y_m = [{}]\n"
+                  "light_z_m = [{}]\nrobot_radius_m = {}\ncamera_hz = {}\n{}",
+                  num(rec.rig.rig.table_width_m), num(rec.rig.rig.table_height_m), xs, ys, zs,
+                  num(rec.rig.robot_radius_m), num(rec.rig.camera_hz),
+                  rec.rig.object_length_m > 0 ? fmt::format("object_length_m = {}\nobject_width_m = {}\n",
+                                                            num(rec.rig.object_length_m), num(rec.rig.object_width_m))
+                                              : std::string()));
 }
 
 namespace {
@@ -208,8 +217,9 @@ class Recorder : public RunObserver {
  public:
   Recorder(const Scenario& s, const RecordOptions& o) : opt_(o), rng_(o.seed ^ 0x7265636f7264ULL) {
     if (s.physics.input != RobotInput::lights)
-      throw Error("--record: the scenario must be in lights mode (physics.input = \"lights\"): a recording "
-                  "holds light masks");
+      throw Error(
+          "--record: the scenario must be in lights mode (physics.input = \"lights\"): a recording "
+          "holds light masks");
     if (!(o.camera_hz > 0)) throw Error("--record-hz: must be positive");
     if (o.noise_m < 0 || o.object_noise_m < 0) throw Error("--record-noise: must not be negative");
     if (o.dropout < 0 || o.dropout >= 1) throw Error("--record-dropout: must be in [0, 1)");

@@ -26,10 +26,10 @@ namespace gs {
 
 /// rig.toml: the rig geometry plus what the camera saw.
 struct RecordingRig {
-  RigDef rig;                     ///< table size and lights (explicit positions or the square)
-  double robot_radius_m = 0.0165; ///< 33 mm kilobots
-  double camera_hz = 10.0;        ///< nominal frame rate
-  double object_length_m = 0.0;   ///< the pushed object's size (major, minor axis); 0 = not given
+  RigDef rig;                      ///< table size and lights (explicit positions or the square)
+  double robot_radius_m = 0.0165;  ///< 33 mm kilobots
+  double camera_hz = 10.0;         ///< nominal frame rate
+  double object_length_m = 0.0;    ///< the pushed object's size (major, minor axis); 0 = not given
   double object_width_m = 0.0;
 };
 
@@ -48,11 +48,11 @@ struct ObjectSample {
 };
 
 struct Recording {
-  std::vector<Detection> robots;    ///< in file order (times non-decreasing)
-  std::vector<LightChange> lights;  ///< in time order
-  std::vector<ObjectSample> object; ///< empty when there is no object.csv
+  std::vector<Detection> robots;     ///< in file order (times non-decreasing)
+  std::vector<LightChange> lights;   ///< in time order
+  std::vector<ObjectSample> object;  ///< empty when there is no object.csv
   RecordingRig rig;
-  bool has_theta = false;           ///< robots.csv had a theta_rad column
+  bool has_theta = false;  ///< robots.csv had a theta_rad column
 };
 
 /// Reads a recording folder. Every problem throws gs::Error naming the file, line and column:
@@ -69,12 +69,12 @@ void write_recording(const std::string& dir, const Recording& rec);
 /// can make realistic recordings whose truth is known.
 struct RecordOptions {
   std::string dir;
-  double camera_hz = 10.0;        ///< frames per second; rounded to a whole number of steps
-  double noise_m = 0.0;           ///< sd of Gaussian tracking noise per axis, m
-  double dropout = 0.0;           ///< probability that a robot is missing from a frame
-  double outliers = 0.0;          ///< probability that a detection is a random point on the table
-  double object_noise_m = 0.0;    ///< sd of the object's tracking noise, m (and m / (L/2) rad)
-  unsigned long long seed = 1;    ///< seed of the imperfections (the run's seed by default)
+  double camera_hz = 10.0;      ///< frames per second; rounded to a whole number of steps
+  double noise_m = 0.0;         ///< sd of Gaussian tracking noise per axis, m
+  double dropout = 0.0;         ///< probability that a robot is missing from a frame
+  double outliers = 0.0;        ///< probability that a detection is a random point on the table
+  double object_noise_m = 0.0;  ///< sd of the object's tracking noise, m (and m / (L/2) rad)
+  unsigned long long seed = 1;  ///< seed of the imperfections (the run's seed by default)
 };
 /// An observer that samples a lights-mode World into a Recording and writes it at the end.
 /// Throws gs::Error if the scenario is not in lights mode or the options are out of range.

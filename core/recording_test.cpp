@@ -164,7 +164,8 @@ TEST(Calibration, WritesReadsAndAppliesOnlyIdentifiedValues) {
     read_calibration(d + "/bad.toml");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.toml:2: field 'robot.speed': unknown key"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.toml:2: field 'robot.speed': unknown key"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -22,8 +22,20 @@ const char* const kTrajectoryColumns =
 TrajectoryRow trajectory_row(const World& w) {
   const auto& m = w.measurement();
   const auto& c = w.command();
-  return {w.step_index(), w.time_s(), c.mode, m.object, m.swarm, c.goal_m, c.u_N, w.n_contact(),
-          w.torque_input_Nm(), w.torque_contact_Nm(), c.target_theta_rad, c.has_line, c.line, w.light_mask()};
+  return {w.step_index(),
+          w.time_s(),
+          c.mode,
+          m.object,
+          m.swarm,
+          c.goal_m,
+          c.u_N,
+          w.n_contact(),
+          w.torque_input_Nm(),
+          w.torque_contact_Nm(),
+          c.target_theta_rad,
+          c.has_line,
+          c.line,
+          w.light_mask()};
 }
 
 namespace {

@@ -40,10 +40,10 @@ class RunObserver {
 };
 
 struct RunOptions {
-  std::string out_dir;       ///< empty: write no files (in-memory runs for tests and reports)
-  bool quiet = false;        ///< no progress line
+  std::string out_dir;  ///< empty: write no files (in-memory runs for tests and reports)
+  bool quiet = false;   ///< no progress line
   std::vector<RunObserver*> observers;
-  bool keep_rows = false;    ///< also keep every trajectory row in RunResult::rows
+  bool keep_rows = false;  ///< also keep every trajectory row in RunResult::rows
 };
 
 /// One row of trajectory.csv, as numbers.
@@ -63,8 +63,8 @@ struct TrajectoryRow {
 TrajectoryRow trajectory_row(const World& w);
 
 struct RunResult {
-  nlohmann::json summary;          ///< what summary.json holds
-  std::vector<TrajectoryRow> rows; ///< when RunOptions::keep_rows
+  nlohmann::json summary;           ///< what summary.json holds
+  std::vector<TrajectoryRow> rows;  ///< when RunOptions::keep_rows
   Pose final_object;
 };
 

@@ -56,9 +56,9 @@ TEST(Run, WritesItsFilesWithUnitsInTheHeader) {
 }
 
 TEST(Run, SameSeedGivesIdenticalFilesWithNoiseAndRandomStart) {
-  std::vector<std::string> sets{"run.duration_s=3", "noise.brownian_force_N=5", "robots.layout=random",
-                                "robots.box_x0_m=1", "robots.box_x1_m=9", "robots.box_y0_m=12",
-                                "robots.box_y1_m=20", "run.seed=42"};
+  std::vector<std::string> sets{
+      "run.duration_s=3",  "noise.brownian_force_N=5", "robots.layout=random", "robots.box_x0_m=1",
+      "robots.box_x1_m=9", "robots.box_y0_m=12",       "robots.box_y1_m=20",   "run.seed=42"};
   RunOptions o;
   o.quiet = true;
   const std::string a = tmp_dir("det_a"), b = tmp_dir("det_b"), c = tmp_dir("det_c");

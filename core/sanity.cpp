@@ -28,9 +28,10 @@ double object_escape_margin_m(const Scenario& s) { return 0.5 * s.object.width_m
 
 void check_bodies(const Scenario& s, const BodyStates& b) {
   auto fail = [&](const std::string& body, const std::string& what) {
-    throw Error(fmt::format("step {} (t = {} s): {}: {}; the simulation is unstable, stopped before writing "
-                            "anything (try a smaller physics.dt_s, smaller gains or fewer robots)",
-                            b.step, b.t_s, body, what));
+    throw Error(
+        fmt::format("step {} (t = {} s): {}: {}; the simulation is unstable, stopped before writing "
+                    "anything (try a smaller physics.dt_s, smaller gains or fewer robots)",
+                    b.step, b.t_s, body, what));
   };
   const double rm = robot_escape_margin_m(s);
   for (std::size_t i = 0; i < b.robot_positions_m.size(); ++i) {
@@ -54,7 +55,8 @@ void check_bodies(const Scenario& s, const BodyStates& b) {
                                  o.x_m, o.y_m, d, object_escape_margin_m(s)));
   }
   if (!finite(b.mean_velocity_mps))
-    fail("swarm", fmt::format("mean velocity is not finite ({}, {}) m/s", b.mean_velocity_mps.x, b.mean_velocity_mps.y));
+    fail("swarm",
+         fmt::format("mean velocity is not finite ({}, {}) m/s", b.mean_velocity_mps.x, b.mean_velocity_mps.y));
   if (!finite(b.u_N)) fail("controller", fmt::format("input u is not finite ({}, {}) N", b.u_N.x, b.u_N.y));
 }
 

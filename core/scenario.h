@@ -20,10 +20,10 @@
 namespace gs {
 
 struct WorkspaceDef {
-  double width_m = 37.333333333333336;   ///< inner free width plus the 0.2 m wall overlap (1120 px / 30)
-  double height_m = 21.0;                ///< 630 px / 30
-  double wall_inset_m = 0.2;             ///< walls occupy [0, inset] at each side; free region [inset, W - inset]
-  double wall_friction = 0.0;            ///< Box2D friction coefficient of the walls
+  double width_m = 37.333333333333336;  ///< inner free width plus the 0.2 m wall overlap (1120 px / 30)
+  double height_m = 21.0;               ///< 630 px / 30
+  double wall_inset_m = 0.2;            ///< walls occupy [0, inset] at each side; free region [inset, W - inset]
+  double wall_friction = 0.0;           ///< Box2D friction coefficient of the walls
   double wall_restitution = 1.0;
 };
 
@@ -32,7 +32,7 @@ enum class Layout { grid, random };
 struct RobotsDef {
   int count = 144;
   double radius_m = 0.2;
-  double density_kg_m2 = 1.0;            ///< mass = density * pi r^2 = 0.1257 kg at the defaults
+  double density_kg_m2 = 1.0;  ///< mass = density * pi r^2 = 0.1257 kg at the defaults
   double friction = 0.0;
   double restitution = 0.1;
   Layout layout = Layout::grid;
@@ -49,11 +49,11 @@ enum class ObjectKind { none, rectangle, door };
 
 struct ObjectDef {
   ObjectKind kind = ObjectKind::door;
-  double length_m = 12.0;                ///< along the major axis (L)
-  double width_m = 0.2;                  ///< along the minor axis
-  double x_m = 18.666666666666668;       ///< centre of mass (rectangle); ignored for the door
+  double length_m = 12.0;           ///< along the major axis (L)
+  double width_m = 0.2;             ///< along the minor axis
+  double x_m = 18.666666666666668;  ///< centre of mass (rectangle); ignored for the door
   double y_m = 6.2;
-  double theta_rad = 1.5707963267948966; ///< major-axis angle at start
+  double theta_rad = 1.5707963267948966;  ///< major-axis angle at start
   double density_kg_m2 = 100.0;
   double friction = 0.0;
   double restitution = 0.0;
@@ -97,8 +97,8 @@ struct PhysicsDef {
   /// damped: Box2D damping object_damping_per_s; coulomb: a friction joint to the ground.
   ObjectContact object_contact = ObjectContact::quasistatic;
   double object_damping_per_s = 9.230769230769232;  ///< original c = 8 converted (reference §2.1)
-  double object_ground_friction = 0.3;   ///< Coulomb coefficient mu (coulomb mode): max force mu m g
-  double gravity_mps2 = 9.81;            ///< only for the normal force of ground friction
+  double object_ground_friction = 0.3;              ///< Coulomb coefficient mu (coulomb mode): max force mu m g
+  double gravity_mps2 = 9.81;                       ///< only for the normal force of ground friction
   RobotInput input = RobotInput::force;
 };
 
@@ -108,10 +108,10 @@ struct PhysicsDef {
 /// of a light_square_m square centred on the table (edge midpoints N/E/S/W, corners for the
 /// diagonals), light_height_m above it; light_x_m/light_y_m/light_z_m (8 values each) override that.
 struct RigDef {
-  double table_width_m = 1.5;    ///< along x (east)
-  double table_height_m = 1.2;   ///< along y (north)
-  double light_square_m = 6.0;   ///< side of the square whose vertices hold the lights
-  double light_height_m = 1.5;   ///< above the table plane
+  double table_width_m = 1.5;                           ///< along x (east)
+  double table_height_m = 1.2;                          ///< along y (north)
+  double light_square_m = 6.0;                          ///< side of the square whose vertices hold the lights
+  double light_height_m = 1.5;                          ///< above the table plane
   std::vector<double> light_x_m, light_y_m, light_z_m;  ///< explicit positions (table frame), or empty
 };
 
@@ -139,8 +139,8 @@ struct NoiseDef {
 struct RunDef {
   double duration_s = 20.0;
   unsigned long long seed = 1;
-  int log_every = 1;          ///< trajectory.csv stride, steps
-  int robots_every = 10;      ///< robots.csv stride, steps
+  int log_every = 1;      ///< trajectory.csv stride, steps
+  int robots_every = 10;  ///< robots.csv stride, steps
 };
 
 enum class ControllerType { mean, torque, orientation, translation, line, pose_naive, pose, pose_prev };
@@ -151,14 +151,14 @@ enum class CornerRule { fixed, by_target, behind };
 
 struct HysteresisDef {
   bool enabled = true;
-  double var_max_m2 = 9.0;    ///< enter regather when either variance exceeds this
-  double var_min_m2 = 2.0;    ///< leave when both are below this
+  double var_max_m2 = 9.0;  ///< enter regather when either variance exceeds this
+  double var_min_m2 = 2.0;  ///< leave when both are below this
   /// Extra enter trigger: swarm mean within this distance (per axis) of its goal, m; 0 = off.
   /// The door task uses 0.5 m: the swarm has flowed past the door (reference §3.7).
   double reach_trigger_m = 0.5;
   CornerRule corner_rule = CornerRule::fixed;
-  double corner_x_m = 0.0, corner_y_m = 21.0;           ///< fixed corner, or the one for targets below 90 deg
-  double corner_alt_x_m = 0.0, corner_alt_y_m = 0.0;    ///< by_target: corner for targets at or above 90 deg
+  double corner_x_m = 0.0, corner_y_m = 21.0;         ///< fixed corner, or the one for targets below 90 deg
+  double corner_alt_x_m = 0.0, corner_alt_y_m = 0.0;  ///< by_target: corner for targets at or above 90 deg
 };
 
 struct ControllerDef {
@@ -176,36 +176,36 @@ struct ControllerDef {
   // orientation, eq. (6)
   std::string orientation_law = "eq6";  ///< "eq6" or "fixed-point" (the bang-bang law of Fig. 3's data)
   double k_orient_m_per_rad = 10.0;
-  double orient_clamp_m = 4.0;          ///< |offset| clamp of eq. (6), m; 0 = none
-  double fixed_point_along_m = 6.0;     ///< fixed-point law: offsets along / across (reference §4.2)
+  double orient_clamp_m = 4.0;       ///< |offset| clamp of eq. (6), m; 0 = none
+  double fixed_point_along_m = 6.0;  ///< fixed-point law: offsets along / across (reference §4.2)
   double fixed_point_across_m = 4.0;
   std::vector<double> targets_rad = {1.0471975511965976};  ///< major-axis targets, cycled
-  int target_every_steps = 0;           ///< switch to the next target every N steps; 0 = keep the first
+  int target_every_steps = 0;                     ///< switch to the next target every N steps; 0 = keep the first
   double reached_tol_rad = 0.008726646259971648;  ///< 0.5 deg
-  bool park_when_reached = false;       ///< latch "reached" and park the swarm until the next target
+  bool park_when_reached = false;                 ///< latch "reached" and park the swarm until the next target
   double park_x_m = 2.0, park_y_m = 19.0;
   double park_alt_x_m = 2.0, park_alt_y_m = 2.0;  ///< park point for targets at or above 90 deg
   // translation, eq. (7)
   double k_tau_m_per_rad = 7.0;
-  double k_tau_clamp_m = 0.0;           ///< |offset| clamp of eq. (7), m; 0 = none
+  double k_tau_clamp_m = 0.0;  ///< |offset| clamp of eq. (7), m; 0 = none
   double goal_theta_rad = 1.5707963267948966;
-  double push_dir_rad = 0.0;            ///< direction the object is pushed, from +x
+  double push_dir_rad = 0.0;  ///< direction the object is pushed, from +x
   // line following, eqs. (8)-(9): line a x + b y + c = 0
   double line_a = 0.5, line_b = 0.8660254037844386, line_c = -39.55255888325765;
-  std::string line_law = "paper";       ///< "paper" (eq. 9) or "original" (reference §4.4)
-  double k_line = 0.3;                  ///< K_p of eq. (9), m per m
-  double k_line_tau_m_per_rad = 10.0;   ///< K_tau of eq. (9)
-  double line_clamp_m = 6.666666666666667;  ///< original law's clamp (2/3 of the half-length)
+  std::string line_law = "paper";                  ///< "paper" (eq. 9) or "original" (reference §4.4)
+  double k_line = 0.3;                             ///< K_p of eq. (9), m per m
+  double k_line_tau_m_per_rad = 10.0;              ///< K_tau of eq. (9)
+  double line_clamp_m = 6.666666666666667;         ///< original law's clamp (2/3 of the half-length)
   double approach_theta_rad = 2.0943951023931957;  ///< original: target during the approach (120 deg)
-  double approach_tol_m = 2.5;          ///< original: switch when |O - P|_inf below this
+  double approach_tol_m = 2.5;                     ///< original: switch when |O - P|_inf below this
   // pose, Alg. 1 and Alg. 2
   double pose_x_m = 40.0, pose_y_m = 22.0, pose_theta_rad = 1.0471975511965976;
-  double alg2_C_m = 0.9;                ///< Alg. 2: switch to the final line when d < C (C < 1)
+  double alg2_C_m = 0.9;  ///< Alg. 2: switch to the final line when d < C (C < 1)
   /// Alg. 2: turn the object in place (eq. 6) while its axis error exceeds enter, until below exit.
-  double alg2_orient_enter_rad = 0.2617993877991494;  ///< 15 deg
-  double alg2_orient_exit_rad = 0.08726646259971647;  ///< 5 deg
+  double alg2_orient_enter_rad = 0.2617993877991494;                   ///< 15 deg
+  double alg2_orient_exit_rad = 0.08726646259971647;                   ///< 5 deg
   double T_x_m = 1.0, T_y_m = 1.0, T_theta_rad = 0.08726646259971647;  ///< Alg. 1 thresholds (5 deg)
-  double stop_radius_m = 0.0;           ///< force off while the object is within this of the goal; 0 = never
+  double stop_radius_m = 0.0;  ///< force off while the object is within this of the goal; 0 = never
 };
 
 struct Scenario {

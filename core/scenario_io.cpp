@@ -66,12 +66,13 @@ struct EnumNames {
 const EnumNames<Layout> kLayout{{{Layout::grid, "grid"}, {Layout::random, "random"}}};
 const EnumNames<ObjectKind> kObjectKind{
     {{ObjectKind::none, "none"}, {ObjectKind::rectangle, "rectangle"}, {ObjectKind::door, "door"}}};
-const EnumNames<RobotDynamics> kDynamics{{{RobotDynamics::overdamped, "overdamped"}, {RobotDynamics::damped, "damped"}}};
+const EnumNames<RobotDynamics> kDynamics{
+    {{RobotDynamics::overdamped, "overdamped"}, {RobotDynamics::damped, "damped"}}};
 const EnumNames<ObjectContact> kContact{{{ObjectContact::quasistatic, "quasistatic"},
                                          {ObjectContact::damped, "damped"},
                                          {ObjectContact::coulomb, "coulomb"}}};
-const EnumNames<PositionCorrection> kCorrection{{{PositionCorrection::box2d, "box2d"},
-                                                 {PositionCorrection::equalized, "equalized"}}};
+const EnumNames<PositionCorrection> kCorrection{
+    {{PositionCorrection::box2d, "box2d"}, {PositionCorrection::equalized, "equalized"}}};
 const EnumNames<RobotInput> kInput{{{RobotInput::force, "force"}, {RobotInput::lights, "lights"}}};
 const EnumNames<LightChoice> kLightChoice{{{LightChoice::nearest, "nearest"}, {LightChoice::share, "share"}}};
 const EnumNames<ControllerType> kController{{{ControllerType::mean, "mean"},
@@ -197,8 +198,10 @@ void visit_fields(V& v, Scenario& s) {
   v.num("pose_y_m", c.pose_y_m, "m", -kInf, kInf);
   v.num("pose_theta_rad", c.pose_theta_rad, "rad, goal major-axis angle", -100.0, 100.0);
   v.num("alg2_C_m", c.alg2_C_m, "m, Alg. 2 switch distance (C < 1)", 0.0, 1e6);
-  v.num("alg2_orient_enter_rad", c.alg2_orient_enter_rad, "rad, Alg. 2: turn in place above this axis error", 0.0, 1.5707963267948966);
-  v.num("alg2_orient_exit_rad", c.alg2_orient_exit_rad, "rad, Alg. 2: stop turning below this axis error", 0.0, 1.5707963267948966);
+  v.num("alg2_orient_enter_rad", c.alg2_orient_enter_rad, "rad, Alg. 2: turn in place above this axis error", 0.0,
+        1.5707963267948966);
+  v.num("alg2_orient_exit_rad", c.alg2_orient_exit_rad, "rad, Alg. 2: stop turning below this axis error", 0.0,
+        1.5707963267948966);
   v.num("T_x_m", c.T_x_m, "m, Alg. 1", 0.0, 1e6);
   v.num("T_y_m", c.T_y_m, "m, Alg. 1", 0.0, 1e6);
   v.num("T_theta_rad", c.T_theta_rad, "rad, Alg. 1", 0.0, 3.2);
@@ -210,7 +213,8 @@ void visit_fields(V& v, Scenario& s) {
   v.num("var_max_m2", h.var_max_m2, "m^2, enter when either variance exceeds", 0.0, 1e9);
   v.num("var_min_m2", h.var_min_m2, "m^2, leave when both are below", 0.0, 1e9);
   v.num("reach_trigger_m", h.reach_trigger_m, "m, enter when the mean reaches its goal; 0 = off", 0.0, 1e6);
-  v.enumeration("corner_rule", h.corner_rule, kCorner, "\"fixed\", \"by-target\" or \"behind\" (the workspace corner behind the push)");
+  v.enumeration("corner_rule", h.corner_rule, kCorner,
+                "\"fixed\", \"by-target\" or \"behind\" (the workspace corner behind the push)");
   v.num("corner_x_m", h.corner_x_m, "m", -kInf, kInf);
   v.num("corner_y_m", h.corner_y_m, "m", -kInf, kInf);
   v.num("corner_alt_x_m", h.corner_alt_x_m, "m, by-target: for targets >= 90 deg", -kInf, kInf);
@@ -239,7 +243,6 @@ void visit_fields(V& v, Scenario& s) {
   v.section("calibration", "");
   v.str("file", s.calibration_file, "calibration loaded with --calibration (provenance)");
 }
-
 
 // ---- writer ----
 struct Writer {
@@ -397,13 +400,20 @@ struct Reader {
   }
   static std::string type_name(const toml::node& n) {
     switch (n.type()) {
-      case toml::node_type::string: return "a string";
-      case toml::node_type::integer: return "an integer";
-      case toml::node_type::floating_point: return "a number";
-      case toml::node_type::boolean: return "a boolean";
-      case toml::node_type::array: return "an array";
-      case toml::node_type::table: return "a table";
-      default: return "a date or time";
+      case toml::node_type::string:
+        return "a string";
+      case toml::node_type::integer:
+        return "an integer";
+      case toml::node_type::floating_point:
+        return "a number";
+      case toml::node_type::boolean:
+        return "a boolean";
+      case toml::node_type::array:
+        return "an array";
+      case toml::node_type::table:
+        return "a table";
+      default:
+        return "a date or time";
     }
   }
   // Reports the first key of the document that no field claimed.
@@ -475,18 +485,24 @@ void validate_bodies(const Scenario& s, const Origins& origins, Bad&& bad) {
         }
       return std::string(last);
     };
-    const std::string x_region = fmt::format("the free region [{:.6g}, {:.6g}] m of the robots' centres (workspace.wall_inset_m "
-                                             "to width_m - wall_inset_m)", x_lo, x_hi);
-    const std::string y_region = fmt::format("the free region [{:.6g}, {:.6g}] m of the robots' centres (workspace.wall_inset_m "
-                                             "to height_m - wall_inset_m)", y_lo, y_hi);
+    const std::string x_region = fmt::format(
+        "the free region [{:.6g}, {:.6g}] m of the robots' centres (workspace.wall_inset_m "
+        "to width_m - wall_inset_m)",
+        x_lo, x_hi);
+    const std::string y_region = fmt::format(
+        "the free region [{:.6g}, {:.6g}] m of the robots' centres (workspace.wall_inset_m "
+        "to height_m - wall_inset_m)",
+        y_lo, y_hi);
     if (r.grid_x0_m < lo)
-      bad(key({"robots.grid_x0_m"}), fmt::format("row 1 of the grid starts at x = {} m, outside {}", r.grid_x0_m, x_region));
+      bad(key({"robots.grid_x0_m"}),
+          fmt::format("row 1 of the grid starts at x = {} m, outside {}", r.grid_x0_m, x_region));
     if (x_end > w.width_m - lo)
       bad(key({"robots.grid_x0_m", "robots.grid_pitch_m", "robots.grid_columns", "robots.count"}),
-          fmt::format("row 1 of the grid ({} robots, grid_x0_m + {} x grid_pitch_m) reaches x = {:.6g} m, beyond {}", cols,
-                      cols - 1, x_end, x_region));
+          fmt::format("row 1 of the grid ({} robots, grid_x0_m + {} x grid_pitch_m) reaches x = {:.6g} m, beyond {}",
+                      cols, cols - 1, x_end, x_region));
     if (r.grid_y0_m < lo)
-      bad(key({"robots.grid_y0_m"}), fmt::format("row 1 of the grid lies at y = {} m, outside {}", r.grid_y0_m, y_region));
+      bad(key({"robots.grid_y0_m"}),
+          fmt::format("row 1 of the grid lies at y = {} m, outside {}", r.grid_y0_m, y_region));
     if (y_end > w.height_m - lo)
       bad(key({"robots.grid_y0_m", "robots.grid_pitch_m", "robots.grid_columns", "robots.count"}),
           fmt::format("row {} of the grid (the last: {} robots in rows of grid_columns = {}, grid_y0_m + {} x "
@@ -499,31 +515,32 @@ void validate_bodies(const Scenario& s, const Origins& origins, Bad&& bad) {
                                       r.count, kMaxRandomLayoutRobots));
     const double bw = r.box_x1_m - r.box_x0_m, bh = r.box_y1_m - r.box_y0_m;
     if (bw < 2 * r.radius_m || bh < 2 * r.radius_m)
-      bad("robots.box_x1_m", fmt::format("the random box is {} x {} m, smaller than one robot (diameter {} m)", bw, bh,
-                                         2 * r.radius_m));
+      bad("robots.box_x1_m",
+          fmt::format("the random box is {} x {} m, smaller than one robot (diameter {} m)", bw, bh, 2 * r.radius_m));
     if (r.box_x0_m < x_lo - 1e-9 || r.box_x1_m > x_hi + 1e-9 || r.box_y0_m < y_lo - 1e-9 || r.box_y1_m > y_hi + 1e-9)
       bad("robots.box_x0_m", fmt::format("the random box [{}, {}] x [{}, {}] m is not inside the free region "
-                                         "[{}, {}] x [{}, {}] m", r.box_x0_m, r.box_x1_m, r.box_y0_m, r.box_y1_m,
-                                         x_lo, x_hi, y_lo, y_hi));
+                                         "[{}, {}] x [{}, {}] m",
+                                         r.box_x0_m, r.box_x1_m, r.box_y0_m, r.box_y1_m, x_lo, x_hi, y_lo, y_hi));
     // Random sequential placement jams at 54.7 % of the area covered; this bound (47 %, count * (2r)^2
     // <= 0.6 * area) leaves it room to finish.
     if (r.count * 4 * r.radius_m * r.radius_m > 0.6 * bw * bh)
-      bad("robots.count", fmt::format("{} robots of radius {} m do not fit in the {} x {} m random box: random "
-                                      "placement needs count * (2 r)^2 <= 0.6 * box area, at most {:.0f} robots",
-                                      r.count, r.radius_m, bw, bh, std::floor(0.6 * bw * bh / (4 * r.radius_m * r.radius_m))));
+      bad("robots.count",
+          fmt::format("{} robots of radius {} m do not fit in the {} x {} m random box: random "
+                      "placement needs count * (2 r)^2 <= 0.6 * box area, at most {:.0f} robots",
+                      r.count, r.radius_m, bw, bh, std::floor(0.6 * bw * bh / (4 * r.radius_m * r.radius_m))));
   }
   const auto& o = s.object;
-  if (o.kind == ObjectKind::rectangle &&
-      (o.x_m < x_lo || o.x_m > x_hi || o.y_m < y_lo || o.y_m > y_hi))
+  if (o.kind == ObjectKind::rectangle && (o.x_m < x_lo || o.x_m > x_hi || o.y_m < y_lo || o.y_m > y_hi))
     bad("object.x_m", fmt::format("the object's centre ({}, {}) m is outside the free region [{}, {}] x [{}, {}] m "
-                                  "(Box2D would start it inside a wall)", o.x_m, o.y_m, x_lo, x_hi, y_lo, y_hi));
+                                  "(Box2D would start it inside a wall)",
+                                  o.x_m, o.y_m, x_lo, x_hi, y_lo, y_hi));
   if (o.kind == ObjectKind::door &&
       (o.pivot_x_m < 0 || o.pivot_x_m > w.width_m || o.pivot_y_m < 0 || o.pivot_y_m > w.height_m))
     bad("object.pivot_x_m", fmt::format("the door's pivot ({}, {}) m is outside the workspace [0, {}] x [0, {}] m",
                                         o.pivot_x_m, o.pivot_y_m, w.width_m, w.height_m));
   if (o.kind != ObjectKind::none && o.length_m > std::hypot(free_w, free_h))
-    bad("object.length_m", fmt::format("{} m is longer than the free region's diagonal ({} m)", o.length_m,
-                                       std::hypot(free_w, free_h)));
+    bad("object.length_m",
+        fmt::format("{} m is longer than the free region's diagonal ({} m)", o.length_m, std::hypot(free_w, free_h)));
 }
 
 void validate(const Scenario& s, const std::string& source, const Origins& origins) {
@@ -533,7 +550,8 @@ void validate(const Scenario& s, const std::string& source, const Origins& origi
     input_error(source, 0, field, msg);
   };
   const auto& w = s.workspace;
-  if (2 * w.wall_inset_m >= std::min(w.width_m, w.height_m)) bad("workspace.wall_inset_m", "walls leave no free region");
+  if (2 * w.wall_inset_m >= std::min(w.width_m, w.height_m))
+    bad("workspace.wall_inset_m", "walls leave no free region");
   const auto& c = s.controller;
   if (c.hysteresis.var_min_m2 > c.hysteresis.var_max_m2)
     bad("controller.hysteresis.var_min_m2", "must not exceed var_max_m2");
@@ -554,7 +572,8 @@ void validate(const Scenario& s, const std::string& source, const Origins& origi
     if (m != std::floor(m) || m < 0 || m > 255)
       bad("kilobot.program_masks", fmt::format("{} is not a light mask (an integer 0..255)", m));
   if (s.run.duration_s / s.physics.dt_s > 1e9)
-    bad("run.duration_s", fmt::format("{} s at {} s per step is more than 1e9 steps", s.run.duration_s, s.physics.dt_s));
+    bad("run.duration_s",
+        fmt::format("{} s at {} s per step is more than 1e9 steps", s.run.duration_s, s.physics.dt_s));
 }
 
 }  // namespace

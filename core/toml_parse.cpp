@@ -21,9 +21,7 @@ void skip_blanks(std::string_view t, std::size_t& i) {
   while (i < t.size() && (t[i] == ' ' || t[i] == '\t')) ++i;
 }
 
-std::string join(const std::string& table, const std::string& key) {
-  return table.empty() ? key : table + "." + key;
-}
+std::string join(const std::string& table, const std::string& key) { return table.empty() ? key : table + "." + key; }
 
 // Reads a key at t[i] (bare or quoted parts, joined by dots) into `key`; false if there is none.
 // Quoted parts with control or non-ASCII bytes are not taken (they would garble the message).
@@ -62,11 +60,11 @@ bool read_key(std::string_view t, std::size_t& i, std::string& key, std::vector<
 
 // What the scan carries from line to line.
 struct ScanState {
-  int first_index = 0;    // the number of an array of tables' first element
-  int multiline = 0;      // inside a multi-line string: 1 = """, 2 = '''
-  int depth = 0;          // open [ and { of a value
-  std::string table;      // the last header, with element numbers: "panel[1].series[2]"
-  std::string value_key;  // the key whose value is being read
+  int first_index = 0;                  // the number of an array of tables' first element
+  int multiline = 0;                    // inside a multi-line string: 1 = """, 2 = '''
+  int depth = 0;                        // open [ and { of a value
+  std::string table;                    // the last header, with element numbers: "panel[1].series[2]"
+  std::string value_key;                // the key whose value is being read
   std::map<std::string, int> elements;  // arrays of tables seen ("panel.series"): elements so far
 
   // The header [name] or [[name]] (array = true) as a path with element numbers.

@@ -37,7 +37,8 @@ std::vector<Vec2> robot_start_positions(const Scenario& s) {
   p.reserve(std::size_t(r.count));
   if (r.layout == Layout::grid) {
     for (int i = 0; i < r.count; ++i)
-      p.push_back({r.grid_x0_m + r.grid_pitch_m * (i % r.grid_columns), r.grid_y0_m + r.grid_pitch_m * (i / r.grid_columns)});
+      p.push_back(
+          {r.grid_x0_m + r.grid_pitch_m * (i % r.grid_columns), r.grid_y0_m + r.grid_pitch_m * (i / r.grid_columns)});
   } else {
     std::mt19937_64 g(s.run.seed ^ kLayoutStream);
     const double min_d2 = 4 * r.radius_m * r.radius_m;
@@ -45,9 +46,10 @@ std::vector<Vec2> robot_start_positions(const Scenario& s) {
     long tries = 0;
     while (int(p.size()) < r.count) {
       if (++tries > max_tries)
-        throw Error(fmt::format("robots: could not place {} non-overlapping robots of radius {} m in the random box "
-                                "after {} tries",
-                                r.count, r.radius_m, max_tries));
+        throw Error(
+            fmt::format("robots: could not place {} non-overlapping robots of radius {} m in the random box "
+                        "after {} tries",
+                        r.count, r.radius_m, max_tries));
       Vec2 q{r.box_x0_m + r.radius_m + (r.box_x1_m - r.box_x0_m - 2 * r.radius_m) * uniform01(g),
              r.box_y0_m + r.radius_m + (r.box_y1_m - r.box_y0_m - 2 * r.radius_m) * uniform01(g)};
       bool ok = true;
@@ -62,8 +64,8 @@ std::vector<Vec2> robot_start_positions(const Scenario& s) {
   const double lo = w.wall_inset_m - 1e-9;
   for (std::size_t i = 0; i < p.size(); ++i)
     if (p[i].x < lo || p[i].y < lo || p[i].x > w.width_m - lo || p[i].y > w.height_m - lo)
-      throw Error(fmt::format("robots: robot {} starts at ({}, {}) m, outside the free region [{}, {}] x [{}, {}] m",
-                              i, p[i].x, p[i].y, w.wall_inset_m, w.width_m - w.wall_inset_m, w.wall_inset_m,
+      throw Error(fmt::format("robots: robot {} starts at ({}, {}) m, outside the free region [{}, {}] x [{}, {}] m", i,
+                              p[i].x, p[i].y, w.wall_inset_m, w.width_m - w.wall_inset_m, w.wall_inset_m,
                               w.height_m - w.wall_inset_m));
   return p;
 }
@@ -73,11 +75,13 @@ World::World(const Scenario& s) : World(s, robot_start_positions(s), {}) {}
 World::World(const Scenario& s, const std::vector<Vec2>& starts, const std::vector<Vec2>& velocities)
     : sc_(s), phys_(s, starts), rng_(s.run.seed ^ kNoiseStream), heading_rng_(s.run.seed ^ kHeadingStream) {
   sc_.robots.count = int(starts.size());
-  for (std::size_t i = 0; i < velocities.size() && i < starts.size(); ++i) phys_.set_robot_velocity(int(i), velocities[i]);
+  for (std::size_t i = 0; i < velocities.size() && i < starts.size(); ++i)
+    phys_.set_robot_velocity(int(i), velocities[i]);
   if (s.physics.input == RobotInput::lights) {
     lights_ = kilobot::light_positions(s.rig);
     const double c = kilobot::box2d_damping_per_s(s.kilobot.response_time_s, s.physics.dt_s);
-    drive_N_ = phys_.robot_mass_kg() * c * s.kilobot.speed_mps * kilobot::heading_noise_gain(s.kilobot.heading_noise_rad);
+    drive_N_ =
+        phys_.robot_mass_kg() * c * s.kilobot.speed_mps * kilobot::heading_noise_gain(s.kilobot.heading_noise_rad);
   }
   pos_.resize(starts.size());
   vel_.resize(starts.size());

@@ -22,13 +22,15 @@ radius_m = 0.2
 grid_x0_m = 2.0
 grid_y0_m = 4.0
 grid_columns = 2
-grid_pitch_m = )" + std::to_string(pitch_m) + R"(
+grid_pitch_m = )" + std::to_string(pitch_m) +
+                                R"(
 [object]
 kind = "rectangle"
 length_m = 4.0
 width_m = 2.0
 theta_rad = 1.5707963267948966
-)" + "x_m = " + std::to_string(2.0 + pitch_m + 0.2 + 1.0) + R"(
+)" + "x_m = " + std::to_string(2.0 + pitch_m + 0.2 + 1.0) +
+                                R"(
 y_m = 4.25
 [controller]
 type = "mean"

@@ -32,8 +32,8 @@ Scenario rig_scenario(const Recording& rec, const Scenario& base, const Calibrat
   return s;
 }
 
-void replay_recording(const Recording& rec, const Scenario& base, const std::map<int, Track>& tracks,
-                      double replay_s, FitResult& res) {
+void replay_recording(const Recording& rec, const Scenario& base, const std::map<int, Track>& tracks, double replay_s,
+                      FitResult& res) {
   Replay& out = res.replay;
   if (rec.robots.empty() || rec.lights.empty()) return;
   Scenario s = rig_scenario(rec, base, res.calibration);
@@ -104,7 +104,8 @@ void replay_recording(const Recording& rec, const Scenario& base, const std::map
         continue;
       }
       // Lights recorded at t act from the step that starts at t, as in the recorded run.
-      while (li < rec.lights.size() && rec.lights[li].t_s <= t + dt + 1e-9) world.set_light_override(int(rec.lights[li++].mask));
+      while (li < rec.lights.size() && rec.lights[li].t_s <= t + dt + 1e-9)
+        world.set_light_override(int(rec.lights[li++].mask));
       world.step();
     }
   } catch (const Error& e) {

@@ -30,33 +30,34 @@ namespace gs::fit {
 
 struct FitOptions {
   // stage 1: segment selection
-  double window_s = 4.0;          ///< after each light change
-  double pre_s = 1.0;             ///< steady motion before the change included in the segment
-  double min_prev_phase_s = 2.5;  ///< the previous light phase must last this long (steady state)
-  double wall_clearance_m = 0.03; ///< beyond the robot's radius
-  double robot_clearance_m = 0.03;///< between robots' rims
+  double window_s = 4.0;            ///< after each light change
+  double pre_s = 1.0;               ///< steady motion before the change included in the segment
+  double min_prev_phase_s = 2.5;    ///< the previous light phase must last this long (steady state)
+  double wall_clearance_m = 0.03;   ///< beyond the robot's radius
+  double robot_clearance_m = 0.03;  ///< between robots' rims
   double object_clearance_m = 0.05;
-  double outlier_m = 0.02;        ///< detections this far from their neighbours' median are dropped
-  double min_coverage = 0.6;      ///< fraction of the segment's frames that must be present
-  long min_samples = 40;          ///< stage 1 needs at least this many position samples
+  double outlier_m = 0.02;    ///< detections this far from their neighbours' median are dropped
+  double min_coverage = 0.6;  ///< fraction of the segment's frames that must be present
+  long min_samples = 40;      ///< stage 1 needs at least this many position samples
   int min_segments = 4;
   /// The simulator step the calibration is for, s (0 = the base scenario's physics.dt_s): stage 1
   /// models the simulator's discrete response (see SegmentCost in robot_stage.cpp), not the continuous one.
   double sim_dt_s = 0;
-  double huber_k = 3.0;           ///< Huber threshold, in residual sds (stage 1 and stage 2)
-  double max_rel_sd = 0.25;       ///< larger relative sd: "not identifiable"
+  double huber_k = 3.0;      ///< Huber threshold, in residual sds (stage 1 and stage 2)
+  double max_rel_sd = 0.25;  ///< larger relative sd: "not identifiable"
   // stage 2
   bool fit_object = true;
   double push_window_s = 5.0;
-  double settle_s = 1.0;          ///< replay time before residuals count (velocities settle)
-  double min_push_m = 0.002;      ///< the object must move this far in a pushing window (after settle_s, mean poses of the first and last second)
-  double step_rel = 1e-2;         ///< numeric differentiation relative step
+  double settle_s = 1.0;      ///< replay time before residuals count (velocities settle)
+  double min_push_m = 0.002;  ///< the object must move this far in a pushing window (after settle_s, mean poses of the
+                              ///< first and last second)
+  double step_rel = 1e-2;     ///< numeric differentiation relative step
   /// Threads for stage 1's segment selection and stage 2's window replays (0 = the hardware's
   /// threads). The result does not depend on it: the parts are joined and summed in order, and
   /// Ceres runs on one thread.
   int jobs = 0;
   // report
-  double replay_s = 0;            ///< replay this much of the recording with the fit (0 = none)
+  double replay_s = 0;  ///< replay this much of the recording with the fit (0 = none)
 };
 
 /// The whole recording replayed in the simulator with the fitted parameters: the recorded start
@@ -75,21 +76,21 @@ struct Segment {
   int id = 0;
   double t_change_s = 0;
   unsigned mask_before = 0, mask_after = 0;
-  std::vector<double> t_s, x_m, y_m;       ///< recorded
-  std::vector<double> model_x_m, model_y_m;///< fitted model, offset projected
+  std::vector<double> t_s, x_m, y_m;         ///< recorded
+  std::vector<double> model_x_m, model_y_m;  ///< fitted model, offset projected
 };
 
 struct FitResult {
   Calibration calibration;
   std::vector<Segment> segments;
-  std::vector<double> residuals_m;         ///< stage 1 per-axis residuals
+  std::vector<double> residuals_m;  ///< stage 1 per-axis residuals
   // stage 2: recorded and replayed object positions of the pushing windows
   std::vector<double> object_t_s, object_x_m, object_y_m, sim_x_m, sim_y_m;
   std::vector<double> object_residuals_m;
-  long object_windows = 0;                 ///< stage 2 pushing windows
-  long object_replays = 0;                 ///< window replays simulated (each (window, mu) once)
-  std::vector<std::string> messages;       ///< what could not be identified, and why
-  Replay replay;                           ///< when FitOptions::replay_s > 0
+  long object_windows = 0;            ///< stage 2 pushing windows
+  long object_replays = 0;            ///< window replays simulated (each (window, mu) once)
+  std::vector<std::string> messages;  ///< what could not be identified, and why
+  Replay replay;                      ///< when FitOptions::replay_s > 0
 };
 
 /// Fits a recording. `base` supplies what a recording does not hold: robot and object masses,

@@ -147,6 +147,10 @@ void BM_Fit100Robots10MinutesWithObject(benchmark::State& state) {
   state.counters["detections"] = double(rec.robots.size());
   state.counters["slat_travel_m"] = rec.object.back().x_m - rec.object.front().x_m;
 }
-BENCHMARK(BM_Fit100Robots10MinutesWithObject)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_Fit100Robots10MinutesWithObject)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 }  // namespace

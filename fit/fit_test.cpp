@@ -123,7 +123,8 @@ Recording pushing_with_free_robots(const Scenario& s, const std::string& name) {
     d.id += 100;
     rec.robots.push_back(d);
   }
-  std::stable_sort(rec.robots.begin(), rec.robots.end(), [](const Detection& a, const Detection& b) { return a.t_s < b.t_s; });
+  std::stable_sort(rec.robots.begin(), rec.robots.end(),
+                   [](const Detection& a, const Detection& b) { return a.t_s < b.t_s; });
   return rec;
 }
 
@@ -190,10 +191,11 @@ TEST(Fit, ResponseTimeIsUnbiasedOnNoiseFreeRecordings) {
     ASSERT_TRUE(discrete.speed_mps.value && continuous.speed_mps.value);
     const double tau_d = *discrete.response_time_s.value, tau_c = *continuous.response_time_s.value;
     const double s_d = *discrete.speed_mps.value;
-    std::printf("noise-free, heading noise %.1f rad: tau discrete %.5f (%+.2f %%, sd %.2f %%), continuous %.5f "
-                "(%+.2f %%); speed discrete %.6f (%+.2f %%)\n",
-                heading_noise, tau_d, 100 * (tau_d / 0.5 - 1), 100 * *discrete.response_time_s.sd / 0.5, tau_c,
-                100 * (tau_c / 0.5 - 1), s_d, 100 * (s_d / 0.01 - 1));
+    std::printf(
+        "noise-free, heading noise %.1f rad: tau discrete %.5f (%+.2f %%, sd %.2f %%), continuous %.5f "
+        "(%+.2f %%); speed discrete %.6f (%+.2f %%)\n",
+        heading_noise, tau_d, 100 * (tau_d / 0.5 - 1), 100 * *discrete.response_time_s.sd / 0.5, tau_c,
+        100 * (tau_c / 0.5 - 1), s_d, 100 * (s_d / 0.01 - 1));
     // Measured: -0.00 % (no heading noise) and -0.06 % (0.1 rad); the continuous model -1.7 %.
     const double tol = heading_noise == 0 ? 0.001 : 0.005;
     EXPECT_LT(std::abs(tau_d / 0.5 - 1), tol) << heading_noise;
@@ -217,13 +219,14 @@ TEST_P(FitPush, RecoversObjectFrictionWithRobotParametersFixed) {
   const auto& c = r.calibration;
   ASSERT_TRUE(c.has_object);
   if (c.ground_friction.value)
-    std::printf("%s: ground_friction truth %.3f fitted %.4f sd %.4f (%+.1f %%, %.2f sd); object pushed %.3f m; "
-                "speed %.5f (sd %.5f) tau %.3f (sd %.3f)\n",
-                pc.name, pc.mu, *c.ground_friction.value, c.ground_friction.sd.value_or(NAN),
-                100 * (*c.ground_friction.value - pc.mu) / pc.mu,
-                (*c.ground_friction.value - pc.mu) / c.ground_friction.sd.value_or(NAN),
-                rec.object.back().x_m - rec.object.front().x_m, c.speed_mps.value.value_or(NAN),
-                c.speed_mps.sd.value_or(NAN), c.response_time_s.value.value_or(NAN), c.response_time_s.sd.value_or(NAN));
+    std::printf(
+        "%s: ground_friction truth %.3f fitted %.4f sd %.4f (%+.1f %%, %.2f sd); object pushed %.3f m; "
+        "speed %.5f (sd %.5f) tau %.3f (sd %.3f)\n",
+        pc.name, pc.mu, *c.ground_friction.value, c.ground_friction.sd.value_or(NAN),
+        100 * (*c.ground_friction.value - pc.mu) / pc.mu,
+        (*c.ground_friction.value - pc.mu) / c.ground_friction.sd.value_or(NAN),
+        rec.object.back().x_m - rec.object.front().x_m, c.speed_mps.value.value_or(NAN), c.speed_mps.sd.value_or(NAN),
+        c.response_time_s.value.value_or(NAN), c.response_time_s.sd.value_or(NAN));
   expect_recovered(c.ground_friction, pc.mu, 0.10, "ground_friction");
   EXPECT_GT(c.object_samples, 50);
   EXPECT_TRUE(r.replay.t_s.empty());  // not asked for

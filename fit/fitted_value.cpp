@@ -11,7 +11,8 @@ void set_status(CalibratedValue& v, double value, double sd, bool cov_ok, double
   if (jtj <= 1e-12 * jtj_max || jtj == 0) why = "the residuals do not depend on it (rank-deficient covariance)";
   else if (!cov_ok) why = "rank-deficient covariance";
   else if (value <= lo * 1.0001 || value >= hi * 0.9999) why = fmt::format("the fit ran to its bound ({})", value);
-  else if (sd > max_rel_sd * value) why = fmt::format("sd {:.3g} is more than {:.0f} % of the value {:.3g}", sd, 100 * max_rel_sd, value);
+  else if (sd > max_rel_sd * value)
+    why = fmt::format("sd {:.3g} is more than {:.0f} % of the value {:.3g}", sd, 100 * max_rel_sd, value);
   if (why.empty()) {
     v.value = value;
     v.sd = sd;

@@ -22,7 +22,8 @@ FrictionStart bracket_friction(const BatchCost& costs) {
     evaluated += int(ks.size());
   };
   auto argmin = [&] {
-    return std::min_element(c.begin(), c.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
+    return std::min_element(c.begin(), c.end(), [](const auto& a, const auto& b) { return a.second < b.second; })
+        ->first;
   };
   scan({2, 4, 6});
   int kb = argmin();

@@ -21,9 +21,9 @@ struct PushWindow {
   double t0, t1;
   std::vector<Vec2> starts, vels;
   Pose obj0;
-  std::vector<double> t_rec;   // recorded object sample times after settle
-  std::vector<Pose> rec;       // recorded object poses at t_rec
-  Pose rec_settle;             // recorded pose at t0 + settle
+  std::vector<double> t_rec;                        // recorded object sample times after settle
+  std::vector<Pose> rec;                            // recorded object poses at t_rec
+  Pose rec_settle;                                  // recorded pose at t0 + settle
   std::vector<std::pair<double, unsigned>> lights;  // (t, mask) changes inside, first at t0
 };
 
@@ -252,7 +252,8 @@ void fit_object(const Recording& rec, const Scenario& base, const std::map<int, 
     const double t_count = w.t0 + opt.settle_s, avg_s = std::min(1.0, 0.5 * (w.t1 - t_count));
     Pose ma, mb;
     if (!mean_pose(t_count, t_count + avg_s, ma) || !mean_pose(w.t1 - avg_s, w.t1, mb)) continue;
-    if (std::hypot(mb.x_m - ma.x_m, mb.y_m - ma.y_m) + rp.half_l * std::abs(mb.theta_rad - ma.theta_rad) < opt.min_push_m)
+    if (std::hypot(mb.x_m - ma.x_m, mb.y_m - ma.y_m) + rp.half_l * std::abs(mb.theta_rad - ma.theta_rad) <
+        opt.min_push_m)
       continue;
     w.obj0 = a;
     object_at(rec.object, w.t0 + opt.settle_s, w.rec_settle);
@@ -277,7 +278,8 @@ void fit_object(const Recording& rec, const Scenario& base, const std::map<int, 
       std::vector<char> in(starts.size(), 0);
       std::vector<std::size_t> queue;
       for (std::size_t i = 0; i < starts.size(); ++i)
-        if (rect_distance(w.obj0, rp.half_l, s.object.width_m / 2, starts[i]) - rr < link) in[i] = 1, queue.push_back(i);
+        if (rect_distance(w.obj0, rp.half_l, s.object.width_m / 2, starts[i]) - rr < link)
+          in[i] = 1, queue.push_back(i);
       while (!queue.empty()) {
         const std::size_t i = queue.back();
         queue.pop_back();
@@ -296,8 +298,9 @@ void fit_object(const Recording& rec, const Scenario& base, const std::map<int, 
     if (w.t_rec.size() < 3 || w.starts.empty()) continue;
     wins.push_back(std::move(w));
   }
-  if (wins.empty()) return fail(fmt::format("the object never moved more than {} m in a {} s window (no pushing segments)",
-                                            opt.min_push_m, opt.push_window_s));
+  if (wins.empty())
+    return fail(fmt::format("the object never moved more than {} m in a {} s window (no pushing segments)",
+                            opt.min_push_m, opt.push_window_s));
 
   ReplayCache cache(rp, wins, opt.jobs > 0 ? opt.jobs : default_jobs(), opt.step_rel);
   // Contacts make the objective non-smooth (engineering notes §5), so Ceres starts from a bracket
@@ -320,7 +323,8 @@ void fit_object(const Recording& rec, const Scenario& base, const std::map<int, 
   const double sigma2 = std::sqrt(best / std::max(1.0, double(nres) - 1.0 - 3.0 * double(wins.size())));
   for (std::size_t i = 0; i < wins.size(); ++i) {
     const int n = int(3 * wins[i].t_rec.size());
-    ceres::LossFunction* loss = sigma2 > 0 ? new ceres::HuberLoss(opt.huber_k * sigma2 * std::sqrt(double(n))) : nullptr;
+    ceres::LossFunction* loss =
+        sigma2 > 0 ? new ceres::HuberLoss(opt.huber_k * sigma2 * std::sqrt(double(n))) : nullptr;
     problem.AddResidualBlock(new WindowCost(&cache, i, n), loss, &mu);
   }
   problem.SetParameterLowerBound(&mu, 0, 1e-3);
@@ -404,8 +408,10 @@ void fit_object(const Recording& rec, const Scenario& base, const std::map<int, 
     ok = std::isfinite(sd);
   }
   if (profile_flat)
-    fail(fmt::format("the cost is not convex within +-10 % of mu = {:.3g} (flat: the pushes do not tell frictions "
-                     "apart)", mu));
+    fail(
+        fmt::format("the cost is not convex within +-10 % of mu = {:.3g} (flat: the pushes do not tell frictions "
+                    "apart)",
+                    mu));
   else
     set_status(cal.ground_friction, mu, sd, ok, ok ? 1.0 : 0.0, 1.0, 1e-3, 10.0, opt.max_rel_sd, "ground_friction",
                res.messages);

@@ -42,14 +42,17 @@ std::string svg_plot(const std::vector<Series>& series, const std::string& title
   auto px = [&](double x) { return L + (x - x0) / (x1 - x0) * (W - L - R); };
   auto py = [&](double y) { return H - B - (y - y0) / (y1 - y0) * (H - B - T); };
   std::string o = fmt::format("<svg xmlns='http://www.w3.org/2000/svg' width='{}' height='{}' font-size='11'>", W, H);
-  o += fmt::format("<rect x='{}' y='{}' width='{}' height='{}' fill='none' stroke='#888'/>", L, T, W - L - R, H - B - T);
+  o +=
+      fmt::format("<rect x='{}' y='{}' width='{}' height='{}' fill='none' stroke='#888'/>", L, T, W - L - R, H - B - T);
   o += fmt::format("<text x='{}' y='15' text-anchor='middle' font-size='13'>{}</text>", W / 2, title);
   o += fmt::format("<text x='{}' y='{}' text-anchor='middle'>{}</text>", (W + L) / 2, H - 5, xl);
-  o += fmt::format("<text x='12' y='{}' transform='rotate(-90 12 {})' text-anchor='middle'>{}</text>", H / 2, H / 2, yl);
-  o += fmt::format("<text x='{}' y='{}'>{:.4g}</text><text x='{}' y='{}' text-anchor='end'>{:.4g}</text>", L, H - B + 14,
-                   x0, W - R, H - B + 14, x1);
-  o += fmt::format("<text x='{}' y='{}' text-anchor='end'>{:.4g}</text><text x='{}' y='{}' text-anchor='end'>{:.4g}</text>",
-                   L - 3, H - B, y0, L - 3, T + 10, y1);
+  o +=
+      fmt::format("<text x='12' y='{}' transform='rotate(-90 12 {})' text-anchor='middle'>{}</text>", H / 2, H / 2, yl);
+  o += fmt::format("<text x='{}' y='{}'>{:.4g}</text><text x='{}' y='{}' text-anchor='end'>{:.4g}</text>", L,
+                   H - B + 14, x0, W - R, H - B + 14, x1);
+  o += fmt::format(
+      "<text x='{}' y='{}' text-anchor='end'>{:.4g}</text><text x='{}' y='{}' text-anchor='end'>{:.4g}</text>", L - 3,
+      H - B, y0, L - 3, T + 10, y1);
   for (const auto& s : series) {
     if (s.dots) {
       for (std::size_t i = 0; i < s.x.size(); ++i)
@@ -96,8 +99,8 @@ void write_report(const std::string& dir, const FitResult& r, const std::string&
     for (std::size_t i = 0; i < r.segments.size(); ++i) {
       const auto& s = r.segments[i];
       for (std::size_t k = 0; k < s.t_s.size(); ++k)
-        fmt::print(f.stream(), "{},{},{},{},{},{},{},{},{},{}\n", i, s.id, num(s.t_change_s), s.mask_before, s.mask_after,
-                   num(s.t_s[k]), num(s.x_m[k]), num(s.y_m[k]), num(s.model_x_m[k]), num(s.model_y_m[k]));
+        fmt::print(f.stream(), "{},{},{},{},{},{},{},{},{},{}\n", i, s.id, num(s.t_change_s), s.mask_before,
+                   s.mask_after, num(s.t_s[k]), num(s.x_m[k]), num(s.y_m[k]), num(s.model_x_m[k]), num(s.model_y_m[k]));
     }
     f.commit();
   }
@@ -130,16 +133,19 @@ void write_report(const std::string& dir, const FitResult& r, const std::string&
     if (!v.value) return fmt::format("<i>{}</i>", v.status);
     return fmt::format("{:.5g} &plusmn; {:.2g} {}", *v.value, v.sd.value_or(NAN), unit);
   };
-  std::string h = "<!doctype html><html><head><meta charset='utf-8'><title>globalswarm fit</title>"
-                  "<style>body{font-family:sans-serif;max-width:1000px;margin:2em auto}svg{margin:4px}"
-                  "td,th{padding:2px 10px;text-align:left}</style></head><body>\n";
+  std::string h =
+      "<!doctype html><html><head><meta charset='utf-8'><title>globalswarm fit</title>"
+      "<style>body{font-family:sans-serif;max-width:1000px;margin:2em auto}svg{margin:4px}"
+      "td,th{padding:2px 10px;text-align:left}</style></head><body>\n";
   h += fmt::format("<h1>Calibration of {}</h1>\n<table>", recording_name);
   h += fmt::format("<tr><th>speed</th><td>{}</td></tr>", value(c.speed_mps, "m/s"));
   h += fmt::format("<tr><th>response time</th><td>{}</td></tr>", value(c.response_time_s, "s"));
-  if (c.has_object) h += fmt::format("<tr><th>object ground friction</th><td>{}</td></tr>", value(c.ground_friction, ""));
-  h += fmt::format("<tr><th>stage 1</th><td>{} samples in {} free-motion segments, residual RMS {:.3g} mm, data span "
-                   "{:.1f} s</td></tr>",
-                   c.samples, c.segments, 1e3 * c.residual_rms_m, c.time_span_s);
+  if (c.has_object)
+    h += fmt::format("<tr><th>object ground friction</th><td>{}</td></tr>", value(c.ground_friction, ""));
+  h += fmt::format(
+      "<tr><th>stage 1</th><td>{} samples in {} free-motion segments, residual RMS {:.3g} mm, data span "
+      "{:.1f} s</td></tr>",
+      c.samples, c.segments, 1e3 * c.residual_rms_m, c.time_span_s);
   if (c.has_object)
     h += fmt::format("<tr><th>stage 2</th><td>{} object samples, residual RMS {:.3g} mm</td></tr>", c.object_samples,
                      1e3 * c.object_residual_rms_m);
@@ -149,10 +155,10 @@ void write_report(const std::string& dir, const FitResult& r, const std::string&
   const std::size_t n_show = std::min<std::size_t>(6, r.segments.size());
   for (std::size_t i = 0; i < n_show; ++i) {
     const auto& s = r.segments[i * (r.segments.size() / std::max<std::size_t>(1, n_show))];
-    h += svg_plot({{s.x_m, s.y_m, "#d62728", true}, {s.model_x_m, s.model_y_m, "#1f77b4"}},
-                  fmt::format("robot {} at the change at {:.1f} s ({} to {})", s.id, s.t_change_s, s.mask_before,
-                              s.mask_after),
-                  "x (m)", "y (m)", true);
+    h += svg_plot(
+        {{s.x_m, s.y_m, "#d62728", true}, {s.model_x_m, s.model_y_m, "#1f77b4"}},
+        fmt::format("robot {} at the change at {:.1f} s ({} to {})", s.id, s.t_change_s, s.mask_before, s.mask_after),
+        "x (m)", "y (m)", true);
   }
   h += "<h2>Residuals</h2>\n" + histogram(r.residuals_m, "stage 1: robot position residuals (x and y)");
   if (!r.object_t_s.empty()) {
@@ -164,12 +170,14 @@ void write_report(const std::string& dir, const FitResult& r, const std::string&
                   "object y displacement", "t (s)", "dy (m)");
   }
   if (!rp.t_s.empty()) {
-    h += fmt::format("<h2>Replay of the recording: recorded (dots) and simulated (lines) trajectories</h2>\n<p>The "
-                     "recorded light sequence from the recorded start positions of {} robots, {:.1f} s, with the fitted "
-                     "parameters and no heading noise.{}</p>\n",
-                     rp.ids.size(), rp.t_s.back() - rp.t_s.front(),
-                     rp.error.empty() ? std::string() : " It stopped early: " + rp.error);
-    static const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
+    h += fmt::format(
+        "<h2>Replay of the recording: recorded (dots) and simulated (lines) trajectories</h2>\n<p>The "
+        "recorded light sequence from the recorded start positions of {} robots, {:.1f} s, with the fitted "
+        "parameters and no heading noise.{}</p>\n",
+        rp.ids.size(), rp.t_s.back() - rp.t_s.front(),
+        rp.error.empty() ? std::string() : " It stopped early: " + rp.error);
+    static const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
+                                     "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
     std::vector<Series> ss;
     const std::size_t n_show = std::min<std::size_t>(8, rp.ids.size());
     for (std::size_t j = 0; j < n_show; ++j) {

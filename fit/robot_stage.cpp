@@ -216,8 +216,7 @@ struct Stage1Fit {
   double jtj_s = 0, jtj_tau = 0;
 };
 
-Stage1Fit solve_stage1(const Stage1Data& d, double s0, double tau0, double huber_a_per_res,
-                       bool covariance) {
+Stage1Fit solve_stage1(const Stage1Data& d, double s0, double tau0, double huber_a_per_res, bool covariance) {
   Stage1Fit f;
   f.s = s0;
   f.tau = tau0;
@@ -226,8 +225,7 @@ Stage1Fit solve_stage1(const Stage1Data& d, double s0, double tau0, double huber
   ceres::Problem problem(po);
   for (const auto& c : d.costs) {
     const int nres = int(2 * c.t.size());
-    auto* cf = new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, 1, 1>(
-        new SegmentCost(c), nres);
+    auto* cf = new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, 1, 1>(new SegmentCost(c), nres);
     ceres::LossFunction* loss =
         huber_a_per_res > 0 ? new ceres::HuberLoss(huber_a_per_res * std::sqrt(double(nres))) : nullptr;
     problem.AddResidualBlock(cf, loss, &f.s, &f.tau);
@@ -249,8 +247,7 @@ Stage1Fit solve_stage1(const Stage1Data& d, double s0, double tau0, double huber
   ceres::CRSMatrix J;
   problem.Evaluate(ceres::Problem::EvaluateOptions(), nullptr, nullptr, nullptr, &J);
   for (int i = 0; i < J.num_rows; ++i)
-    for (int k = J.rows[i]; k < J.rows[i + 1]; ++k)
-      (J.cols[k] == 0 ? f.jtj_s : f.jtj_tau) += J.values[k] * J.values[k];
+    for (int k = J.rows[i]; k < J.rows[i + 1]; ++k) (J.cols[k] == 0 ? f.jtj_s : f.jtj_tau) += J.values[k] * J.values[k];
   ceres::Covariance::Options co;
   co.algorithm_type = ceres::DENSE_SVD;
   ceres::Covariance cov(co);

@@ -213,9 +213,9 @@ void FakeFirmware::run() {
         if (long d = reply_delay_us_.load(); d > 0 || opt_.reply_delay_s > 0) {
           const long g = generation_;
           lk.unlock();
-          std::this_thread::sleep_for(std::chrono::microseconds(d) +
-                                      std::chrono::duration_cast<std::chrono::microseconds>(
-                                          std::chrono::duration<double>(opt_.reply_delay_s)));
+          std::this_thread::sleep_for(
+              std::chrono::microseconds(d) +
+              std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::duration<double>(opt_.reply_delay_s)));
           lk.lock();
           if (g != generation_) break;
         }

@@ -35,8 +35,7 @@ std::uint8_t parse_light_names(std::string_view list) {
     int found = -1;
     for (int k = 0; k < 8; ++k)
       if (iequal(tok, kLightNames[std::size_t(k)])) found = k;
-    if (found < 0)
-      throw gs::Error("light '" + std::string(tok) + "' is not one of N, NE, E, SE, S, SW, W, NW");
+    if (found < 0) throw gs::Error("light '" + std::string(tok) + "' is not one of N, NE, E, SE, S, SW, W, NW");
     mask = std::uint8_t(mask | (1u << found));
     if (comma == std::string_view::npos) break;
     pos = comma + 1;

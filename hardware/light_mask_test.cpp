@@ -55,10 +55,10 @@ TEST(LightMask, DirectionsAndNearestLight) {
     auto d = light_direction(k);
     EXPECT_EQ(nearest_light(d[0], d[1]), k);
   }
-  EXPECT_EQ(nearest_light(1.0, 0.3), 2);   // 16.7 deg above east: E
-  EXPECT_EQ(nearest_light(1.0, 0.5), 1);   // 26.6 deg: NE
-  EXPECT_EQ(nearest_light(-0.1, -1.0), 4); // S
-  EXPECT_EQ(nearest_light(-1.0, 0.9), 7);  // NW
+  EXPECT_EQ(nearest_light(1.0, 0.3), 2);    // 16.7 deg above east: E
+  EXPECT_EQ(nearest_light(1.0, 0.5), 1);    // 26.6 deg: NE
+  EXPECT_EQ(nearest_light(-0.1, -1.0), 4);  // S
+  EXPECT_EQ(nearest_light(-1.0, 0.9), 7);   // NW
 }
 
 }  // namespace

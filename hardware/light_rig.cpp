@@ -39,12 +39,18 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 
 const char* to_string(RigEvent::Kind k) {
   switch (k) {
-    case RigEvent::Kind::kSent: return "sent";
-    case RigEvent::Kind::kReceived: return "received";
-    case RigEvent::Kind::kAckTimeout: return "ack_timeout";
-    case RigEvent::Kind::kDisconnected: return "disconnected";
-    case RigEvent::Kind::kConnected: return "connected";
-    case RigEvent::Kind::kError: return "error";
+    case RigEvent::Kind::kSent:
+      return "sent";
+    case RigEvent::Kind::kReceived:
+      return "received";
+    case RigEvent::Kind::kAckTimeout:
+      return "ack_timeout";
+    case RigEvent::Kind::kDisconnected:
+      return "disconnected";
+    case RigEvent::Kind::kConnected:
+      return "connected";
+    case RigEvent::Kind::kError:
+      return "error";
   }
   return "?";
 }
@@ -106,19 +112,19 @@ void LightRig::open_and_sync(double ready_wait_s) {
   if (!synced) {  // a board that did not reset (or a pseudo-terminal): ping it
     for (int attempt = 0; attempt <= opt_.retries && !synced; ++attempt) {
       const std::uint32_t seq = ++seq_;
-      auto r = transact_once("P " + std::to_string(seq), seq,
-                             [](const std::string& l, std::uint32_t s) { return l == "PONG " + std::to_string(s); },
-                             nullptr);
+      auto r = transact_once(
+          "P " + std::to_string(seq), seq,
+          [](const std::string& l, std::uint32_t s) { return l == "PONG " + std::to_string(s); }, nullptr);
       if (r == Result::kOk) synced = true;
       else if (r == Result::kLost) break;
     }
   }
   if (!synced) {
     port_.reset();
-    throw gs::Error("serial port '" + path_ + "': the light firmware does not answer (no READY within " +
-                    std::to_string(ready_wait_s).substr(0, 4) + " s, no PONG to " +
-                    std::to_string(opt_.retries + 1) + " pings)" +
-                    (last_stray_.empty() ? std::string() : "; the last line it sent: '" + printable(last_stray_) + "'"));
+    throw gs::Error(
+        "serial port '" + path_ + "': the light firmware does not answer (no READY within " +
+        std::to_string(ready_wait_s).substr(0, 4) + " s, no PONG to " + std::to_string(opt_.retries + 1) + " pings)" +
+        (last_stray_.empty() ? std::string() : "; the last line it sent: '" + printable(last_stray_) + "'"));
   }
   connected_ = true;
   need_restore_ = false;
@@ -175,11 +181,10 @@ LightRig::Result LightRig::transact_retrying(const Make& make, const Match& matc
 
 bool LightRig::restore_mask() {
   const std::uint8_t m = mask_.load();
-  auto r = transact_retrying([m](std::uint32_t s) { return "L " + std::to_string(m) + " " + std::to_string(s); },
-                             [m](const std::string& l, std::uint32_t s) {
-                               return l == "OK " + std::to_string(m) + " " + std::to_string(s);
-                             },
-                             nullptr);
+  auto r = transact_retrying(
+      [m](std::uint32_t s) { return "L " + std::to_string(m) + " " + std::to_string(s); },
+      [m](const std::string& l, std::uint32_t s) { return l == "OK " + std::to_string(m) + " " + std::to_string(s); },
+      nullptr);
   if (r == Result::kOk) {
     need_restore_ = false;
     last_ack_ = Clock::now();
@@ -189,9 +194,10 @@ bool LightRig::restore_mask() {
 
 bool LightRig::answers_ping() {
   const std::uint32_t seq = ++seq_;
-  return transact_once("P " + std::to_string(seq), seq,
-                       [](const std::string& l, std::uint32_t s) { return l == "PONG " + std::to_string(s); },
-                       nullptr) == Result::kOk;
+  return transact_once(
+             "P " + std::to_string(seq), seq,
+             [](const std::string& l, std::uint32_t s) { return l == "PONG " + std::to_string(s); },
+             nullptr) == Result::kOk;
 }
 
 void LightRig::mark_lost(const std::string& why) {
@@ -233,12 +239,12 @@ void LightRig::command(char what, const Make& make, const Match& match, std::str
       r = transact_once(make(seq), seq, match, reply);
       if (r == Result::kFailed) {
         refuses_l_ = true;
-        const std::string msg = "light rig on '" + path_ +
-                                "': the firmware answers pings (PONG) but does not acknowledge light commands (no "
-                                "OK to 'L' after " +
-                                std::to_string(opt_.retries + 2) +
-                                " attempts): not the globalswarm-lights firmware, or a damaged one" +
-                                (last_stray_.empty() ? std::string() : "; the last line it sent: '" + printable(last_stray_) + "'");
+        const std::string msg =
+            "light rig on '" + path_ +
+            "': the firmware answers pings (PONG) but does not acknowledge light commands (no "
+            "OK to 'L' after " +
+            std::to_string(opt_.retries + 2) + " attempts): not the globalswarm-lights firmware, or a damaged one" +
+            (last_stray_.empty() ? std::string() : "; the last line it sent: '" + printable(last_stray_) + "'");
         emit(RigEvent::Kind::kError, msg);
         throw gs::Error(msg);
       }
@@ -273,16 +279,18 @@ void LightRig::command(char what, const Make& make, const Match& match, std::str
 void LightRig::set_mask(std::uint8_t m) {
   std::lock_guard<std::mutex> lk(io_);
   mask_ = m;
-  command('L', [m](std::uint32_t s) { return "L " + std::to_string(m) + " " + std::to_string(s); },
-          [m](const std::string& l, std::uint32_t s) { return l == "OK " + std::to_string(m) + " " + std::to_string(s); },
-          nullptr, false);
+  command(
+      'L', [m](std::uint32_t s) { return "L " + std::to_string(m) + " " + std::to_string(s); },
+      [m](const std::string& l, std::uint32_t s) { return l == "OK " + std::to_string(m) + " " + std::to_string(s); },
+      nullptr, false);
 }
 
 std::uint8_t LightRig::query() {
   std::lock_guard<std::mutex> lk(io_);
   std::string reply;
-  command('Q', [](std::uint32_t) { return std::string("Q"); },
-          [](const std::string& l, std::uint32_t) { return starts_with(l, "STATE "); }, &reply, false);
+  command(
+      'Q', [](std::uint32_t) { return std::string("Q"); },
+      [](const std::string& l, std::uint32_t) { return starts_with(l, "STATE "); }, &reply, false);
   try {
     return parse_mask_value(reply.substr(6));
   } catch (const gs::Error& e) {
@@ -292,12 +300,14 @@ std::uint8_t LightRig::query() {
 
 void LightRig::ping() {
   std::lock_guard<std::mutex> lk(io_);
-  command('P', [](std::uint32_t s) { return "P " + std::to_string(s); },
-          [](const std::string& l, std::uint32_t s) { return l == "PONG " + std::to_string(s); }, nullptr, false);
+  command(
+      'P', [](std::uint32_t s) { return "P " + std::to_string(s); },
+      [](const std::string& l, std::uint32_t s) { return l == "PONG " + std::to_string(s); }, nullptr, false);
 }
 
 void LightRig::keepalive_loop() {
-  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opt_.keepalive_period_s));
+  const auto period =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opt_.keepalive_period_s));
   Clock::time_point due;
   {
     std::lock_guard<std::mutex> lk(io_);
@@ -361,8 +371,9 @@ void LightRig::close() noexcept {
     try {
       if (refuses_l_) {  // one try only: it has not acknowledged an L so far
         const std::uint32_t seq = ++seq_;
-        transact_once("L 0 " + std::to_string(seq), seq,
-                      [](const std::string& l, std::uint32_t s) { return l == "OK 0 " + std::to_string(s); }, nullptr);
+        transact_once(
+            "L 0 " + std::to_string(seq), seq,
+            [](const std::string& l, std::uint32_t s) { return l == "OK 0 " + std::to_string(s); }, nullptr);
       } else {
         restore_mask();  // L 0, with retries
       }

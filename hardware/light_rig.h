@@ -63,7 +63,7 @@ struct LightRigOptions {
   double reconnect_timeout_s = 5.0;  // how long a public call waits for a lost port to come back
   double reconnect_interval_s = 0.05;
   int baud = 115200;
-  bool lights_off_on_close = true;   // destructor/close() sends L 0
+  bool lights_off_on_close = true;  // destructor/close() sends L 0
   /// Clock for event timestamps, seconds; default: steady clock since construction.
   std::function<double()> clock_s;
   /// Receives every event; called with the rig's I/O lock held: keep it short, do not call back.
@@ -71,11 +71,11 @@ struct LightRigOptions {
 };
 
 struct RigStats {
-  long commands = 0;       // commands acknowledged
-  long retries = 0;        // attempts that were repeated
-  long keepalives = 0;     // keep-alive commands acknowledged
-  long reconnects = 0;     // successful re-opens after a loss
-  long unsolicited = 0;    // READY / TIMEOUT / stray lines seen between commands
+  long commands = 0;     // commands acknowledged
+  long retries = 0;      // attempts that were repeated
+  long keepalives = 0;   // keep-alive commands acknowledged
+  long reconnects = 0;   // successful re-opens after a loss
+  long unsolicited = 0;  // READY / TIMEOUT / stray lines seen between commands
 };
 
 class LightRig {

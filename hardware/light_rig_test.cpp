@@ -203,7 +203,7 @@ TEST(LightRig, AHostThatDiesLeavesTheLightsOffWithinOneSecond) {
   const auto t0 = Clock::now();
   const double t = wait_until([&] { return fw.mask() == 0; }, 2.0);
   ASSERT_GE(t, 0);
-  EXPECT_GT(t, 0.7);  // the keep-alive had just been sent: ~1 s minus < 0.1 s
+  EXPECT_GT(t, 0.7);   // the keep-alive had just been sent: ~1 s minus < 0.1 s
   EXPECT_LE(t, 1.15);  // 1 s after the last keep-alive, plus scheduling slack
   EXPECT_EQ(fw.timeouts(), 1);
   (void)t0;
@@ -325,7 +325,8 @@ TEST(LightRig, RestoresTheMaskAfterAFirmwareReset) {
   EXPECT_EQ(rig.stats().reconnects, 0);
   EXPECT_EQ(fw.timeouts(), 0);
   bool saw_ready = false;
-  for (const auto& e : log.copy()) saw_ready |= e.kind == RigEvent::Kind::kReceived && e.text.rfind("READY", 0) == 0 && e.t_s > 0;
+  for (const auto& e : log.copy())
+    saw_ready |= e.kind == RigEvent::Kind::kReceived && e.text.rfind("READY", 0) == 0 && e.t_s > 0;
   EXPECT_TRUE(saw_ready);
 }
 

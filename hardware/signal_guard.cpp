@@ -34,7 +34,8 @@ SignalGuard::~SignalGuard() {
 }
 
 bool SignalGuard::wait_for(std::chrono::duration<double> d) const {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(d);
+  const auto end =
+      std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(d);
   while (std::chrono::steady_clock::now() < end) {
     if (stop_requested()) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));

@@ -23,9 +23,7 @@
 namespace gs::hardware {
 namespace {
 
-double steady_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double steady_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
@@ -82,8 +80,7 @@ TrackerSource::TrackerSource(const std::string& spec, TrackerOptions options)
     return;
   }
   struct stat st {};
-  if (::stat(spec.c_str(), &st) != 0)
-    throw gs::Error("tracker '" + spec + "': " + std::strerror(errno));
+  if (::stat(spec.c_str(), &st) != 0) throw gs::Error("tracker '" + spec + "': " + std::strerror(errno));
   is_fifo_ = S_ISFIFO(st.st_mode);
   if (!is_fifo_ && !S_ISREG(st.st_mode) && !S_ISCHR(st.st_mode))
     throw gs::Error("tracker '" + spec + "': not a file, FIFO or tcp://127.0.0.1:PORT");
@@ -108,7 +105,8 @@ bool TrackerSource::parse_line(std::string_view line, Parsed& out, std::string* 
   };
   auto cut = [](std::string_view v) { return std::string(v.substr(0, 40)) + (v.size() > 40 ? "..." : ""); };
   auto number = [&](std::string_view v, const char* field, double& x) {
-    return gs::parse_double(v, x) || no(std::string("field '") + field + "': expected a finite number, found '" + cut(v) + "'");
+    return gs::parse_double(v, x) ||
+           no(std::string("field '") + field + "': expected a finite number, found '" + cut(v) + "'");
   };
   std::string_view f[6];
   int n = 0;

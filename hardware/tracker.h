@@ -42,13 +42,13 @@ struct TrackerFrame {
 };
 
 struct TrackerStats {
-  long lines = 0;       // lines read, all kinds
-  long frames = 0;      // frames handed out
-  long malformed = 0;   // skipped: bad field count or number, bad characters
-  long too_long = 0;    // skipped: longer than max_line_bytes (also counted in malformed)
-  long late = 0;        // skipped: t_s not after the last frame handed out
-  long duplicates = 0;  // a robot id or object name repeated within a frame (the last one wins)
-  long gaps = 0;        // frames missing, by expected_period_s
+  long lines = 0;           // lines read, all kinds
+  long frames = 0;          // frames handed out
+  long malformed = 0;       // skipped: bad field count or number, bad characters
+  long too_long = 0;        // skipped: longer than max_line_bytes (also counted in malformed)
+  long late = 0;            // skipped: t_s not after the last frame handed out
+  long duplicates = 0;      // a robot id or object name repeated within a frame (the last one wins)
+  long gaps = 0;            // frames missing, by expected_period_s
   long first_bad_line = 0;  // line number of the first malformed line (0 = none)
   /// Why the first malformed line was skipped: "SPEC:LINE: field 'F': reason" ("" = none).
   std::string first_bad_reason;
@@ -56,10 +56,10 @@ struct TrackerStats {
 
 struct TrackerOptions {
   std::size_t max_line_bytes = 4096;
-  double frame_flush_s = 0.1;      // silence that completes the current frame
-  double expected_period_s = 0;    // camera period for gap counting; 0 = do not count gaps
-  double connect_timeout_s = 2.0;  // tcp:// only
-  std::function<double()> clock_s; // for received_s; default steady clock since open
+  double frame_flush_s = 0.1;       // silence that completes the current frame
+  double expected_period_s = 0;     // camera period for gap counting; 0 = do not count gaps
+  double connect_timeout_s = 2.0;   // tcp:// only
+  std::function<double()> clock_s;  // for received_s; default steady clock since open
 };
 
 class TrackerSource {

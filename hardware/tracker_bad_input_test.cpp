@@ -25,10 +25,10 @@ namespace fs = std::filesystem;
 
 struct Case {
   const char* name;
-  std::string bad;                     // inserted between a good frame at t = 0 and one at t = 1
+  std::string bad;  // inserted between a good frame at t = 0 and one at t = 1
   long malformed = 1, too_long = 0, late = 0, duplicates = 0;
-  int frames = 2;                      // frames handed out
-  std::vector<std::string> reason;     // substrings of first_bad_reason ("@" = the file)
+  int frames = 2;                   // frames handed out
+  std::vector<std::string> reason;  // substrings of first_bad_reason ("@" = the file)
 };
 
 std::string dir() {
@@ -106,7 +106,15 @@ TEST(TrackerBadInput, Catalogue) {
       {"duplicate_object", "0.5,door,0.1,0.2,0\n0.5,door,0.1,0.2,0", 0, 0, 0, 1, 3, {}},
       // binary garbage
       {"nul_byte", std::string("0.5,1,0.1\0,0.2", 14), 1, 0, 0, 0, 2, {"@:4:", "binary data (NUL byte)"}},
-      {"control_byte", "0.5,1,\x01" "0.1,0.2", 1, 0, 0, 0, 2, {"@:4:", "binary data"}},
+      {"control_byte",
+       "0.5,1,\x01"
+       "0.1,0.2",
+       1,
+       0,
+       0,
+       0,
+       2,
+       {"@:4:", "binary data"}},
       {"high_bytes", garbage(300, 11), 1, 0, 0, 0, 2, {"@:4:"}},
       // an over-long line (the tracker's limit, 4096 bytes by default)
       {"long_line", "0.5,1,0.1," + std::string(5000, '2'), 1, 1, 0, 0, 2, {"@:4:", "line longer than 4096 bytes"}},
@@ -175,7 +183,8 @@ TEST(TrackerBadInput, OneGigabyteLineIsSkippedInBoundedMemory) {
   EXPECT_EQ(r.stats.too_long, 1);
   EXPECT_EQ(r.stats.malformed, 1);
   EXPECT_EQ(r.stats.first_bad_line, 2);
-  EXPECT_NE(r.stats.first_bad_reason.find("line longer than 4096 bytes"), std::string::npos) << r.stats.first_bad_reason;
+  EXPECT_NE(r.stats.first_bad_reason.find("line longer than 4096 bytes"), std::string::npos)
+      << r.stats.first_bad_reason;
   ASSERT_EQ(r.frames.size(), 2u);
   EXPECT_EQ(r.frames[1].t_s, 1.0);
   EXPECT_EQ(r.frames[1].robots.at(0).x_m, 0.3);

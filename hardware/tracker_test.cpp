@@ -85,17 +85,17 @@ TEST(Tracker, SkipsAndCountsMalformedLinesWithoutStopping) {
   TempDir d;
   std::string text =
       "0.0,1,0.1,0.2\n"
-      "0.0,2,0.3\n"                 // too few fields
-      "0.0,3,0.1,0.2,0.3\n"         // a robot with a theta
-      "0.0,x,1,2\n"                 // an object without theta
-      "0.0,4,nan,0.2\n"             // not finite
-      "0.0,5,1e999,0.2\n"           // overflow
-      "abc,6,0.1,0.2\n"             // bad time
-      "0.0,7,0.1,0.2junk\n"         // trailing garbage
-      "0.0,8,,0.2\n"                // empty cell
-      "0.0,1.5,0.1,0.2,0\n"         // a number is not an object name
-      "0.0,9,0.1,0.2,0,0,0\n"       // far too many fields
-      "0.0,10,0.1\x01,0.2\n"        // control character
+      "0.0,2,0.3\n"            // too few fields
+      "0.0,3,0.1,0.2,0.3\n"    // a robot with a theta
+      "0.0,x,1,2\n"            // an object without theta
+      "0.0,4,nan,0.2\n"        // not finite
+      "0.0,5,1e999,0.2\n"      // overflow
+      "abc,6,0.1,0.2\n"        // bad time
+      "0.0,7,0.1,0.2junk\n"    // trailing garbage
+      "0.0,8,,0.2\n"           // empty cell
+      "0.0,1.5,0.1,0.2,0\n"    // a number is not an object name
+      "0.0,9,0.1,0.2,0,0,0\n"  // far too many fields
+      "0.0,10,0.1\x01,0.2\n"   // control character
       "0.5,1,0.15,0.25\n";
   text += std::string(20000, '7') + "\n";  // over the line bound
   text += "1.0,1,0.2,0.3\n";
@@ -117,10 +117,10 @@ TEST(Tracker, ToleratesLateDuplicateAndDroppedFrames) {
   TrackerSource src(d.write("late.csv",
                             "0.0,1,0.0,0.0\n"
                             "0.1,1,0.01,0.0\n"
-                            "0.1,1,0.02,0.0\n"    // duplicate id: the last one wins
-                            "0.05,1,9,9\n"        // late
-                            "0.4,1,0.05,0.0\n"    // 0.2 and 0.3 were dropped
-                            "0.1,2,9,9\n"         // very late
+                            "0.1,1,0.02,0.0\n"  // duplicate id: the last one wins
+                            "0.05,1,9,9\n"      // late
+                            "0.4,1,0.05,0.0\n"  // 0.2 and 0.3 were dropped
+                            "0.1,2,9,9\n"       // very late
                             "0.5,1,0.06,0.0\n"),
                     o);
   auto frames = read_all(src);

@@ -23,11 +23,16 @@ namespace gs::hardware {
 
 const char* to_string(StopReason r) {
   switch (r) {
-    case StopReason::kDuration: return "duration";
-    case StopReason::kEndOfStream: return "end-of-stream";
-    case StopReason::kSignal: return "signal";
-    case StopReason::kTrackerSilent: return "tracker-silent";
-    case StopReason::kRigError: return "rig-error";
+    case StopReason::kDuration:
+      return "duration";
+    case StopReason::kEndOfStream:
+      return "end-of-stream";
+    case StopReason::kSignal:
+      return "signal";
+    case StopReason::kTrackerSilent:
+      return "tracker-silent";
+    case StopReason::kRigError:
+      return "rig-error";
   }
   return "?";
 }
@@ -58,7 +63,8 @@ ValidateResult run_validate(const Scenario& sc, const ValidateOptions& o, const 
   if (o.port.empty()) throw Error("validate: --port is required");
   if (o.tracker.empty()) throw Error("validate: --tracker is required");
   if (o.out.empty()) throw Error("validate: --out is required");
-  if (!(o.tracker_timeout_s > 0 && o.tracker_timeout_s <= 600)) throw Error("validate: --tracker-timeout must be in (0, 600] s");
+  if (!(o.tracker_timeout_s > 0 && o.tracker_timeout_s <= 600))
+    throw Error("validate: --tracker-timeout must be in (0, 600] s");
   if (!(o.frame_flush_s > 0 && o.frame_flush_s <= 1)) throw Error("validate: --frame-flush must be in (0, 1] s");
   const double duration_s = o.duration_s >= 0 ? o.duration_s : sc.run.duration_s;
   if (!std::isfinite(duration_s)) throw Error("validate: --duration must be finite");

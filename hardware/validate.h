@@ -29,15 +29,15 @@ namespace gs::hardware {
 class SignalGuard;
 
 struct ValidateOptions {
-  std::string port;                  // serial device of the light firmware
-  std::string tracker;               // file, FIFO or tcp://127.0.0.1:PORT
-  std::string out;                   // recording folder (created)
-  double duration_s = -1;            // tracker seconds from the first frame; < 0 = scenario's run.duration_s
-  double tracker_timeout_s = 2.0;    // silence that stops the run
-  double frame_flush_s = 0.03;       // silence that completes a tracker frame (TrackerOptions)
-  double ready_wait_s = 3.0;         // LightRig: wait for READY after opening
-  double camera_hz = 10.0;           // written to rig.toml
-  bool verbose = false;              // every rig event on stderr
+  std::string port;                // serial device of the light firmware
+  std::string tracker;             // file, FIFO or tcp://127.0.0.1:PORT
+  std::string out;                 // recording folder (created)
+  double duration_s = -1;          // tracker seconds from the first frame; < 0 = scenario's run.duration_s
+  double tracker_timeout_s = 2.0;  // silence that stops the run
+  double frame_flush_s = 0.03;     // silence that completes a tracker frame (TrackerOptions)
+  double ready_wait_s = 3.0;       // LightRig: wait for READY after opening
+  double camera_hz = 10.0;         // written to rig.toml
+  bool verbose = false;            // every rig event on stderr
 };
 
 enum class StopReason { kDuration, kEndOfStream, kSignal, kTrackerSilent, kRigError };
@@ -47,15 +47,15 @@ struct ValidateResult {
   StopReason reason = StopReason::kDuration;
   int signal_number = 0;
   long frames = 0;
-  long malformed = 0;           // tracker lines skipped as malformed
+  long malformed = 0;  // tracker lines skipped as malformed
   long late = 0;
-  long commands = 0;            // L commands acknowledged (loop + final off)
+  long commands = 0;  // L commands acknowledged (loop + final off)
   long light_changes = 0;
   double first_theta_rad = 0, last_theta_rad = 0;  // the object's angle at the first / last frame
   bool has_object = false;
-  double latency_mean_s = 0, latency_max_s = 0;    // frame complete -> L acknowledged
+  double latency_mean_s = 0, latency_max_s = 0;  // frame complete -> L acknowledged
   double wall_s = 0;
-  std::string error;            // kRigError: the driver's message
+  std::string error;  // kRigError: the driver's message
 };
 
 /// Runs the loop; `guard` must have been constructed before any other thread. Throws gs::Error

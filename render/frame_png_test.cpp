@@ -22,12 +22,14 @@ Image pattern(int w, int h, int seed) {
   img.height = h;
   img.channels = 3;
   img.pixels.resize(static_cast<std::size_t>(w) * h * 3);
-  for (std::size_t i = 0; i < img.pixels.size(); ++i) img.pixels[i] = static_cast<std::uint8_t>((i * 7 + seed * 31) ^ (i >> 5));
+  for (std::size_t i = 0; i < img.pixels.size(); ++i)
+    img.pixels[i] = static_cast<std::uint8_t>((i * 7 + seed * 31) ^ (i >> 5));
   return img;
 }
 
 std::string temp_dir(const char* name) {
-  const std::string d = (fs::temp_directory_path() / ("gs_frame_png_" + std::to_string(getpid()) + "_" + name)).string();
+  const std::string d =
+      (fs::temp_directory_path() / ("gs_frame_png_" + std::to_string(getpid()) + "_" + name)).string();
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -99,10 +101,10 @@ TEST(SheetTest, TilesAreLaidOutInAGrid) {
   EXPECT_EQ(s.width, 2 * 40 + 3 * 4);
   EXPECT_EQ(s.height, 2 * 30 + 3 * 4);
   auto at = [&](int x, int y) { return s.row(y)[3 * x]; };
-  EXPECT_EQ(at(4 + 20, 4 + 15), 50);             // tile 0
-  EXPECT_EQ(at(4 + 40 + 4 + 20, 4 + 15), 100);   // tile 1, right of it
-  EXPECT_EQ(at(4 + 20, 4 + 30 + 4 + 15), 150);   // tile 2, second row
-  EXPECT_EQ(at(2, 2), 255);                      // gap
+  EXPECT_EQ(at(4 + 20, 4 + 15), 50);                     // tile 0
+  EXPECT_EQ(at(4 + 40 + 4 + 20, 4 + 15), 100);           // tile 1, right of it
+  EXPECT_EQ(at(4 + 20, 4 + 30 + 4 + 15), 150);           // tile 2, second row
+  EXPECT_EQ(at(2, 2), 255);                              // gap
   EXPECT_EQ(at(4 + 40 + 4 + 20, 4 + 30 + 4 + 15), 255);  // empty cell
   tiles[1].image.width = 41;
   EXPECT_THROW(compose_sheet(tiles, o), Error);

@@ -39,9 +39,7 @@ class Builder {
     tri(a, b, c, k);
     tri(a, c, d, k);
   }
-  void rect(double x0, double y0, double x1, double y1, Colour k) {
-    quad({x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}, k);
-  }
+  void rect(double x0, double y0, double x1, double y1, Colour k) { quad({x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}, k); }
   /// A disc (inner = 0) or ring of radii in pixels, drawn on a quad one pixel larger.
   void disc(P c, double outer, Colour k, double inner = 0.0) {
     const double e = outer + 1.0;
@@ -68,9 +66,8 @@ class Builder {
 
  private:
   void put(P p, Colour k, double u, double v, double outer, double inner) {
-    out_.push_back({static_cast<float>(p.x), static_cast<float>(p.y), k.r, k.g, k.b, k.a,
-                    static_cast<float>(u), static_cast<float>(v), static_cast<float>(outer),
-                    static_cast<float>(inner)});
+    out_.push_back({static_cast<float>(p.x), static_cast<float>(p.y), k.r, k.g, k.b, k.a, static_cast<float>(u),
+                    static_cast<float>(v), static_cast<float>(outer), static_cast<float>(inner)});
   }
   std::vector<Vertex>& out_;
 };
@@ -186,7 +183,8 @@ std::vector<Vertex> build_geometry(const Scene& scene, const ViewSettings& view,
     }
   }
   for (const Robot& r : scene.robots) {
-    g.disc({t.px(r.x_m), t.py(r.y_m)}, std::max(0.75, r.radius_m * s), colour(r.contact ? pal.robot_contact : pal.robot));
+    g.disc({t.px(r.x_m), t.py(r.y_m)}, std::max(0.75, r.radius_m * s),
+           colour(r.contact ? pal.robot_contact : pal.robot));
   }
   // Markers are 0.25 m across on the paper's 20-75 m workspaces; on the 1.5 m rig that would cover
   // a fifth of the table, so they are capped at 1.5 % of the image height (unchanged for the paper's

@@ -21,9 +21,9 @@ using PfnOSMesaCreateContextAttribs = OSMesaContext (*)(const int* attribs, OSMe
 using PfnOSMesaDestroyContext = void (*)(OSMesaContext);
 using PfnOSMesaMakeCurrent = GLboolean (*)(OSMesaContext, void* buffer, GLenum type, GLsizei w, GLsizei h);
 using PfnOSMesaGetProcAddress = OSMesaProc (*)(const char* name);
-constexpr int kOsmesaFormat = 0x22, kOsmesaRgba = 0x1908, kOsmesaDepthBits = 0x30,
-              kOsmesaStencilBits = 0x31, kOsmesaAccumBits = 0x32, kOsmesaProfile = 0x33,
-              kOsmesaCoreProfile = 0x34, kOsmesaMajor = 0x36, kOsmesaMinor = 0x37;
+constexpr int kOsmesaFormat = 0x22, kOsmesaRgba = 0x1908, kOsmesaDepthBits = 0x30, kOsmesaStencilBits = 0x31,
+              kOsmesaAccumBits = 0x32, kOsmesaProfile = 0x33, kOsmesaCoreProfile = 0x34, kOsmesaMajor = 0x36,
+              kOsmesaMinor = 0x37;
 constexpr int kTokenSize = 16;
 
 // RTLD_NODELETE: Mesa's drivers register exit handlers; unloading them while the process runs
@@ -54,15 +54,27 @@ class OsMesaContext final : public GlContext {
     destroy_ = symbol<PfnOSMesaDestroyContext>(lib, "OSMesaDestroyContext", "OSMesa");
     make_current_ = symbol<PfnOSMesaMakeCurrent>(lib, "OSMesaMakeCurrent", "OSMesa");
     auto get_proc = symbol<PfnOSMesaGetProcAddress>(lib, "OSMesaGetProcAddress", "OSMesa");
-    const int attribs[] = {kOsmesaFormat, kOsmesaRgba, kOsmesaDepthBits, 0, kOsmesaStencilBits, 0,
-                           kOsmesaAccumBits, 0, kOsmesaProfile, kOsmesaCoreProfile, kOsmesaMajor, 3,
-                           kOsmesaMinor, 3, 0};
+    const int attribs[] = {kOsmesaFormat,
+                           kOsmesaRgba,
+                           kOsmesaDepthBits,
+                           0,
+                           kOsmesaStencilBits,
+                           0,
+                           kOsmesaAccumBits,
+                           0,
+                           kOsmesaProfile,
+                           kOsmesaCoreProfile,
+                           kOsmesaMajor,
+                           3,
+                           kOsmesaMinor,
+                           3,
+                           0};
     ctx_ = create(attribs, nullptr);
     if (ctx_ == nullptr) throw Error("OSMesa: OSMesaCreateContextAttribs(core 3.3) failed");
     token_.assign(static_cast<std::size_t>(kTokenSize) * kTokenSize * 4, 0);
     make_current();
-    finish_setup(GlBackend::osmesa,
-                 [get_proc](const char* n) { return reinterpret_cast<void*>(get_proc(n)); }, "OSMesa");
+    finish_setup(
+        GlBackend::osmesa, [get_proc](const char* n) { return reinterpret_cast<void*>(get_proc(n)); }, "OSMesa");
   }
   ~OsMesaContext() override {
     if (ctx_ != nullptr) destroy_(ctx_);
@@ -94,8 +106,7 @@ class EglContext final : public GlContext {
     destroy_ = symbol<PFNEGLDESTROYCONTEXTPROC>(lib, "eglDestroyContext", "EGL");
     make_current_ = symbol<PFNEGLMAKECURRENTPROC>(lib, "eglMakeCurrent", "EGL");
     get_current_ = symbol<PFNEGLGETCURRENTCONTEXTPROC>(lib, "eglGetCurrentContext", "EGL");
-    auto get_platform_display =
-        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(get_proc("eglGetPlatformDisplayEXT"));
+    auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(get_proc("eglGetPlatformDisplayEXT"));
     if (get_platform_display == nullptr) throw Error("EGL: eglGetPlatformDisplayEXT is not available");
     dpy_ = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (dpy_ == EGL_NO_DISPLAY) throw Error("EGL: no surfaceless (EGL_PLATFORM_SURFACELESS_MESA) display");
@@ -107,14 +118,14 @@ class EglContext final : public GlContext {
       if (exts.find(need) == std::string::npos) throw Error(std::string("EGL: display lacks ") + need);
     }
     if (!bind_api(EGL_OPENGL_API)) throw Error("EGL: eglBindAPI(EGL_OPENGL_API) failed");
-    const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                              EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                              EGL_NONE};
+    const EGLint attribs[] = {
+        EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
     ctx_ = create_context(dpy_, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
     if (ctx_ == EGL_NO_CONTEXT) throw Error("EGL: eglCreateContext(core 3.3, no config) failed");
     make_current();
-    finish_setup(GlBackend::egl, [get_proc](const char* n) { return reinterpret_cast<void*>(get_proc(n)); },
-                 "EGL");
+    finish_setup(
+        GlBackend::egl, [get_proc](const char* n) { return reinterpret_cast<void*>(get_proc(n)); }, "EGL");
   }
   // The display is not terminated: EGL displays are per-process singletons shared by every
   // context on them, and terminating it would break other live renderers.
@@ -146,9 +157,12 @@ GlBackend parse_gl_backend(std::string_view name) {
 
 const char* to_string(GlBackend backend) {
   switch (backend) {
-    case GlBackend::automatic: return "auto";
-    case GlBackend::osmesa: return "osmesa";
-    case GlBackend::egl: return "egl";
+    case GlBackend::automatic:
+      return "auto";
+    case GlBackend::osmesa:
+      return "osmesa";
+    case GlBackend::egl:
+      return "egl";
   }
   return "?";
 }
@@ -167,8 +181,10 @@ void GlContext::finish_setup(GlBackend backend, const GetProcFn& get_proc, const
 
 std::unique_ptr<GlContext> GlContext::create(GlBackend backend) {
   switch (backend) {
-    case GlBackend::osmesa: return std::make_unique<OsMesaContext>();
-    case GlBackend::egl: return std::make_unique<EglContext>();
+    case GlBackend::osmesa:
+      return std::make_unique<OsMesaContext>();
+    case GlBackend::egl:
+      return std::make_unique<EglContext>();
     case GlBackend::automatic: {
       try {
         return std::make_unique<OsMesaContext>();

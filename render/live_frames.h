@@ -17,12 +17,12 @@
 namespace gs::render {
 
 struct LiveFrameOptions {
-  std::string frames_dir;   ///< created if missing
-  long every_steps = 2;     ///< a frame every N steps (30 frames/s of simulated time at dt = 1/60)
+  std::string frames_dir;  ///< created if missing
+  long every_steps = 2;    ///< a frame every N steps (30 frames/s of simulated time at dt = 1/60)
   ViewSettings view;
   GlBackend backend = GlBackend::automatic;
   int zlib_level = kFrameZlibLevel;
-  int threads = 0;          ///< PNG threads; 0 = one per core
+  int threads = 0;  ///< PNG threads; 0 = one per core
 };
 
 /// Frame stride in steps for `fps` frames per simulated second: round(1 / (fps dt)), at least 1.

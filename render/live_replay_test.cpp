@@ -30,7 +30,8 @@ void skip_without_gl() {
 
 void check_live_equals_replay(const std::string& scenario, double duration_s, long every_steps) {
   skip_without_gl();
-  const std::string dir = (fs::temp_directory_path() / ("gs_live_replay_" + std::to_string(getpid()) + "_" + scenario)).string();
+  const std::string dir =
+      (fs::temp_directory_path() / ("gs_live_replay_" + std::to_string(getpid()) + "_" + scenario)).string();
   fs::remove_all(dir);
   Scenario s = load_scenario(scenario);
   s.run.duration_s = duration_s;

@@ -79,7 +79,8 @@ void BM_RenderFrame(benchmark::State& state) {
   const Scene scene = bench_scene(static_cast<int>(state.range(0)));
   const ViewSettings view;  // 1280 x 720
   for (auto _ : state) benchmark::DoNotOptimize(r->render(scene, view));
-  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RenderFrame)->Arg(144)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -121,8 +122,15 @@ void BM_RenderAndWrite(benchmark::State& state) {
     pool.finish();  // inside the timed region's end: all frames written
   }
   std::filesystem::remove_all(dir);
-  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_RenderAndWrite)->Args({144, 0})->Args({1000, 0})->Args({144, 1})->Args({144, 4})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderAndWrite)
+    ->Args({144, 0})
+    ->Args({1000, 0})
+    ->Args({144, 1})
+    ->Args({144, 4})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace

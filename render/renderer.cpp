@@ -175,8 +175,7 @@ Image Renderer::render(const Scene& scene, const ViewSettings& view) {
   gl.Uniform2f(size_uniform_, static_cast<float>(w), static_cast<float>(h));
   gl.BindVertexArray(vao_);
   gl.BindBuffer(GL_ARRAY_BUFFER, vbo_);
-  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(verts.size() * sizeof(Vertex)), verts.data(),
-                GL_STREAM_DRAW);
+  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(verts.size() * sizeof(Vertex)), verts.data(), GL_STREAM_DRAW);
   gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(verts.size()));
 
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo_);

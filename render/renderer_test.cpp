@@ -87,12 +87,12 @@ TEST(RendererTest, KnownGeometryGivesExpectedColours) {
   const Palette& p = v.palette;
   EXPECT_EQ(at(5.0, 5.0), p.robot) << str(at(5.0, 5.0));
   EXPECT_EQ(at(8.0, 5.0), p.robot_contact) << str(at(8.0, 5.0));
-  EXPECT_EQ(at(15.5, 5.0), p.object) << str(at(15.5, 5.0));   // on the object, clear of the COM marker
-  EXPECT_EQ(at(14.0, 5.0), p.com) << str(at(14.0, 5.0));      // COM marker at the centre
-  EXPECT_EQ(at(13.0, 5.8), p.floor) << str(at(13.0, 5.8));    // just above the 1 m wide object
+  EXPECT_EQ(at(15.5, 5.0), p.object) << str(at(15.5, 5.0));  // on the object, clear of the COM marker
+  EXPECT_EQ(at(14.0, 5.0), p.com) << str(at(14.0, 5.0));     // COM marker at the centre
+  EXPECT_EQ(at(13.0, 5.8), p.floor) << str(at(13.0, 5.8));   // just above the 1 m wide object
   EXPECT_EQ(at(10.0, 2.0), p.goal) << str(at(10.0, 2.0));
   EXPECT_EQ(at(10.0, 8.0), p.floor) << str(at(10.0, 8.0));
-  EXPECT_EQ(at(0.25, 5.0), p.wall) << str(at(0.25, 5.0));     // inside the 0.5 m wall band
+  EXPECT_EQ(at(0.25, 5.0), p.wall) << str(at(0.25, 5.0));  // inside the 0.5 m wall band
   EXPECT_EQ(at(10.0, 9.75), p.wall) << str(at(10.0, 9.75));
   EXPECT_EQ(pixel(img, 3, 110), p.background) << str(pixel(img, 3, 110));  // left margin
   EXPECT_EQ(pixel(img, 200, 5), p.background) << str(pixel(img, 200, 5));  // top margin

@@ -21,12 +21,12 @@ void require_file(const std::string& path) {
 std::vector<FrameRecord> read_trajectory(const std::string& path) {
   CsvReader csv(path);
   const int c_step = csv.require("step"), c_t = csv.require("t_s"), c_mode = csv.require("mode"),
-            c_ox = csv.require("object_x_m"), c_oy = csv.require("object_y_m"),
-            c_oth = csv.require("object_theta_rad"), c_mx = csv.require("mean_x_m"),
-            c_my = csv.require("mean_y_m"), c_vx = csv.require("var_x_m2"), c_vy = csv.require("var_y_m2"),
-            c_cov = csv.require("cov_xy_m2"), c_gx = csv.require("goal_x_m"), c_gy = csv.require("goal_y_m"),
-            c_ux = csv.require("u_x_N"), c_uy = csv.require("u_y_N"), c_nc = csv.require("n_contact"),
-            c_ti = csv.require("torque_input_Nm"), c_tc = csv.require("torque_contact_Nm");
+            c_ox = csv.require("object_x_m"), c_oy = csv.require("object_y_m"), c_oth = csv.require("object_theta_rad"),
+            c_mx = csv.require("mean_x_m"), c_my = csv.require("mean_y_m"), c_vx = csv.require("var_x_m2"),
+            c_vy = csv.require("var_y_m2"), c_cov = csv.require("cov_xy_m2"), c_gx = csv.require("goal_x_m"),
+            c_gy = csv.require("goal_y_m"), c_ux = csv.require("u_x_N"), c_uy = csv.require("u_y_N"),
+            c_nc = csv.require("n_contact"), c_ti = csv.require("torque_input_Nm"),
+            c_tc = csv.require("torque_contact_Nm");
   const int c_tt = csv.find("target_theta_rad"), c_la = csv.find("line_a"), c_lb = csv.find("line_b"),
             c_lc = csv.find("line_c");
   std::vector<FrameRecord> rows;
@@ -34,8 +34,9 @@ std::vector<FrameRecord> read_trajectory(const std::string& path) {
     FrameRecord f;
     f.step = static_cast<long>(csv.integer(c_step));
     if (!rows.empty() && f.step <= rows.back().step) {
-      input_error(path, csv.line(), "step", "steps must increase (" + std::to_string(f.step) + " after " +
-                                                std::to_string(rows.back().step) + ")");
+      input_error(
+          path, csv.line(), "step",
+          "steps must increase (" + std::to_string(f.step) + " after " + std::to_string(rows.back().step) + ")");
     }
     f.t_s = csv.number(c_t);
     f.mode = std::string(csv.cell(c_mode));
@@ -73,8 +74,8 @@ std::vector<FrameRecord> read_trajectory(const std::string& path) {
 std::vector<RobotSnapshot> read_robots(const std::string& path, int robot_count, const std::vector<FrameRecord>& rows,
                                        const std::string& traj_path) {
   CsvReader csv(path);
-  const int c_step = csv.require("step"), c_t = csv.require("t_s"), c_id = csv.require("id"),
-            c_x = csv.require("x_m"), c_y = csv.require("y_m");
+  const int c_step = csv.require("step"), c_t = csv.require("t_s"), c_id = csv.require("id"), c_x = csv.require("x_m"),
+            c_y = csv.require("y_m");
   const int c_rho = csv.find("rho");
   std::vector<RobotSnapshot> snaps;
   std::size_t row = 0;
@@ -83,8 +84,9 @@ std::vector<RobotSnapshot> read_robots(const std::string& path, int robot_count,
     if (snaps.empty()) return;
     const RobotSnapshot& s = snaps.back();
     if (static_cast<int>(s.robots.size()) != robot_count) {
-      input_error(path, line, "id", "step " + std::to_string(s.step) + " has " + std::to_string(s.robots.size()) +
-                                        " robots; the scenario has " + std::to_string(robot_count));
+      input_error(path, line, "id",
+                  "step " + std::to_string(s.step) + " has " + std::to_string(s.robots.size()) +
+                      " robots; the scenario has " + std::to_string(robot_count));
     }
   };
   while (csv.next()) {
@@ -111,8 +113,8 @@ std::vector<RobotSnapshot> read_robots(const std::string& path, int robot_count,
     RobotSnapshot& s = snaps.back();
     const std::int64_t id = csv.integer(c_id);
     if (id != static_cast<std::int64_t>(s.robots.size())) {
-      input_error(path, csv.line(), "id", "expected robot id " + std::to_string(s.robots.size()) + ", got " +
-                                              std::to_string(id));
+      input_error(path, csv.line(), "id",
+                  "expected robot id " + std::to_string(s.robots.size()) + ", got " + std::to_string(id));
     }
     RobotSample r;
     r.x_m = csv.number(c_x);

@@ -25,9 +25,8 @@ namespace fs = std::filesystem;
 class RunReaderTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = (fs::temp_directory_path() /
-            ("gs_run_reader_" + std::to_string(getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name()))
+    dir_ = (fs::temp_directory_path() / ("gs_run_reader_" + std::to_string(getpid()) + "_" +
+                                         ::testing::UnitTest::GetInstance()->current_test_info()->name()))
                .string();
     fs::remove_all(dir_);
     Scenario s = load_scenario("door");
@@ -72,7 +71,7 @@ class RunReaderTest : public ::testing::Test {
 
 TEST_F(RunReaderTest, ReadsTheRunBackExactly) {
   const RunData run = load_run(dir_);
-  ASSERT_EQ(run.rows.size(), 31u);  // steps 0..30
+  ASSERT_EQ(run.rows.size(), 31u);      // steps 0..30
   ASSERT_EQ(run.snapshots.size(), 4u);  // steps 0, 10, 20, 30
   EXPECT_EQ(run.geometry.robot_count, 144);
   EXPECT_EQ(run.geometry.object_kind, ObjectKind::door);
@@ -122,7 +121,7 @@ TEST_F(RunReaderTest, MissingColumnNamesIt) {
 
 TEST_F(RunReaderTest, CorruptCellNamesFileLineAndColumn) {
   std::string l = line_of("robots.csv", 3);  // step 0, robot 1
-  l.replace(l.find(",0,1,") + 5, 1, "abc");   // x_m starts right after "step,t_s,id,"
+  l.replace(l.find(",0,1,") + 5, 1, "abc");  // x_m starts right after "step,t_s,id,"
   edit_line("robots.csv", 3, l);
   const std::string e = error_of();
   EXPECT_NE(e.find("robots.csv:3"), std::string::npos) << e;

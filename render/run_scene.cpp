@@ -71,8 +71,9 @@ Scene build_scene(const SceneGeometry& g, const FrameRecord& r, std::span<const 
   std::string l2 = fmt::format("object ({:.2f}, {:.2f}) m  \u03b8 = {:.1f}\u00b0", r.object_x_m, r.object_y_m,
                                deg(r.object_theta_rad));
   if (r.target_theta_rad) l2 += fmt::format("  target \u03b8* = {:.1f}\u00b0", deg(*r.target_theta_rad));
-  l2 += fmt::format("   n_contact = {}   |u| = {:.1f} N   \u03c4 input = {:.2f} N\u00b7m   \u03c4 contact = {:.2f} N\u00b7m",
-                    r.n_contact, u, r.torque_input_Nm, r.torque_contact_Nm);
+  l2 += fmt::format(
+      "   n_contact = {}   |u| = {:.1f} N   \u03c4 input = {:.2f} N\u00b7m   \u03c4 contact = {:.2f} N\u00b7m",
+      r.n_contact, u, r.torque_input_Nm, r.torque_contact_Nm);
   s.overlay_lines = {std::move(l1), std::move(l2)};
   return s;
 }

@@ -20,7 +20,7 @@ namespace gs::render {
 /// What does not change during a run (from the resolved scenario).
 struct SceneGeometry {
   std::string scenario_name;
-  std::string controller;           ///< controller type name, e.g. "torque"
+  std::string controller;  ///< controller type name, e.g. "torque"
   double workspace_width_m = 0.0;
   double workspace_height_m = 0.0;
   double wall_thickness_m = 0.2;

@@ -16,9 +16,15 @@ SceneGeometry scene_geometry(const gs::Scenario& s) {
   g.robot_radius_m = s.robots.radius_m;
   g.robot_count = s.robots.count;
   switch (s.object.kind) {
-    case gs::ObjectKind::none: g.object_kind = ObjectKind::none; break;
-    case gs::ObjectKind::rectangle: g.object_kind = ObjectKind::rectangle; break;
-    case gs::ObjectKind::door: g.object_kind = ObjectKind::door; break;
+    case gs::ObjectKind::none:
+      g.object_kind = ObjectKind::none;
+      break;
+    case gs::ObjectKind::rectangle:
+      g.object_kind = ObjectKind::rectangle;
+      break;
+    case gs::ObjectKind::door:
+      g.object_kind = ObjectKind::door;
+      break;
   }
   g.object_length_m = s.object.length_m;
   g.object_width_m = s.object.width_m;

@@ -28,7 +28,7 @@ struct ObjectShape {
   double length_m = 0.0;
   double width_m = 0.0;
   double theta_rad = 0.0;
-  Vec2 pivot_m;               ///< door only: hinge pivot-circle centre
+  Vec2 pivot_m;                 ///< door only: hinge pivot-circle centre
   double pivot_radius_m = 0.0;  ///< door only
 };
 
@@ -68,12 +68,12 @@ struct Scene {
   ObjectShape object;
   std::vector<Robot> robots;
   std::optional<SwarmStats> swarm;
-  std::optional<Vec2> goal_m;         ///< the controller's goal point for the swarm mean
-  std::optional<Vec2> input_N;        ///< global input u, drawn as an arrow from the mean
+  std::optional<Vec2> goal_m;   ///< the controller's goal point for the swarm mean
+  std::optional<Vec2> input_N;  ///< global input u, drawn as an arrow from the mean
   std::optional<TargetPose> target_pose;
   std::optional<TargetLine> target_line;
-  std::vector<Vec2> mean_trail_m;     ///< past swarm means, oldest first
-  std::vector<Vec2> object_trail_m;   ///< past object centres, oldest first
+  std::vector<Vec2> mean_trail_m;          ///< past swarm means, oldest first
+  std::vector<Vec2> object_trail_m;        ///< past object centres, oldest first
   std::vector<std::string> overlay_lines;  ///< text lines: time, mode, key figures (UTF-8)
 };
 

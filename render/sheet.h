@@ -18,7 +18,7 @@ struct SheetTile {
 };
 
 struct SheetOptions {
-  int columns = 0;     ///< 0: all in one row up to 4 tiles, else ceil(sqrt(n))
+  int columns = 0;  ///< 0: all in one row up to 4 tiles, else ceil(sqrt(n))
   int gap_px = 8;
   double label_font_px = 0.0;  ///< 0: tile height / 18
 };

@@ -27,11 +27,30 @@ void encode_video(const std::string& frames_dir, long frame_count, const std::st
   const std::string log = out_path + ".tmp." + std::to_string(getpid()) + ".log";
   char fps[32];
   std::snprintf(fps, sizeof fps, "%.6g", opt.fps);
-  std::vector<std::string> args = {"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-framerate", fps,
-                                   "-i", frames_dir + "/frame_%06d.png", "-frames:v", std::to_string(frame_count),
-                                   "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-preset",
-                                   opt.preset, "-crf", std::to_string(opt.crf), "-pix_fmt", "yuv420p",
-                                   "-movflags", "+faststart", tmp};
+  std::vector<std::string> args = {"ffmpeg",
+                                   "-nostdin",
+                                   "-y",
+                                   "-loglevel",
+                                   "error",
+                                   "-framerate",
+                                   fps,
+                                   "-i",
+                                   frames_dir + "/frame_%06d.png",
+                                   "-frames:v",
+                                   std::to_string(frame_count),
+                                   "-vf",
+                                   "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+                                   "-c:v",
+                                   "libx264",
+                                   "-preset",
+                                   opt.preset,
+                                   "-crf",
+                                   std::to_string(opt.crf),
+                                   "-pix_fmt",
+                                   "yuv420p",
+                                   "-movflags",
+                                   "+faststart",
+                                   tmp};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

@@ -13,7 +13,7 @@ namespace gs::render {
 
 struct VideoOptions {
   double fps = 30.0;
-  int crf = 20;                    ///< x264 quality (lower = better, larger)
+  int crf = 20;  ///< x264 quality (lower = better, larger)
   std::string preset = "veryfast";
 };
 

@@ -21,18 +21,18 @@ struct Rgb {
 
 /// The colours of the original simulations (reference §3.6), plus the contact colour.
 struct Palette {
-  Rgb background{208, 208, 208};  ///< outside the walls
-  Rgb floor{255, 255, 255};       ///< free region inside the walls
-  Rgb wall{139, 90, 43};          ///< brown
-  Rgb robot{30, 80, 220};         ///< blue
-  Rgb robot_contact{255, 120, 0}; ///< orange: robots with rho_i = 1
-  Rgb object{255, 105, 180};      ///< pink
-  Rgb pivot{90, 90, 90};          ///< door hinge pivot
-  Rgb mean{220, 20, 20};          ///< red: swarm mean and covariance ellipse
-  Rgb goal{0, 190, 220};          ///< cyan
-  Rgb com{255, 165, 0};           ///< orange: object centre of mass (with a dark ring)
-  Rgb target{0, 160, 60};         ///< green: target pose / line
-  Rgb input_arrow{20, 20, 20};    ///< global input u
+  Rgb background{208, 208, 208};   ///< outside the walls
+  Rgb floor{255, 255, 255};        ///< free region inside the walls
+  Rgb wall{139, 90, 43};           ///< brown
+  Rgb robot{30, 80, 220};          ///< blue
+  Rgb robot_contact{255, 120, 0};  ///< orange: robots with rho_i = 1
+  Rgb object{255, 105, 180};       ///< pink
+  Rgb pivot{90, 90, 90};           ///< door hinge pivot
+  Rgb mean{220, 20, 20};           ///< red: swarm mean and covariance ellipse
+  Rgb goal{0, 190, 220};           ///< cyan
+  Rgb com{255, 165, 0};            ///< orange: object centre of mass (with a dark ring)
+  Rgb target{0, 160, 60};          ///< green: target pose / line
+  Rgb input_arrow{20, 20, 20};     ///< global input u
   Rgb text{20, 20, 20};
   Rgb text_band{240, 240, 240};
 };

@@ -111,12 +111,14 @@ nlohmann::json read_summary(const std::string& dir) {
 }
 
 double number_at(const nlohmann::json& j, const char* key, const std::string& where) {
-  if (!j.contains(key) || !j[key].is_number()) throw Error(fmt::format("{}: \"{}\" is missing or not a number", where, key));
+  if (!j.contains(key) || !j[key].is_number())
+    throw Error(fmt::format("{}: \"{}\" is missing or not a number", where, key));
   return j[key].get<double>();
 }
 
 bool bool_at(const nlohmann::json& j, const char* key, const std::string& where) {
-  if (!j.contains(key) || !j[key].is_boolean()) throw Error(fmt::format("{}: \"{}\" is missing or not true/false", where, key));
+  if (!j.contains(key) || !j[key].is_boolean())
+    throw Error(fmt::format("{}: \"{}\" is missing or not true/false", where, key));
   return j[key].get<bool>();
 }
 
@@ -213,8 +215,8 @@ std::vector<ClaimRun> claim_runs(const ClaimOptions& o) {
   for (const RigC& c : kRigC)
     for (int s = 1; s <= rig_seed_count(o); ++s) {
       const bool video = c.c == 0.5 && s == 1;
-      std::vector<std::string> ov = {fmt::format("controller.C={}", c.c), fmt::format("run.duration_s={}", kRigDuration_s),
-                                     fmt::format("run.seed={}", s)};
+      std::vector<std::string> ov = {fmt::format("controller.C={}", c.c),
+                                     fmt::format("run.duration_s={}", kRigDuration_s), fmt::format("run.seed={}", s)};
       if (!video) ov.push_back("run.robots_every=1500");
       runs.push_back(make_run(rig_name(c, s), "rig-door", std::move(ov),
                               fmt::format("kilobot rig door (simulated), C = {}, seed {}", c.label, s), video));
@@ -222,12 +224,12 @@ std::vector<ClaimRun> claim_runs(const ClaimOptions& o) {
   // Orientation: only for its video (the claims of Fig. 3 are covered by the figure).
   runs.push_back(make_run("orientation", "orientation", {o.quick ? "run.duration_s=12" : "run.duration_s=40"},
                           "orientation, first targets", true));
-  runs.push_back(make_run("line", "line", {o.quick ? "run.duration_s=40" : "run.duration_s=100"}, "line following",
-                          true));
+  runs.push_back(
+      make_run("line", "line", {o.quick ? "run.duration_s=40" : "run.duration_s=100"}, "line following", true));
   runs.push_back(make_run("pose-naive", "pose-naive", {o.quick ? "run.duration_s=40" : "run.duration_s=120"},
                           "naive pose control (Alg. 1)", true));
-  runs.push_back(make_run("pose", "pose", {o.quick ? "run.duration_s=40" : "run.duration_s=300"},
-                          "pose control (Alg. 2)", true));
+  runs.push_back(
+      make_run("pose", "pose", {o.quick ? "run.duration_s=40" : "run.duration_s=300"}, "pose control (Alg. 2)", true));
   return runs;
 }
 
@@ -253,8 +255,10 @@ nlohmann::json compute_claims(const std::string& runs_dir, const ClaimOptions& o
     }
   {
     nlohmann::json values = nlohmann::json::object();
-    std::string measured = fmt::format("Turning rate (least-squares slope of the door angle over {}–{} s), mean ± sd over {} seeds with Brownian noise {} N: ",
-                                       kRateFrom_s, kRateTo_s, noisy_seed_count(o), kBrownian_N);
+    std::string measured = fmt::format(
+        "Turning rate (least-squares slope of the door angle over {}–{} s), mean ± sd over {} seeds with Brownian "
+        "noise {} N: ",
+        kRateFrom_s, kRateTo_s, noisy_seed_count(o), kBrownian_N);
     std::string best;
     double best_rate = -1e300;
     for (const CValue& c : kDoorC) {
@@ -278,21 +282,24 @@ nlohmann::json compute_claims(const std::string& runs_dir, const ClaimOptions& o
     const MeanSd end = mean_sd(engaged["1"]), mid = mean_sd(engaged["0.625"]);
     const MeanSd end_r = mean_sd(regather_frac["1"]), mid_r = mean_sd(regather_frac["0.625"]);
     const std::string measured = fmt::format(
-        "Robots engaged with the door (ρ_i summed, mean over {}–{} s), mean ± sd over {} seeds: C = L: {}; C = 5L/8: {}. "
+        "Robots engaged with the door (ρ_i summed, mean over {}–{} s), mean ± sd over {} seeds: C = L: {}; C = 5L/8: "
+        "{}. "
         "Fraction of time regathering: C = L: {}; C = 5L/8: {}.",
-        kRateFrom_s, kRateTo_s, noisy_seed_count(o), fmt_ms(end, 1), fmt_ms(mid, 1), fmt_ms(end_r, 2), fmt_ms(mid_r, 2));
-    claims.push_back({{"id", "end_loses_robots"},
-                      {"section", "§IV.a, Fig. 2"},
-                      {"claim", "Pushing at the end of the door (C = L) loses robots: they slip past its end, fewer push."},
-                      {"measured", measured},
-                      {"values",
-                       {{"engaged_C_L", json_ms(end, engaged["1"])},
-                        {"engaged_C_5L8", json_ms(mid, engaged["0.625"])},
-                        {"regather_fraction_C_L", json_ms(end_r, regather_frac["1"])},
-                        {"regather_fraction_C_5L8", json_ms(mid_r, regather_frac["0.625"])}}},
-                      {"seeds", seeds},
-                      {"runs", door_runs},
-                      {"verdict", verdict(end.mean < mid.mean)}});
+        kRateFrom_s, kRateTo_s, noisy_seed_count(o), fmt_ms(end, 1), fmt_ms(mid, 1), fmt_ms(end_r, 2),
+        fmt_ms(mid_r, 2));
+    claims.push_back(
+        {{"id", "end_loses_robots"},
+         {"section", "§IV.a, Fig. 2"},
+         {"claim", "Pushing at the end of the door (C = L) loses robots: they slip past its end, fewer push."},
+         {"measured", measured},
+         {"values",
+          {{"engaged_C_L", json_ms(end, engaged["1"])},
+           {"engaged_C_5L8", json_ms(mid, engaged["0.625"])},
+           {"regather_fraction_C_L", json_ms(end_r, regather_frac["1"])},
+           {"regather_fraction_C_5L8", json_ms(mid_r, regather_frac["0.625"])}}},
+         {"seeds", seeds},
+         {"runs", door_runs},
+         {"verdict", verdict(end.mean < mid.mean)}});
   }
 
   // ---- translation ----
@@ -312,32 +319,35 @@ nlohmann::json compute_claims(const std::string& runs_dir, const ClaimOptions& o
       runs.push_back(name);
       tseeds.push_back(sum.value("seed", 0ULL));
       // Reference §7.3: object x at 20 s; band = the spread of the five original start angles.
-      static const std::map<int, double> kOriginalX20 = {{30, 29.62}, {15, 29.49}, {0, 30.30}, {-15, 28.18}, {-30, 28.92}};
+      static const std::map<int, double> kOriginalX20 = {
+          {30, 29.62}, {15, 29.49}, {0, 30.30}, {-15, 28.18}, {-30, 28.92}};
       const Trajectory tr = read_trajectory(d);
       const std::size_t i = row_at(tr, 20.0);
       const double x = tr.x_m[i];
       const bool ok = x >= 28.18 && x <= 30.31;
-      reference.push_back({{"id", fmt::format("translation_x20_{}", a.key)},
-                           {"quantity", fmt::format("translation, start θ = {}°: object x at t = {:.1f} s (m)", a.tilt_deg, tr.t_s[i])},
-                           {"original", kOriginalX20.at(a.tilt_deg)},
-                           {"original_min", 28.18},
-                           {"original_max", 30.31},
-                           {"band", "this angle's original value; band: the spread of the five original start angles at step 1200"},
-                           {"source", "reference §7.3"},
-                           {"measured", x},
-                           {"run", name},
-                           {"verdict", ok ? "within" : "outside"}});
+      reference.push_back(
+          {{"id", fmt::format("translation_x20_{}", a.key)},
+           {"quantity", fmt::format("translation, start θ = {}°: object x at t = {:.1f} s (m)", a.tilt_deg, tr.t_s[i])},
+           {"original", kOriginalX20.at(a.tilt_deg)},
+           {"original_min", 28.18},
+           {"original_max", 30.31},
+           {"band", "this angle's original value; band: the spread of the five original start angles at step 1200"},
+           {"source", "reference §7.3"},
+           {"measured", x},
+           {"run", name},
+           {"verdict", ok ? "within" : "outside"}});
     }
     values["tolerance_deg"] = kDthetaTolerance_deg;
     measured += fmt::format("all below {}°: {}.", kDthetaTolerance_deg, all ? "yes" : "no");
-    claims.push_back({{"id", "dtheta_converges"},
-                      {"section", "§IV.c, Fig. 4"},
-                      {"claim", "During straight translation the orientation error Δθ converges to 0 from every start angle."},
-                      {"measured", measured},
-                      {"values", values},
-                      {"seeds", tseeds},
-                      {"runs", runs},
-                      {"verdict", verdict(all)}});
+    claims.push_back(
+        {{"id", "dtheta_converges"},
+         {"section", "§IV.c, Fig. 4"},
+         {"claim", "During straight translation the orientation error Δθ converges to 0 from every start angle."},
+         {"measured", measured},
+         {"values", values},
+         {"seeds", tseeds},
+         {"runs", runs},
+         {"verdict", verdict(all)}});
   }
 
   // ---- line and pose outcomes ----
@@ -350,25 +360,33 @@ nlohmann::json compute_claims(const std::string& runs_dir, const ClaimOptions& o
     const double dist = number_at(out, dist_key, where), ang = number_at(out, "final_angle_error_deg", where);
     const double tol_m = number_at(out, "tolerance_m", where), tol_deg = number_at(out, "tolerance_deg", where);
     const double sim_s = number_at(sum, "simulated_s", where);
-    std::string measured =
-        reached ? fmt::format("Reached (within {} m and {:.0f}°) at t = {:.1f} s", tol_m, tol_deg, out["reached_s"].is_number() ? out["reached_s"].get<double>() : -1.0)
-                : fmt::format("Not reached within {} m and {:.0f}° in {:.0f} s", tol_m, tol_deg, sim_s);
-    measured += fmt::format("; at the end {} {:.2f} m, angle error {:.1f}° (seed {}).", what, dist, ang, sum.value("seed", 0ULL));
+    std::string measured = reached
+                               ? fmt::format("Reached (within {} m and {:.0f}°) at t = {:.1f} s", tol_m, tol_deg,
+                                             out["reached_s"].is_number() ? out["reached_s"].get<double>() : -1.0)
+                               : fmt::format("Not reached within {} m and {:.0f}° in {:.0f} s", tol_m, tol_deg, sim_s);
+    measured += fmt::format("; at the end {} {:.2f} m, angle error {:.1f}° (seed {}).", what, dist, ang,
+                            sum.value("seed", 0ULL));
     claims.push_back({{"id", id},
                       {"section", section},
                       {"claim", claim},
                       {"measured", measured},
                       {"values",
-                       {{"reached", reached}, {dist_key, dist}, {"final_angle_error_deg", ang}, {"simulated_s", sim_s},
-                        {"tolerance_m", tol_m}, {"tolerance_deg", tol_deg}}},
+                       {{"reached", reached},
+                        {dist_key, dist},
+                        {"final_angle_error_deg", ang},
+                        {"simulated_s", sim_s},
+                        {"tolerance_m", tol_m},
+                        {"tolerance_deg", tol_deg}}},
                       {"seeds", {sum.value("seed", 0ULL)}},
                       {"runs", {name}},
                       {"verdict", verdict(reached)}});
   };
-  goal_claim("line_reached", "§IV.d, Figs. 5–6", "Line following brings the object onto the line, its long axis perpendicular to it.",
-             "line", "final_distance_to_line_m", "distance to the line");
-  goal_claim("pose_reached", "§IV.e, Figs. 8–9", "Pose control (Alg. 2) brings the object to the goal position and orientation.",
-             "pose", "final_position_error_m", "distance to the goal");
+  goal_claim("line_reached", "§IV.d, Figs. 5–6",
+             "Line following brings the object onto the line, its long axis perpendicular to it.", "line",
+             "final_distance_to_line_m", "distance to the line");
+  goal_claim("pose_reached", "§IV.e, Figs. 8–9",
+             "Pose control (Alg. 2) brings the object to the goal position and orientation.", "pose",
+             "final_position_error_m", "distance to the goal");
 
   // ---- perpendicular against naive pushing, over the time both runs cover ----
   {
@@ -382,25 +400,28 @@ nlohmann::json compute_claims(const std::string& runs_dir, const ClaimOptions& o
     };
     const auto a = stats(naive), b = stats(perp);
     const std::string measured = fmt::format(
-        "Over the first {:.0f} s: fraction of time regathering (the swarm split, variance above the threshold): naive {:.2f}, "
-        "perpendicular {:.2f}; mean swarm variance σ²_x + σ²_y: naive {:.1f} m², perpendicular {:.1f} m²; mean engaged robots: "
+        "Over the first {:.0f} s: fraction of time regathering (the swarm split, variance above the threshold): naive "
+        "{:.2f}, "
+        "perpendicular {:.2f}; mean swarm variance σ²_x + σ²_y: naive {:.1f} m², perpendicular {:.1f} m²; mean engaged "
+        "robots: "
         "naive {:.1f}, perpendicular {:.1f} (seeds {} and {}). Verdict by the fraction of time regathering.",
         t_end, a[0], b[0], a[1], b[1], a[2], b[2], sn.value("seed", 0ULL), sp.value("seed", 0ULL));
-    claims.push_back({{"id", "perpendicular_splits_less"},
-                      {"section", "§IV.e, Fig. 7"},
-                      {"claim", "Pushing perpendicular to the long axis splits the swarm less than naive pushing (Alg. 1)."},
-                      {"measured", measured},
-                      {"values",
-                       {{"window_s", t_end},
-                        {"regather_fraction_naive", a[0]},
-                        {"regather_fraction_perpendicular", b[0]},
-                        {"mean_variance_naive_m2", a[1]},
-                        {"mean_variance_perpendicular_m2", b[1]},
-                        {"mean_engaged_naive", a[2]},
-                        {"mean_engaged_perpendicular", b[2]}}},
-                      {"seeds", {sn.value("seed", 0ULL), sp.value("seed", 0ULL)}},
-                      {"runs", {"pose-naive", "pose"}},
-                      {"verdict", verdict(b[0] < a[0])}});
+    claims.push_back(
+        {{"id", "perpendicular_splits_less"},
+         {"section", "§IV.e, Fig. 7"},
+         {"claim", "Pushing perpendicular to the long axis splits the swarm less than naive pushing (Alg. 1)."},
+         {"measured", measured},
+         {"values",
+          {{"window_s", t_end},
+           {"regather_fraction_naive", a[0]},
+           {"regather_fraction_perpendicular", b[0]},
+           {"mean_variance_naive_m2", a[1]},
+           {"mean_variance_perpendicular_m2", b[1]},
+           {"mean_engaged_naive", a[2]},
+           {"mean_engaged_perpendicular", b[2]}}},
+         {"seeds", {sn.value("seed", 0ULL), sp.value("seed", 0ULL)}},
+         {"runs", {"pose-naive", "pose"}},
+         {"verdict", verdict(b[0] < a[0])}});
   }
 
   // ---- §V: the kilobot rig's door, C = L/2 against C = L ----
@@ -422,32 +443,37 @@ nlohmann::json compute_claims(const std::string& runs_dir, const ClaimOptions& o
     const auto& half = turned["0.5"];
     const auto& tip = turned["1"];
     const MeanSd mh = mean_sd(half), mt = mean_sd(tip), eh = mean_sd(engaged["0.5"]), et = mean_sd(engaged["1"]);
-    const double half_min = *std::min_element(half.begin(), half.end()), half_max = *std::max_element(half.begin(), half.end());
-    const double tip_min = *std::min_element(tip.begin(), tip.end()), tip_max = *std::max_element(tip.begin(), tip.end());
+    const double half_min = *std::min_element(half.begin(), half.end()),
+                 half_max = *std::max_element(half.begin(), half.end());
+    const double tip_min = *std::min_element(tip.begin(), tip.end()),
+                 tip_max = *std::max_element(tip.begin(), tip.end());
     const bool agree = half_min > tip_max;
     std::string seed_list;
-    for (const auto& x : rseeds) seed_list += (seed_list.empty() ? "" : ", ") + std::to_string(x.get<unsigned long long>());
+    for (const auto& x : rseeds)
+      seed_list += (seed_list.empty() ? "" : ", ") + std::to_string(x.get<unsigned long long>());
     const std::string measured = fmt::format(
-        "How far the door turned in {:.0f} s, mean ± sd [min, max] over {} seeds ({}) each: C = L/2: {}° [{:.1f}, {:.1f}]; "
+        "How far the door turned in {:.0f} s, mean ± sd [min, max] over {} seeds ({}) each: C = L/2: {}° [{:.1f}, "
+        "{:.1f}]; "
         "C = L: {}° [{:.1f}, {:.1f}]. Robots touching the door (mean over the run): C = L/2: {}; C = L: {}. "
         "Verdict: agree when every C = L/2 trial turned the door further than every C = L trial.",
-        t_end, half.size(), seed_list, fmt_ms(mh, 1), half_min, half_max, fmt_ms(mt, 1), tip_min, tip_max, fmt_ms(eh, 1),
-        fmt_ms(et, 1));
-    claims.push_back({{"id", "rig_half_turns_door"},
-                      {"section", "§V, Figs. 10–11 (simulated rig)"},
-                      {"claim",
-                       "On the 97-kilobot rig, pushing the 91 cm door at C = L/2 turns it; at C = L the robots spread and flow "
-                       "past its end, and the door barely moves."},
-                      {"measured", measured},
-                      {"values",
-                       {{"duration_s", t_end},
-                        {"turned_deg_C_L2", json_ms(mh, half)},
-                        {"turned_deg_C_L", json_ms(mt, tip)},
-                        {"engaged_C_L2", json_ms(eh, engaged["0.5"])},
-                        {"engaged_C_L", json_ms(et, engaged["1"])}}},
-                      {"seeds", rseeds},
-                      {"runs", runs},
-                      {"verdict", verdict(agree)}});
+        t_end, half.size(), seed_list, fmt_ms(mh, 1), half_min, half_max, fmt_ms(mt, 1), tip_min, tip_max,
+        fmt_ms(eh, 1), fmt_ms(et, 1));
+    claims.push_back(
+        {{"id", "rig_half_turns_door"},
+         {"section", "§V, Figs. 10–11 (simulated rig)"},
+         {"claim",
+          "On the 97-kilobot rig, pushing the 91 cm door at C = L/2 turns it; at C = L the robots spread and flow "
+          "past its end, and the door barely moves."},
+         {"measured", measured},
+         {"values",
+          {{"duration_s", t_end},
+           {"turned_deg_C_L2", json_ms(mh, half)},
+           {"turned_deg_C_L", json_ms(mt, tip)},
+           {"engaged_C_L2", json_ms(eh, engaged["0.5"])},
+           {"engaged_C_L", json_ms(et, engaged["1"])}}},
+         {"seeds", rseeds},
+         {"runs", runs},
+         {"verdict", verdict(agree)}});
   }
 
   // ---- reference §7.4: orientation, time until θ is within 0.5° of the first target (+30°) ----
@@ -463,17 +489,23 @@ nlohmann::json compute_claims(const std::string& runs_dir, const ClaimOptions& o
     }
     const double lo = 91.0 / 60, hi = 144.0 / 60;
     const double measured = reached_s.value_or(tr.t_s.back());
-    reference.push_back({{"id", "orientation_first_target_s"},
-                         {"quantity", reached_s ? std::string("orientation: time until θ is within 0.5° of the first target (s)")
-                                                : fmt::format("orientation: time until θ is within 0.5° of the first target (s): not within {:.0f} s", tr.t_s.back())},
-                         {"original", hi},
-                         {"original_min", lo},
-                         {"original_max", hi},
-                         {"band", "this start position's original value (step 144); band: the originals' start positions y0 = 5, 8, 10 (steps 91-144)"},
-                         {"source", "reference §7.4"},
-                         {"measured", measured},
-                         {"run", name},
-                         {"verdict", reached_s && measured >= lo && measured <= hi ? "within" : "outside"}});
+    reference.push_back(
+        {{"id", "orientation_first_target_s"},
+         {"quantity",
+          reached_s
+              ? std::string("orientation: time until θ is within 0.5° of the first target (s)")
+              : fmt::format("orientation: time until θ is within 0.5° of the first target (s): not within {:.0f} s",
+                            tr.t_s.back())},
+         {"original", hi},
+         {"original_min", lo},
+         {"original_max", hi},
+         {"band",
+          "this start position's original value (step 144); band: the originals' start positions y0 = 5, 8, 10 (steps "
+          "91-144)"},
+         {"source", "reference §7.4"},
+         {"measured", measured},
+         {"run", name},
+         {"verdict", reached_s && measured >= lo && measured <= hi ? "within" : "outside"}});
   }
 
   // ---- reference §7.5: line following, the object's x at 20, 40 and 60 s ----
@@ -490,16 +522,17 @@ nlohmann::json compute_claims(const std::string& runs_dir, const ClaimOptions& o
       if (tr.t_s.back() < p.t_s - 1e-9) continue;  // the run is shorter (--quick)
       const std::size_t i = row_at(tr, p.t_s);
       const double lo = std::min(p.rerun_x, p.log_x), hi = std::max(p.rerun_x, p.log_x);
-      reference.push_back({{"id", fmt::format("line_x_{:.0f}s", p.t_s)},
-                           {"quantity", fmt::format("line following: object x at t = {:.1f} s (m)", tr.t_s[i])},
-                           {"original", p.log_x},
-                           {"original_min", lo},
-                           {"original_max", hi},
-                           {"band", "the original's console log (Linear.txt) and the re-run of its page at the same step"},
-                           {"source", "reference §7.5"},
-                           {"measured", tr.x_m[i]},
-                           {"run", name},
-                           {"verdict", tr.x_m[i] >= lo && tr.x_m[i] <= hi ? "within" : "outside"}});
+      reference.push_back(
+          {{"id", fmt::format("line_x_{:.0f}s", p.t_s)},
+           {"quantity", fmt::format("line following: object x at t = {:.1f} s (m)", tr.t_s[i])},
+           {"original", p.log_x},
+           {"original_min", lo},
+           {"original_max", hi},
+           {"band", "the original's console log (Linear.txt) and the re-run of its page at the same step"},
+           {"source", "reference §7.5"},
+           {"measured", tr.x_m[i]},
+           {"run", name},
+           {"verdict", tr.x_m[i] >= lo && tr.x_m[i] <= hi ? "within" : "outside"}});
     }
   }
 
@@ -518,17 +551,17 @@ nlohmann::json compute_claims(const std::string& runs_dir, const ClaimOptions& o
     for (const Band& b : kDoorBands.at(c.key)) {
       const std::size_t i = row_at(tr, b.t_s);
       const double a = tilt_deg(tr.theta_rad[i]);
-      reference.push_back(nlohmann::json{
-                           {"id", fmt::format("door_angle_{}s_c{}", b.t_s, c.key)},
-                           {"quantity", fmt::format("door, C = {}: angle at t = {:.1f} s (°)", c.label, tr.t_s[i])},
-                           {"original", b.median},
-                           {"original_min", b.lo},
-                           {"original_max", b.hi},
-                           {"band", "median [min, max] of 9 re-runs of the original with C shifted by up to 8e-12 m"},
-                           {"source", "reference §7.2"},
-                           {"measured", a},
-                           {"run", name},
-                           {"verdict", a >= b.lo && a <= b.hi ? "within" : "outside"}});
+      reference.push_back(
+          nlohmann::json{{"id", fmt::format("door_angle_{}s_c{}", b.t_s, c.key)},
+                         {"quantity", fmt::format("door, C = {}: angle at t = {:.1f} s (°)", c.label, tr.t_s[i])},
+                         {"original", b.median},
+                         {"original_min", b.lo},
+                         {"original_max", b.hi},
+                         {"band", "median [min, max] of 9 re-runs of the original with C shifted by up to 8e-12 m"},
+                         {"source", "reference §7.2"},
+                         {"measured", a},
+                         {"run", name},
+                         {"verdict", a >= b.lo && a <= b.hi ? "within" : "outside"}});
     }
   }
   return {{"quick", o.quick}, {"claims", claims}, {"reference", reference}};

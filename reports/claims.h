@@ -30,11 +30,11 @@ struct ClaimOptions {
 
 /// One run the claims need: written to RUNS_DIR/name/.
 struct ClaimRun {
-  std::string name;      ///< folder name, e.g. "door_noise_c0.625_s1"
-  Scenario scenario;     ///< resolved (overrides, duration and seed applied)
-  std::string summary;   ///< for the report: "door, C = 0.625 L, Brownian 20 N, seed 1"
+  std::string name;                    ///< folder name, e.g. "door_noise_c0.625_s1"
+  Scenario scenario;                   ///< resolved (overrides, duration and seed applied)
+  std::string summary;                 ///< for the report: "door, C = 0.625 L, Brownian 20 N, seed 1"
   std::vector<std::string> overrides;  ///< what was applied to the preset
-  bool video = false;    ///< the report renders this run's video (one per task)
+  bool video = false;                  ///< the report renders this run's video (one per task)
 };
 
 /// The runs the claims (and the report's contact sheets and videos) need. Throws gs::Error if

@@ -12,16 +12,16 @@ namespace gs::reports {
 
 namespace {
 
-const std::vector<RunTable>& tables_of(const FigureSpec& spec, const RunTables& all, const std::string& id,
-                                       long line, const std::string& key) {
+const std::vector<RunTable>& tables_of(const FigureSpec& spec, const RunTables& all, const std::string& id, long line,
+                                       const std::string& key) {
   auto it = all.find(id);
   if (it == all.end() || it->second.empty())
     input_error(spec.source, line, key, fmt::format("run '{}' has no results", id));
   return it->second;
 }
 
-std::vector<double> scaled(const FigureSpec& spec, const RunTable& t, const ColumnRef& c, std::size_t rows,
-                           long line, const std::string& key, const std::string& run) {
+std::vector<double> scaled(const FigureSpec& spec, const RunTable& t, const ColumnRef& c, std::size_t rows, long line,
+                           const std::string& key, const std::string& run) {
   const std::vector<double>& v = t.column(c.column);
   std::vector<double> out(rows);
   for (std::size_t i = 0; i < rows; ++i) {
@@ -53,20 +53,27 @@ double sweep_stat(const FigureSpec& spec, const SeriesSpec& s, const RunTable& t
     last = y[i];
   }
   if (s.stat == SweepStat::time_to)
-    input_error(spec.source, s.line, key + ".threshold",
-                fmt::format("run '{}' never reaches {} in the window (a longer run or a lower threshold?)", run, s.threshold));
+    input_error(
+        spec.source, s.line, key + ".threshold",
+        fmt::format("run '{}' never reaches {} in the window (a longer run or a lower threshold?)", run, s.threshold));
   if (n == 0) input_error(spec.source, s.line, key + ".from_s", fmt::format("run '{}' has no rows in the window", run));
   switch (s.stat) {
-    case SweepStat::final: return last;
-    case SweepStat::mean: return sum / n;
-    case SweepStat::max: return hi;
-    case SweepStat::min: return lo;
+    case SweepStat::final:
+      return last;
+    case SweepStat::mean:
+      return sum / n;
+    case SweepStat::max:
+      return hi;
+    case SweepStat::min:
+      return lo;
     case SweepStat::slope: {
       const double den = n * stt - st * st;
-      if (n < 2 || den <= 0) input_error(spec.source, s.line, key + ".stat", fmt::format("run '{}': a slope needs two times", run));
+      if (n < 2 || den <= 0)
+        input_error(spec.source, s.line, key + ".stat", fmt::format("run '{}': a slope needs two times", run));
       return (n * sty - st * sum) / den;
     }
-    case SweepStat::time_to: break;
+    case SweepStat::time_to:
+      break;
   }
   return NAN;
 }
@@ -110,9 +117,10 @@ void add_sweep_series(const FigureSpec& spec, const SeriesSpec& s, const RunTabl
 
 plot::Figure build_figure(const FigureSpec& spec, const RunTables& all) {
   if (spec.kind != FigureKind::plot)
-    throw Error(fmt::format("{}: figure '{}' is a contact sheet (kind = \"sheet\"), not a plot: it is drawn from saved runs "
-                            "with a GL context (reports/sheet_figure.h)",
-                            spec.source, spec.name));
+    throw Error(
+        fmt::format("{}: figure '{}' is a contact sheet (kind = \"sheet\"), not a plot: it is drawn from saved runs "
+                    "with a GL context (reports/sheet_figure.h)",
+                    spec.source, spec.name));
   plot::Figure fig;
   fig.title = spec.title;
   fig.share_x = spec.share_x;

@@ -202,10 +202,10 @@ seed_count = 2
   };
   // Rows 2..6 are in the window [0.2, 0.6].
   EXPECT_NEAR(point("final", 0).first, (6 + 18) / 2.0, 1e-9);
-  EXPECT_NEAR(point("mean", 1).first, 8, 1e-9);         // 2·(2+3+4+5+6)/5
+  EXPECT_NEAR(point("mean", 1).first, 8, 1e-9);  // 2·(2+3+4+5+6)/5
   EXPECT_NEAR(point("max", 1).first, 12, 1e-9);
   EXPECT_NEAR(point("min", 0).first, (2 + 6) / 2.0, 1e-9);
-  EXPECT_NEAR(point("slope", 0).first, (10 + 30) / 2.0, 1e-9);  // degrees per second
+  EXPECT_NEAR(point("slope", 0).first, (10 + 30) / 2.0, 1e-9);    // degrees per second
   EXPECT_NEAR(point("slope", 0).second, std::sqrt(200.0), 1e-9);  // sample sd of {10, 30}
   EXPECT_NEAR(point("slope", 1).second, 0, 1e-9);
   // time_to 1.5: seed 1 (tilt = i) at row 2 (t = 0.2), seed 2 (3i) at row 2 as well; 2i at row 2.
@@ -217,8 +217,9 @@ seed_count = 2
     build_figure(parse_figure_spec(t, "s.toml"), tables);
     ADD_FAILURE();
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "s.toml:11: field 'panel[1].series[1].threshold': run 'c[0]' never reaches 99 in the window "
-                           "(a longer run or a lower threshold?)");
+    EXPECT_STREQ(e.what(),
+                 "s.toml:11: field 'panel[1].series[1].threshold': run 'c[0]' never reaches 99 in the window "
+                 "(a longer run or a lower threshold?)");
   }
 }
 

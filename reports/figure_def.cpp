@@ -138,7 +138,8 @@ void check_column(const Reader& r, const toml::table& t, const char* key, const 
   }
 }
 
-void check_run(const Reader& r, const FigureSpec& f, const toml::table& t, const std::string& p, const std::string& id) {
+void check_run(const Reader& r, const FigureSpec& f, const toml::table& t, const std::string& p,
+               const std::string& id) {
   if (!f.find_run(id)) r.fail(t.get("run"), p + "run", fmt::format("no [[run]] has id '{}'", id));
 }
 
@@ -149,7 +150,8 @@ constexpr std::size_t kMaxSheetTimes = 64;
 /// An integer-valued number in [lo, hi] (TOML 3 or 3.0).
 int integer_in(const Reader& r, const toml::table& t, const char* key, const std::string& p, int def, int lo, int hi) {
   const double v = r.num(t, key, p, def);
-  if (v < lo || v > hi || v != std::floor(v)) r.fail(t.get(key), p + key, fmt::format("must be an integer in [{}, {}]", lo, hi));
+  if (v < lo || v > hi || v != std::floor(v))
+    r.fail(t.get(key), p + key, fmt::format("must be an integer in [{}, {}]", lo, hi));
   return static_cast<int>(v);
 }
 
@@ -161,13 +163,15 @@ std::vector<double> numbers_in(const Reader& r, const toml::table& t, const char
   if (!n) return out;
   const toml::array* a = n->as_array();
   if (!a) r.fail(n, p + key, fmt::format("must be an array of numbers {}", range));
-  if (a->size() > kMaxSheetTimes) r.fail(n, p + key, fmt::format("has {} entries; at most {}", a->size(), kMaxSheetTimes));
+  if (a->size() > kMaxSheetTimes)
+    r.fail(n, p + key, fmt::format("has {} entries; at most {}", a->size(), kMaxSheetTimes));
   for (const toml::node& e : *a) {
     double v;
     if (e.is_integer()) v = static_cast<double>(e.as_integer()->get());
     else if (e.is_floating_point()) v = e.as_floating_point()->get();
     else r.fail(&e, p + key, fmt::format("must be an array of numbers {}", range));
-    if (!std::isfinite(v) || v < lo || v > hi) r.fail(&e, p + key, fmt::format("{} is not a finite number {}", v, range));
+    if (!std::isfinite(v) || v < lo || v > hi)
+      r.fail(&e, p + key, fmt::format("{} is not a finite number {}", v, range));
     out.push_back(v);
   }
   return out;
@@ -179,7 +183,10 @@ void parse_sheet(const Reader& r, const toml::table& doc, const std::vector<cons
   if (!n->is_table()) r.fail(n, "sheet", "must be a table ([sheet])");
   const toml::table& t = *n->as_table();
   const std::string p = "sheet.";
-  r.known(t, {"tile_width_px", "tile_height_px", "times_s", "fractions", "round_s", "target_switches", "switch_min_gap", "row"}, p);
+  r.known(t,
+          {"tile_width_px", "tile_height_px", "times_s", "fractions", "round_s", "target_switches", "switch_min_gap",
+           "row"},
+          p);
   SheetSpec& s = f.sheet;
   s.line = r.line(t);
   s.tile_width_px = integer_in(r, t, "tile_width_px", p, s.tile_width_px, 16, int(kMaxTilePx));
@@ -195,9 +202,11 @@ void parse_sheet(const Reader& r, const toml::table& doc, const std::vector<cons
   if (t.get("switch_min_gap") && s.target_switches == 0)
     r.fail(t.get("switch_min_gap"), p + "switch_min_gap", "only used with target_switches > 0");
   const std::size_t times = s.times_s.size() + s.fractions.size() + static_cast<std::size_t>(s.target_switches);
-  if (times == 0) r.fail(&t, p + "times_s", "a sheet needs at least one time: give times_s, fractions or target_switches");
+  if (times == 0)
+    r.fail(&t, p + "times_s", "a sheet needs at least one time: give times_s, fractions or target_switches");
   if (times > kMaxSheetTimes)
-    r.fail(&t, p + "times_s", fmt::format("{} times (times_s, fractions and target_switches); at most {}", times, kMaxSheetTimes));
+    r.fail(&t, p + "times_s",
+           fmt::format("{} times (times_s, fractions and target_switches); at most {}", times, kMaxSheetTimes));
 
   auto rows = r.tables(t, "row", p);
   if (rows.empty()) r.fail(&t, p + "row", "at least one [[sheet.row]] is required");
@@ -216,7 +225,9 @@ void parse_sheet(const Reader& r, const toml::table& doc, const std::vector<cons
     // The sheet is one RGB image in memory: bound it before anything is rendered.
     const double w = double(times) * (s.tile_width_px + 8) + 8, h = double(s.rows.size()) * (s.tile_height_px + 8) + 8;
     if (w * h > kMaxSheetPixels)
-      r.fail(&rt, q + "run", fmt::format("the sheet would be {:.0f} x {:.0f} pixels, more than {:.0f} million", w, h, kMaxSheetPixels / 1e6));
+      r.fail(&rt, q + "run",
+             fmt::format("the sheet would be {:.0f} x {:.0f} pixels, more than {:.0f} million", w, h,
+                         kMaxSheetPixels / 1e6));
   }
   for (std::size_t i = 0; i < f.runs.size(); ++i)
     if (!used.count(f.runs[i].id))
@@ -235,20 +246,25 @@ FigureSpec parse_figure_spec(const std::string& text, const std::string& source)
   const toml::node* fig_node = doc.get("figure");
   if (!fig_node || !fig_node->is_table()) r.fail(&doc, "figure", "a [figure] table is required");
   const toml::table& ft = *fig_node->as_table();
-  r.known(ft, {"name", "kind", "title", "caption", "width_pt", "height_pt", "share_x", "quick_duration_s", "quick_seeds",
-              "section", "order"},
+  r.known(ft,
+          {"name", "kind", "title", "caption", "width_pt", "height_pt", "share_x", "quick_duration_s", "quick_seeds",
+           "section", "order"},
           "figure.");
   const std::string kind = r.str(ft, "kind", "figure.", "plot");
   if (kind == "sheet") f.kind = FigureKind::sheet;
-  else if (kind != "plot") r.fail(ft.get("kind"), "figure.kind", fmt::format("'{}' is neither \"plot\" nor \"sheet\"", kind));
+  else if (kind != "plot")
+    r.fail(ft.get("kind"), "figure.kind", fmt::format("'{}' is neither \"plot\" nor \"sheet\"", kind));
   const bool sheet = f.kind == FigureKind::sheet;
   if (sheet) {
     // Keys that only mean something for a plot are refused, not ignored.
     for (const char* k : {"width_pt", "height_pt", "share_x", "quick_seeds"})
-      if (ft.get(k)) r.fail(ft.get(k), std::string("figure.") + k, "a contact sheet (kind = \"sheet\") does not take this key; plots only");
+      if (ft.get(k))
+        r.fail(ft.get(k), std::string("figure.") + k,
+               "a contact sheet (kind = \"sheet\") does not take this key; plots only");
     for (const char* k : {"sweep", "panel"})
       if (doc.get(k))
-        r.fail(doc.get(k), k, fmt::format("a contact sheet (kind = \"sheet\") has no [[{}]]s; its frames are given by [sheet]", k));
+        r.fail(doc.get(k), k,
+               fmt::format("a contact sheet (kind = \"sheet\") has no [[{}]]s; its frames are given by [sheet]", k));
   } else if (doc.get("sheet")) {
     r.fail(doc.get("sheet"), "sheet", "only a contact sheet (figure.kind = \"sheet\") takes a [sheet] table");
   }
@@ -276,7 +292,8 @@ FigureSpec parse_figure_spec(const std::string& text, const std::string& source)
   // Runs, and the runs of sweeps.
   std::set<std::string> ids;
   auto read_seeds = [&](const toml::table& t, const std::string& p, std::vector<unsigned long long>& seeds) {
-    if (t.get("seeds") && t.get("seed_count")) r.fail(t.get("seed_count"), p + "seed_count", "give seeds or seed_count, not both");
+    if (t.get("seeds") && t.get("seed_count"))
+      r.fail(t.get("seed_count"), p + "seed_count", "give seeds or seed_count, not both");
     if (const toml::node* n = t.get("seeds")) {
       const toml::array* a = n->as_array();
       if (!a || a->empty()) r.fail(n, p + "seeds", "must be a non-empty array of non-negative integers");
@@ -287,7 +304,8 @@ FigureSpec parse_figure_spec(const std::string& text, const std::string& source)
     }
     if (t.get("seed_count")) {
       double n = r.num(t, "seed_count", p, 0);
-      if (n < 1 || n > 10000 || n != std::floor(n)) r.fail(t.get("seed_count"), p + "seed_count", "must be an integer in [1, 10000]");
+      if (n < 1 || n > 10000 || n != std::floor(n))
+        r.fail(t.get("seed_count"), p + "seed_count", "must be an integer in [1, 10000]");
       for (int k = 1; k <= static_cast<int>(n); ++k) seeds.push_back(static_cast<unsigned long long>(k));
     }
   };
@@ -353,7 +371,8 @@ FigureSpec parse_figure_spec(const std::string& text, const std::string& source)
     if (!va || va->empty()) r.fail(vn ? vn : &t, p + "values", "must be a non-empty array of numbers");
     for (const toml::node& e : *va) {
       if (e.is_integer()) w.values.push_back(static_cast<double>(e.as_integer()->get()));
-      else if (e.is_floating_point() && std::isfinite(e.as_floating_point()->get())) w.values.push_back(e.as_floating_point()->get());
+      else if (e.is_floating_point() && std::isfinite(e.as_floating_point()->get()))
+        w.values.push_back(e.as_floating_point()->get());
       else r.fail(&e, p + "values", "must be finite numbers");
     }
     read_overrides(t, p, base.overrides);
@@ -385,8 +404,9 @@ FigureSpec parse_figure_spec(const std::string& text, const std::string& source)
   for (std::size_t i = 0; i < panels.size(); ++i) {
     const toml::table& t = *panels[i];
     const std::string p = fmt::format("panel[{}].", i + 1);
-    r.known(t, {"title", "x_label", "y_label", "x_csv", "y_csv", "x_min", "x_max", "y_min", "y_max", "legend", "grid",
-                "series", "span", "hline", "vline"},
+    r.known(t,
+            {"title", "x_label", "y_label", "x_csv", "y_csv", "x_min", "x_max", "y_min", "y_max", "legend", "grid",
+             "series", "span", "hline", "vline"},
             p);
     PanelSpec ps;
     ps.title = r.str(t, "title", p);
@@ -398,8 +418,10 @@ FigureSpec parse_figure_spec(const std::string& text, const std::string& source)
     ps.x_max = r.opt_num(t, "x_max", p);
     ps.y_min = r.opt_num(t, "y_min", p);
     ps.y_max = r.opt_num(t, "y_max", p);
-    if (ps.x_min && ps.x_max && !(*ps.x_min < *ps.x_max)) r.fail(t.get("x_max"), p + "x_max", "must be greater than x_min");
-    if (ps.y_min && ps.y_max && !(*ps.y_min < *ps.y_max)) r.fail(t.get("y_max"), p + "y_max", "must be greater than y_min");
+    if (ps.x_min && ps.x_max && !(*ps.x_min < *ps.x_max))
+      r.fail(t.get("x_max"), p + "x_max", "must be greater than x_min");
+    if (ps.y_min && ps.y_max && !(*ps.y_min < *ps.y_max))
+      r.fail(t.get("y_max"), p + "y_max", "must be greater than y_min");
     if (auto l = r.parsed(t, "legend", p, plot::parse_legend_position)) ps.legend = *l;
     ps.grid = r.boolean(t, "grid", p, false);
 
@@ -407,19 +429,21 @@ FigureSpec parse_figure_spec(const std::string& text, const std::string& source)
     for (std::size_t k = 0; k < series.size(); ++k) {
       const toml::table& st = *series[k];
       const std::string q = fmt::format("{}series[{}].", p, k + 1);
-      r.known(st, {"run", "sweep", "x", "y", "x_scale", "x_offset", "y_scale", "y_offset", "label", "color", "width",
-                   "dash", "kind", "marker", "size", "band", "band_color", "stat", "from_s", "to_s", "threshold"},
+      r.known(st, {"run",      "sweep", "x",          "y",     "x_scale", "x_offset", "y_scale",
+                   "y_offset", "label", "color",      "width", "dash",    "kind",     "marker",
+                   "size",     "band",  "band_color", "stat",  "from_s",  "to_s",     "threshold"},
               q);
       SeriesSpec s;
       s.line = r.line(st);
       if (st.get("run") && st.get("sweep")) r.fail(st.get("sweep"), q + "sweep", "give run or sweep, not both");
       if (st.get("sweep")) {
         s.sweep = r.str(st, "sweep", q);
-        if (!f.find_sweep(s.sweep)) r.fail(st.get("sweep"), q + "sweep", fmt::format("no [[sweep]] has id '{}'", s.sweep));
+        if (!f.find_sweep(s.sweep))
+          r.fail(st.get("sweep"), q + "sweep", fmt::format("no [[sweep]] has id '{}'", s.sweep));
         if (st.get("x")) r.fail(st.get("x"), q + "x", "a sweep series plots against its parameter; x is not used");
         std::string stat = r.str(st, "stat", q, "final");
         static const std::pair<const char*, SweepStat> kStats[] = {
-            {"final", SweepStat::final}, {"mean", SweepStat::mean}, {"max", SweepStat::max},
+            {"final", SweepStat::final}, {"mean", SweepStat::mean},   {"max", SweepStat::max},
             {"min", SweepStat::min},     {"slope", SweepStat::slope}, {"time_to", SweepStat::time_to}};
         bool found = false;
         for (const auto& [name, v] : kStats)
@@ -428,7 +452,8 @@ FigureSpec parse_figure_spec(const std::string& text, const std::string& source)
             found = true;
           }
         if (!found)
-          r.fail(st.get("stat"), q + "stat", fmt::format("'{}' is not one of final, mean, max, min, slope, time_to", stat));
+          r.fail(st.get("stat"), q + "stat",
+                 fmt::format("'{}' is not one of final, mean, max, min, slope, time_to", stat));
         s.from_s = r.num(st, "from_s", q, s.from_s);
         s.to_s = r.num(st, "to_s", q, s.to_s);
         if (!(s.from_s < s.to_s)) r.fail(st.get("to_s"), q + "to_s", "must be greater than from_s");

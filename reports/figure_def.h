@@ -181,11 +181,11 @@ struct FigureSpec {
   int quick_seeds = 2;
   std::string section = "beyond";  ///< report page section: "paper" or "beyond"
   double order = 0;                ///< place within the section (the paper's figure number)
-  std::vector<RunSpec> runs;      ///< [[run]]s and the runs that [[sweep]]s expand into
+  std::vector<RunSpec> runs;       ///< [[run]]s and the runs that [[sweep]]s expand into
   std::vector<SweepSpec> sweeps;
   std::vector<PanelSpec> panels;  ///< plots only
   SheetSpec sheet;                ///< sheets only
-  std::string source;  ///< file name (or "builtin:NAME") for error messages
+  std::string source;             ///< file name (or "builtin:NAME") for error messages
 
   const RunSpec* find_run(const std::string& id) const;
   const SweepSpec* find_sweep(const std::string& id) const;

@@ -99,13 +99,19 @@ TEST(FigureSpec, ErrorsNameFileLineAndKey) {
   EXPECT_EQ(error_of(replaced(kGood, "  run = \"a\"", "  run = \"zz\"")),
             "fig.toml:24: field 'panel[1].series[1].run': no [[run]] has id 'zz'");
   std::string e = error_of(replaced(kGood, "y = \"tilt_deg\"", "y = \"tilt\""));
-  EXPECT_NE(e.find("fig.toml:25: field 'panel[1].series[1].y': unknown column 'tilt' (columns: step, t_s,"), std::string::npos) << e;
+  EXPECT_NE(e.find("fig.toml:25: field 'panel[1].series[1].y': unknown column 'tilt' (columns: step, t_s,"),
+            std::string::npos)
+      << e;
   e = error_of(replaced(kGood, "color = \"#ff0000\"", "color = \"purplish\""));
   EXPECT_NE(e.find("fig.toml:29: field 'panel[1].series[1].color': colour 'purplish' is not"), std::string::npos) << e;
-  EXPECT_EQ(error_of(replaced(kGood, "x_max = 30", "x_max = -1")), "fig.toml:21: field 'panel[1].x_max': must be greater than x_min");
-  EXPECT_EQ(error_of(replaced(kGood, "id = \"b\"", "id = \"a\"")), "fig.toml:13: field 'run[2].id': id 'a' is used twice");
-  EXPECT_EQ(error_of(replaced(kGood, "seeds = [7, 9]", "seeds = [7, -9]")), "fig.toml:15: field 'run[2].seeds': must be non-negative integers");
-  EXPECT_EQ(error_of(replaced(kGood, "width = 2", "width = \"wide\"")), "fig.toml:30: field 'panel[1].series[1].width': must be a number");
+  EXPECT_EQ(error_of(replaced(kGood, "x_max = 30", "x_max = -1")),
+            "fig.toml:21: field 'panel[1].x_max': must be greater than x_min");
+  EXPECT_EQ(error_of(replaced(kGood, "id = \"b\"", "id = \"a\"")),
+            "fig.toml:13: field 'run[2].id': id 'a' is used twice");
+  EXPECT_EQ(error_of(replaced(kGood, "seeds = [7, 9]", "seeds = [7, -9]")),
+            "fig.toml:15: field 'run[2].seeds': must be non-negative integers");
+  EXPECT_EQ(error_of(replaced(kGood, "width = 2", "width = \"wide\"")),
+            "fig.toml:30: field 'panel[1].series[1].width': must be a number");
   EXPECT_EQ(error_of(replaced(kGood, "legend = \"upper-left\"", "legend = \"top\"")).substr(0, 41),
             "fig.toml:22: field 'panel[1].legend': leg");
   EXPECT_EQ(error_of(replaced(kGood, "overrides = [\"controller.C=0.5\"]", "overrides = [\"controller.C\"]")),
@@ -118,8 +124,8 @@ TEST(FigureSpec, PageSectionAndOrder) {
   const FigureSpec plain = parse_figure_spec(kGood, "fig.toml");
   EXPECT_EQ(plain.section, "beyond");  // the default: a new definition lands beyond the paper
   EXPECT_EQ(plain.order, 0);
-  const FigureSpec f = parse_figure_spec(replaced(kGood, "title = \"Door\"", "title = \"Door\"\nsection = \"paper\"\norder = 11"),
-                                         "fig.toml");
+  const FigureSpec f = parse_figure_spec(
+      replaced(kGood, "title = \"Door\"", "title = \"Door\"\nsection = \"paper\"\norder = 11"), "fig.toml");
   EXPECT_EQ(f.section, "paper");
   EXPECT_EQ(f.order, 11);
   EXPECT_EQ(error_of(replaced(kGood, "title = \"Door\"", "title = \"Door\"\nsection = \"appendix\"")),
@@ -138,10 +144,13 @@ TEST(FigureSpec, PageSectionAndOrder) {
 TEST(FigureSpec, StructuralErrors) {
   std::string e = error_of("[figure\nname = 1");
   EXPECT_EQ(e.substr(0, 11), "fig.toml:1:") << e;
-  EXPECT_NE(error_of("[[run]]\nid = \"a\"\nscenario = \"door\"\n").find("a [figure] table is required"), std::string::npos);
-  EXPECT_NE(error_of("[figure]\nname = \"x\"\n").find("field 'run': at least one [[run]] or [[sweep]] is required"), std::string::npos);
-  EXPECT_NE(error_of("[figure]\nname = \"x\"\n[[run]]\nid = \"a\"\nscenario = \"door\"\n").find("at least one [[panel]]"),
+  EXPECT_NE(error_of("[[run]]\nid = \"a\"\nscenario = \"door\"\n").find("a [figure] table is required"),
             std::string::npos);
+  EXPECT_NE(error_of("[figure]\nname = \"x\"\n").find("field 'run': at least one [[run]] or [[sweep]] is required"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of("[figure]\nname = \"x\"\n[[run]]\nid = \"a\"\nscenario = \"door\"\n").find("at least one [[panel]]"),
+      std::string::npos);
   EXPECT_NE(error_of("[figure]\nname = \"x\"\n[[run]]\nid = \"a\"\n").find("field 'run[1].scenario': is required"),
             std::string::npos);
   EXPECT_NE(error_of("[figure]\nname = \"x\"\n[extra]\n").find("field 'extra': unknown key"), std::string::npos);
@@ -218,13 +227,19 @@ TEST(FigureSpec, SweepErrors) {
     }
     return std::string("(no error)");
   };
-  auto rep = [](std::string s, const std::string& a, const std::string& b) { return s.replace(s.find(a), a.size(), b); };
+  auto rep = [](std::string s, const std::string& a, const std::string& b) {
+    return s.replace(s.find(a), a.size(), b);
+  };
   EXPECT_EQ(err(rep(kSweep, "stat = \"slope\"", "stat = \"median\"")),
             "s.toml:14: field 'panel[1].series[1].stat': 'median' is not one of final, mean, max, min, slope, time_to");
-  EXPECT_EQ(err(rep(kSweep, "sweep = \"c\"", "sweep = \"d\"")), "s.toml:12: field 'panel[1].series[1].sweep': no [[sweep]] has id 'd'");
-  EXPECT_EQ(err(rep(kSweep, "values = [0.5, 1]", "values = []")), "s.toml:8: field 'sweep[1].values': must be a non-empty array of numbers");
-  EXPECT_EQ(err(rep(kSweep, "values = [0.5, 1]", "values = [0.5, \"x\"]")), "s.toml:8: field 'sweep[1].values': must be finite numbers");
-  EXPECT_EQ(err(rep(kSweep, "to_s = 7", "to_s = 1")), "s.toml:16: field 'panel[1].series[1].to_s': must be greater than from_s");
+  EXPECT_EQ(err(rep(kSweep, "sweep = \"c\"", "sweep = \"d\"")),
+            "s.toml:12: field 'panel[1].series[1].sweep': no [[sweep]] has id 'd'");
+  EXPECT_EQ(err(rep(kSweep, "values = [0.5, 1]", "values = []")),
+            "s.toml:8: field 'sweep[1].values': must be a non-empty array of numbers");
+  EXPECT_EQ(err(rep(kSweep, "values = [0.5, 1]", "values = [0.5, \"x\"]")),
+            "s.toml:8: field 'sweep[1].values': must be finite numbers");
+  EXPECT_EQ(err(rep(kSweep, "to_s = 7", "to_s = 1")),
+            "s.toml:16: field 'panel[1].series[1].to_s': must be greater than from_s");
   EXPECT_EQ(err(rep(kSweep, "stat = \"slope\"", "stat = \"time_to\"")),
             "s.toml:11: field 'panel[1].series[1].threshold': stat = \"time_to\" needs a threshold");
   EXPECT_EQ(err(rep(kSweep, "  y = \"tilt_deg\"", "  x = \"t_s\"\n  y = \"tilt_deg\"")),

@@ -70,13 +70,13 @@ std::vector<FigureJob> figure_jobs(const FigureSpec& spec, bool quick) {
     try {
       base = load_scenario(run.scenario, run.overrides);
     } catch (const Error& e) {
-      input_error(spec.source, run.line, fmt::format("run[{}]", i + 1),
-                  fmt::format("run '{}': {}", run.id, e.what()));
+      input_error(spec.source, run.line, fmt::format("run[{}]", i + 1), fmt::format("run '{}': {}", run.id, e.what()));
     }
     if (quick) base.run.duration_s = std::min(base.run.duration_s, spec.quick_duration_s);
     std::vector<unsigned long long> seeds = run.seeds;
     if (seeds.empty()) seeds.push_back(base.run.seed);
-    if (quick && seeds.size() > static_cast<std::size_t>(spec.quick_seeds)) seeds.resize(static_cast<std::size_t>(spec.quick_seeds));
+    if (quick && seeds.size() > static_cast<std::size_t>(spec.quick_seeds))
+      seeds.resize(static_cast<std::size_t>(spec.quick_seeds));
     for (std::size_t k = 0; k < seeds.size(); ++k) {
       FigureJob job{run.id, k, base};
       job.scenario.run.seed = seeds[k];

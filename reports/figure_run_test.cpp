@@ -117,7 +117,8 @@ overrides = ["CVAL"]
     t.replace(t.find("CVAL"), 4, c);
     return parse_figure_spec(t, name + ".toml");
   };
-  const std::string dir = (std::filesystem::temp_directory_path() / ("gs_figures_" + std::to_string(::getpid()))).string();
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / ("gs_figures_" + std::to_string(::getpid()))).string();
   FigureRunOptions opt{true, 2, true};
   std::vector<FigureSpec> specs = {spec("one", "controller.C=0.5"), spec("two", "object.theta_rad=1.4")};
   std::vector<std::string> files = render_figures(specs, dir, opt);

@@ -81,7 +81,8 @@ struct PageSheet {
   std::vector<std::string> run_dirs;  ///< parallel to spec->runs
 };
 
-GlOutputs render_gl_outputs(const ReportOptions& o, const std::vector<ClaimRun>& runs, const std::vector<PageSheet>& sheets) {
+GlOutputs render_gl_outputs(const ReportOptions& o, const std::vector<ClaimRun>& runs,
+                            const std::vector<PageSheet>& sheets) {
   GlOutputs out;
   std::unique_ptr<render::Renderer> renderer;
   try {
@@ -90,7 +91,8 @@ GlOutputs render_gl_outputs(const ReportOptions& o, const std::vector<ClaimRun>&
   } catch (const Error& e) {
     std::string names;
     for (const PageSheet& s : sheets) names += (names.empty() ? "" : ", ") + s.spec->name;
-    out.notes.push_back(fmt::format("Contact sheets ({}) and videos were skipped: no OpenGL context could be made ({}).", names, e.what()));
+    out.notes.push_back(fmt::format(
+        "Contact sheets ({}) and videos were skipped: no OpenGL context could be made ({}).", names, e.what()));
     return out;
   }
   const std::string runs_dir = o.out_dir + "/runs", fig_dir = o.out_dir + "/figures", vid_dir = o.out_dir + "/videos";
@@ -175,13 +177,15 @@ std::string list_overrides(const std::vector<std::string>& v) {
 std::string seeds_text(const FigureSpec& spec, const RunSpec& run, bool quick) {
   std::vector<unsigned long long> seeds = run.seeds;
   if (seeds.empty()) return std::to_string(load_scenario(run.scenario, run.overrides).run.seed) + " (the scenario's)";
-  if (quick && seeds.size() > static_cast<std::size_t>(spec.quick_seeds)) seeds.resize(static_cast<std::size_t>(spec.quick_seeds));
+  if (quick && seeds.size() > static_cast<std::size_t>(spec.quick_seeds))
+    seeds.resize(static_cast<std::size_t>(spec.quick_seeds));
   std::string s;
   for (auto x : seeds) s += (s.empty() ? "" : ", ") + std::to_string(x);
   return s;
 }
 
-const char* kStyle = R"(body{font-family:"DejaVu Sans",sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}
+const char* kStyle =
+    R"(body{font-family:"DejaVu Sans",sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}
 figure{margin:1.5em 0;border-top:1px solid #ccc;padding-top:1em}img{max-width:100%;height:auto}
 table{border-collapse:collapse;margin:1em 0;font-size:0.9em}td,th{border:1px solid #bbb;padding:0.3em 0.5em;vertical-align:top;text-align:left}
 th{background:#eee}.agree,.within{background:#d8f5d0}.disagree,.outside{background:#f8d4d0}
@@ -201,11 +205,20 @@ std::string html_escape(const std::string& text) {
   o.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
     }
   }
   return o;
@@ -331,18 +344,27 @@ ReportResult write_report(const ReportOptions& o) {
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::string h;
   auto add = [&](const std::string& s) { h += s; };
-  add("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>globalswarm: figure report</title>\n<style>");
+  add("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>globalswarm: figure "
+      "report</title>\n<style>");
   add(kStyle);
-  add("</style></head><body>\n<h1>globalswarm: the figures of Shahrokhi &amp; Becker (CASE 2016) from fresh simulations</h1>\n");
+  add("</style></head><body>\n<h1>globalswarm: the figures of Shahrokhi &amp; Becker (CASE 2016) from fresh "
+      "simulations</h1>\n");
   std::string stages;
-  for (const auto& [name, sec] : result.stages_s) stages += fmt::format("{}{} {:.1f} s", stages.empty() ? "" : ", ", name, sec);
-  add(fmt::format("<p>globalswarm {}{}. {} simulations ({} jobs in parallel) and the pictures took {:.0f} s of wall time ({}). "
-                  "Time axes are simulated seconds (the paper's are the browser's wall clock, about 3.3–3.9 × simulated time).</p>\n",
-                  html_escape(kVersion), o.quick ? ", <b>quick mode</b> (fewer seeds, shorter runs and videos: numbers differ from a full report)" : "",
-                  jobs.size(), o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())), wall_s, stages));
+  for (const auto& [name, sec] : result.stages_s)
+    stages += fmt::format("{}{} {:.1f} s", stages.empty() ? "" : ", ", name, sec);
+  add(fmt::format(
+      "<p>globalswarm {}{}. {} simulations ({} jobs in parallel) and the pictures took {:.0f} s of wall time ({}). "
+      "Time axes are simulated seconds (the paper's are the browser's wall clock, about 3.3–3.9 × simulated "
+      "time).</p>\n",
+      html_escape(kVersion),
+      o.quick ? ", <b>quick mode</b> (fewer seeds, shorter runs and videos: numbers differ from a full report)" : "",
+      jobs.size(), o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())), wall_s,
+      stages));
   for (const auto& n : result.notes) add("<p class=\"note\">" + html_escape(n) + "</p>\n");
-  add("<p>Contents: <a href=\"#figures\">figures</a> · <a href=\"#claims\">claims</a> · <a href=\"#videos\">videos</a> · "
-      "<a href=\"#parameters\">parameters and seeds</a> · <a href=\"#discrepancies\">paper, original code and globalswarm</a> · "
+  add("<p>Contents: <a href=\"#figures\">figures</a> · <a href=\"#claims\">claims</a> · <a href=\"#videos\">videos</a> "
+      "· "
+      "<a href=\"#parameters\">parameters and seeds</a> · <a href=\"#discrepancies\">paper, original code and "
+      "globalswarm</a> · "
       "<a href=\"#versions\">software</a> · <a href=\"claims.json\">claims.json</a></p>\n");
 
   add("<h2 id=\"figures\">Figures</h2>\n");
@@ -356,26 +378,36 @@ ReportResult write_report(const ReportOptions& o) {
     }
     if (s.kind == FigureKind::sheet) {
       if (gl.sheets_made.count(s.name))
-        add(fmt::format("<figure id=\"{0}\"><img src=\"figures/{0}.png\" alt=\"{1}\"><figcaption><b>{1}</b> {2} Runs: <a href=\"runs/\">runs/</a>.</figcaption></figure>\n",
+        add(
+            fmt::format("<figure id=\"{0}\"><img src=\"figures/{0}.png\" alt=\"{1}\"><figcaption><b>{1}</b> {2} Runs: "
+                        "<a href=\"runs/\">runs/</a>.</figcaption></figure>\n",
                         s.name, html_escape(s.title), html_escape(s.caption)));
       else
-        add(fmt::format("<figure id=\"{0}\"><p class=\"note\"><b>{1}</b>: not rendered (no OpenGL context; see the note above).</p></figure>\n",
+        add(
+            fmt::format("<figure id=\"{0}\"><p class=\"note\"><b>{1}</b>: not rendered (no OpenGL context; see the "
+                        "note above).</p></figure>\n",
                         s.name, html_escape(s.title)));
       continue;
     }
-    add(fmt::format("<figure id=\"{0}\"><img src=\"figures/{0}.png\" alt=\"{1}\"><figcaption><b>{1}</b> {2} "
-                    "Files: <a href=\"figures/{0}.svg\">SVG</a>, <a href=\"figures/{0}.pdf\">PDF</a>, <a href=\"figures/{0}.csv\">CSV</a>.",
+    add(
+        fmt::format("<figure id=\"{0}\"><img src=\"figures/{0}.png\" alt=\"{1}\"><figcaption><b>{1}</b> {2} "
+                    "Files: <a href=\"figures/{0}.svg\">SVG</a>, <a href=\"figures/{0}.pdf\">PDF</a>, <a "
+                    "href=\"figures/{0}.csv\">CSV</a>.",
                     s.name, html_escape(s.title), html_escape(s.caption)));
     add("<table><tr><th>run</th><th>scenario</th><th>overrides</th><th>seeds</th></tr>");
     for (const RunSpec& r : s.runs)
-      add(fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>", html_escape(r.id), html_escape(r.scenario),
-                      html_escape(list_overrides(r.overrides)) + (o.quick ? fmt::format(" (quick: at most {} s)", s.quick_duration_s) : ""),
+      add(fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>", html_escape(r.id),
+                      html_escape(r.scenario),
+                      html_escape(list_overrides(r.overrides)) +
+                          (o.quick ? fmt::format(" (quick: at most {} s)", s.quick_duration_s) : ""),
                       html_escape(seeds_text(s, r, o.quick))));
     add("</table></figcaption></figure>\n");
   }
 
-  add("<h2 id=\"claims\">Claims of the paper against the runs</h2>\n<p>Every cell below is computed from the runs under "
-      "<a href=\"runs/\">runs/</a> (their trajectory.csv and summary.json); the same numbers are in <a href=\"claims.json\">claims.json</a>.</p>\n");
+  add("<h2 id=\"claims\">Claims of the paper against the runs</h2>\n<p>Every cell below is computed from the runs "
+      "under "
+      "<a href=\"runs/\">runs/</a> (their trajectory.csv and summary.json); the same numbers are in <a "
+      "href=\"claims.json\">claims.json</a>.</p>\n");
   add("<table><tr><th>claim (paper)</th><th>section</th><th>measured</th><th>verdict</th></tr>\n");
   for (const auto& c : claims["claims"]) {
     std::string runs_cell;
@@ -388,13 +420,17 @@ ReportResult write_report(const ReportOptions& o) {
                     html_escape(c["claim"].get<std::string>()), html_escape(c["section"].get<std::string>()),
                     html_escape(c["measured"].get<std::string>()), runs_cell, v, v));
   }
-  add("</table>\n<h3>Against the reference's re-run of the original code</h3>\n<table><tr><th>quantity</th><th>original</th><th>band [min, max]</th><th>measured</th><th>verdict</th><th>source</th></tr>\n");
+  add("</table>\n<h3>Against the reference's re-run of the original "
+      "code</h3>\n<table><tr><th>quantity</th><th>original</th><th>band [min, "
+      "max]</th><th>measured</th><th>verdict</th><th>source</th></tr>\n");
   for (const auto& r : claims["reference"]) {
     const std::string v = r["verdict"].get<std::string>();
-    add(fmt::format("<tr><td>{}</td><td>{:.2f}</td><td>[{:.2f}, {:.2f}]<br><small>{}</small></td><td>{:.2f}<br><small><a href=\"runs/{}/trajectory.csv\">run</a></small></td><td class=\"{}\">{}</td><td>{}</td></tr>\n",
-                    html_escape(r["quantity"].get<std::string>()), r["original"].get<double>(), r["original_min"].get<double>(),
-                    r["original_max"].get<double>(), html_escape(r["band"].get<std::string>()), r["measured"].get<double>(),
-                    html_escape(r["run"].get<std::string>()), v, v, html_escape(r["source"].get<std::string>())));
+    add(fmt::format(
+        "<tr><td>{}</td><td>{:.2f}</td><td>[{:.2f}, {:.2f}]<br><small>{}</small></td><td>{:.2f}<br><small><a "
+        "href=\"runs/{}/trajectory.csv\">run</a></small></td><td class=\"{}\">{}</td><td>{}</td></tr>\n",
+        html_escape(r["quantity"].get<std::string>()), r["original"].get<double>(), r["original_min"].get<double>(),
+        r["original_max"].get<double>(), html_escape(r["band"].get<std::string>()), r["measured"].get<double>(),
+        html_escape(r["run"].get<std::string>()), v, v, html_escape(r["source"].get<std::string>())));
   }
   add("</table>\n");
 
@@ -402,23 +438,35 @@ ReportResult write_report(const ReportOptions& o) {
   if (gl.videos_made.empty()) add("<p class=\"note\">No videos: see the note at the top.</p>\n");
   for (const ClaimRun& c : claim_list)
     if (gl.videos_made.count(c.name))
-      add(fmt::format("<figure><video controls preload=\"none\" width=\"640\" height=\"360\" src=\"videos/{0}.mp4\"></video>"
-                      "<figcaption>{1} (first {2:.0f} s simulated, twice real time): <a href=\"videos/{0}.mp4\">videos/{0}.mp4</a></figcaption></figure>\n",
-                      c.name, html_escape(c.summary), o.quick ? 8.0 : 45.0));
+      add(fmt::format(
+          "<figure><video controls preload=\"none\" width=\"640\" height=\"360\" src=\"videos/{0}.mp4\"></video>"
+          "<figcaption>{1} (first {2:.0f} s simulated, twice real time): <a "
+          "href=\"videos/{0}.mp4\">videos/{0}.mp4</a></figcaption></figure>\n",
+          c.name, html_escape(c.summary), o.quick ? 8.0 : 45.0));
 
-  add("<h2 id=\"parameters\">Parameters and seeds</h2>\n<p>The runs of the claims, sheets and videos (each folder holds the fully resolved "
-      "scenario.toml, which <code>globalswarm run DIR/scenario.toml</code> reproduces). The figures' runs are listed under each figure: "
-      "a preset with the overrides shown.</p>\n<table><tr><th>run</th><th>scenario</th><th>overrides</th><th>seed</th><th>duration (s)</th><th>files</th></tr>\n");
+  add("<h2 id=\"parameters\">Parameters and seeds</h2>\n<p>The runs of the claims, sheets and videos (each folder "
+      "holds the fully resolved "
+      "scenario.toml, which <code>globalswarm run DIR/scenario.toml</code> reproduces). The figures' runs are listed "
+      "under each figure: "
+      "a preset with the overrides "
+      "shown.</p>\n<table><tr><th>run</th><th>scenario</th><th>overrides</th><th>seed</th><th>duration "
+      "(s)</th><th>files</th></tr>\n");
   for (const ClaimRun& c : claim_list)
-    add(fmt::format("<tr><td>{0}</td><td>{1}</td><td>{2}</td><td>{3}</td><td>{4:g}</td><td><a href=\"runs/{0}/scenario.toml\">scenario.toml</a>, "
-                    "<a href=\"runs/{0}/summary.json\">summary.json</a>, <a href=\"runs/{0}/trajectory.csv\">trajectory.csv</a></td></tr>\n",
-                    html_escape(c.name), html_escape(c.scenario.name), html_escape(list_overrides(c.overrides)), c.scenario.run.seed,
-                    c.scenario.run.duration_s));
+    add(
+        fmt::format("<tr><td>{0}</td><td>{1}</td><td>{2}</td><td>{3}</td><td>{4:g}</td><td><a "
+                    "href=\"runs/{0}/scenario.toml\">scenario.toml</a>, "
+                    "<a href=\"runs/{0}/summary.json\">summary.json</a>, <a "
+                    "href=\"runs/{0}/trajectory.csv\">trajectory.csv</a></td></tr>\n",
+                    html_escape(c.name), html_escape(c.scenario.name), html_escape(list_overrides(c.overrides)),
+                    c.scenario.run.seed, c.scenario.run.duration_s));
   for (const SheetOnlyRun& r : sheet_only_runs)
-    add(fmt::format("<tr><td>{0}</td><td>{1}</td><td>{2}</td><td>{3}</td><td>{4:g}</td><td><a href=\"runs/{0}/scenario.toml\">scenario.toml</a>, "
-                    "<a href=\"runs/{0}/summary.json\">summary.json</a>, <a href=\"runs/{0}/trajectory.csv\">trajectory.csv</a></td></tr>\n",
-                    html_escape(r.name), html_escape(r.scenario.name), html_escape(list_overrides(r.overrides)), r.scenario.run.seed,
-                    r.scenario.run.duration_s));
+    add(
+        fmt::format("<tr><td>{0}</td><td>{1}</td><td>{2}</td><td>{3}</td><td>{4:g}</td><td><a "
+                    "href=\"runs/{0}/scenario.toml\">scenario.toml</a>, "
+                    "<a href=\"runs/{0}/summary.json\">summary.json</a>, <a "
+                    "href=\"runs/{0}/trajectory.csv\">trajectory.csv</a></td></tr>\n",
+                    html_escape(r.name), html_escape(r.scenario.name), html_escape(list_overrides(r.overrides)),
+                    r.scenario.run.seed, r.scenario.run.duration_s));
   add("</table>\n<h3>Resolved presets</h3>\n");
   {
     // Every built-in scenario a run on this page starts from.
@@ -428,11 +476,14 @@ ReportResult write_report(const ReportOptions& o) {
       for (const RunSpec& r : s.runs) used.insert(r.scenario);
     for (const BuiltinScenario& b : builtin_scenarios())
       if (used.count(b.name))
-        add(fmt::format("<details><summary>{}</summary><pre>{}</pre></details>\n", b.name, html_escape(to_toml(load_scenario(b.name)))));
+        add(fmt::format("<details><summary>{}</summary><pre>{}</pre></details>\n", b.name,
+                        html_escape(to_toml(load_scenario(b.name)))));
   }
 
-  add("<h2 id=\"discrepancies\">Paper, original code and globalswarm</h2>\n<p>From the reference on the original simulations (§6) and "
-      "globalswarm's README.</p>\n<table><tr><th>#</th><th>topic</th><th>paper</th><th>original code</th><th>globalswarm</th></tr>\n");
+  add("<h2 id=\"discrepancies\">Paper, original code and globalswarm</h2>\n<p>From the reference on the original "
+      "simulations (§6) and "
+      "globalswarm's README.</p>\n<table><tr><th>#</th><th>topic</th><th>paper</th><th>original "
+      "code</th><th>globalswarm</th></tr>\n");
   {
     toml::table t;
     try {
@@ -446,8 +497,8 @@ ReportResult write_report(const ReportOptions& o) {
         const toml::table* r = row.as_table();
         if (!r) continue;
         auto f = [&](const char* k) { return html_escape((*r)[k].value_or(std::string("?"))); };
-        add(fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", ++n, f("topic"), f("paper"), f("original"),
-                        f("globalswarm")));
+        add(fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", ++n, f("topic"),
+                        f("paper"), f("original"), f("globalswarm")));
       }
   }
   add("</table>\n");
@@ -455,11 +506,14 @@ ReportResult write_report(const ReportOptions& o) {
   const std::string ffmpeg = first_line_of("ffmpeg -hide_banner -version 2>/dev/null");
   add("<h2 id=\"versions\">Software</h2>\n<table>\n");
   add(fmt::format("<tr><th>globalswarm</th><td>{}</td></tr>\n", html_escape(kVersion)));
-  add(fmt::format("<tr><th>Box2D</th><td>{}.{}.{}</td></tr>\n", b2_version.major, b2_version.minor, b2_version.revision));
-  add(fmt::format("<tr><th>GL_RENDERER</th><td>{}</td></tr>\n", html_escape(gl.gl_renderer.empty() ? "(no context)" : gl.gl_renderer)));
+  add(fmt::format("<tr><th>Box2D</th><td>{}.{}.{}</td></tr>\n", b2_version.major, b2_version.minor,
+                  b2_version.revision));
+  add(fmt::format("<tr><th>GL_RENDERER</th><td>{}</td></tr>\n",
+                  html_escape(gl.gl_renderer.empty() ? "(no context)" : gl.gl_renderer)));
   add(fmt::format("<tr><th>cairo</th><td>{}</td></tr>\n", html_escape(cairo_version_string())));
   add(fmt::format("<tr><th>ffmpeg</th><td>{}</td></tr>\n", html_escape(ffmpeg.empty() ? "(not found)" : ffmpeg)));
-  add(fmt::format("<tr><th>threads</th><td>{}</td></tr>\n", o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))));
+  add(fmt::format("<tr><th>threads</th><td>{}</td></tr>\n",
+                  o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))));
   add("</table>\n</body></html>\n");
   result.index_html = root + "/index.html";
   write_file_atomic(result.index_html, h);

@@ -136,12 +136,14 @@ TEST(Report, WritesEveryFigureAndTheSheetsOrSaysWhyNot) {
     EXPECT_EQ(img.height, static_cast<int>(spec.sheet.rows.size()) * (spec.sheet.tile_height_px + 8) + 8) << name;
     EXPECT_EQ((img.width - 8) % (spec.sheet.tile_width_px + 8), 0) << name;
     // The page shows it with the definition's title and caption.
-    EXPECT_NE(html.find("<b>" + gs::reports::html_escape(spec.title) + "</b> " + gs::reports::html_escape(spec.caption)),
-              std::string::npos)
+    EXPECT_NE(
+        html.find("<b>" + gs::reports::html_escape(spec.title) + "</b> " + gs::reports::html_escape(spec.caption)),
+        std::string::npos)
         << name;
   }
   if (gl && html.find("ffmpeg command is not available") == std::string::npos)
-    for (const char* v : {"door_c0.625", "orientation", "translation_p30", "line", "pose-naive", "pose", "rig_door_c0.5_s1"}) {
+    for (const char* v :
+         {"door_c0.625", "orientation", "translation_p30", "line", "pose-naive", "pose", "rig_door_c0.5_s1"}) {
       const fs::path p = fs::path(report_dir()) / "videos" / (std::string(v) + ".mp4");
       ASSERT_TRUE(fs::exists(p)) << p;
       EXPECT_GT(fs::file_size(p), 1000u) << p;
@@ -173,7 +175,8 @@ TEST(Report, PageHasClaimsDiscrepanciesVersionsAndSeeds) {
     EXPECT_NE(html.find(s), std::string::npos) << "index.html lacks: " << s;
   // The discrepancies table holds every row of the embedded file.
   std::size_t rows = 0;
-  for (std::size_t p = 0; (p = std::string(gs::reports::discrepancies_toml()).find("[[discrepancy]]", p)) != std::string::npos; ++p)
+  for (std::size_t p = 0;
+       (p = std::string(gs::reports::discrepancies_toml()).find("[[discrepancy]]", p)) != std::string::npos; ++p)
     ++rows;
   EXPECT_GE(rows, 16u);
 }
@@ -230,14 +233,16 @@ TEST(Claims, VerdictsFollowTheRuns) {
   EXPECT_EQ(s["regather_fraction_naive"], b["regather_fraction_perpendicular"]);
   EXPECT_EQ(s["regather_fraction_perpendicular"], b["regather_fraction_naive"]);
   if (b["regather_fraction_naive"] != b["regather_fraction_perpendicular"]) {
-    EXPECT_NE(claim(swapped, "perpendicular_splits_less")["verdict"], claim(before, "perpendicular_splits_less")["verdict"]);
+    EXPECT_NE(claim(swapped, "perpendicular_splits_less")["verdict"],
+              claim(before, "perpendicular_splits_less")["verdict"]);
   }
   // Swapping the rig's C = L and C = L/2 runs swaps the measured angles and flips the verdict.
   const nlohmann::json& rig = claim(before, "rig_half_turns_door");
   const int n_rig = static_cast<int>(rig["values"]["turned_deg_C_L"]["n"].get<std::size_t>());
   ASSERT_GE(n_rig, 1);
   for (int k = 1; k <= n_rig; ++k) {
-    const std::string a = runs + "/rig_door_c1_s" + std::to_string(k), b = runs + "/rig_door_c0.5_s" + std::to_string(k);
+    const std::string a = runs + "/rig_door_c1_s" + std::to_string(k),
+                      b = runs + "/rig_door_c0.5_s" + std::to_string(k);
     fs::rename(a, a + ".tmp");
     fs::rename(b, a);
     fs::rename(a + ".tmp", b);

@@ -16,17 +16,36 @@
 namespace gs::reports {
 
 namespace {
-const char* const kRaw[] = {"step",      "t_s",        "mode",       "object_x_m",      "object_y_m",
-                            "object_theta_rad", "mean_x_m", "mean_y_m", "var_x_m2",   "var_y_m2",
-                            "cov_xy_m2", "goal_x_m",   "goal_y_m",   "u_x_N",           "u_y_N",
-                            "n_contact", "torque_input_Nm", "torque_contact_Nm", "target_theta_rad",
-                            "line_a",    "line_b",     "line_c",     "vmean_x_mps",     "vmean_y_mps",
+const char* const kRaw[] = {"step",
+                            "t_s",
+                            "mode",
+                            "object_x_m",
+                            "object_y_m",
+                            "object_theta_rad",
+                            "mean_x_m",
+                            "mean_y_m",
+                            "var_x_m2",
+                            "var_y_m2",
+                            "cov_xy_m2",
+                            "goal_x_m",
+                            "goal_y_m",
+                            "u_x_N",
+                            "u_y_N",
+                            "n_contact",
+                            "torque_input_Nm",
+                            "torque_contact_Nm",
+                            "target_theta_rad",
+                            "line_a",
+                            "line_b",
+                            "line_c",
+                            "vmean_x_mps",
+                            "vmean_y_mps",
                             "light_mask"};
 // Columns a trajectory.csv may lack: light_mask came after the others (older files, and
 // in-memory tables from rows that do not carry it, get NaN).
 constexpr const char* kOptionalRaw = "light_mask";
-const char* const kDerived[] = {"object_theta_deg", "target_theta_deg", "tilt_deg", "target_tilt_deg",
-                                "tilt_error_deg", "line_px_m", "line_py_m", "regather"};
+const char* const kDerived[] = {"object_theta_deg", "target_theta_deg", "tilt_deg",  "target_tilt_deg",
+                                "tilt_error_deg",   "line_px_m",        "line_py_m", "regather"};
 // Mode::regather in core/controllers/task.h (mean = 0, push = 1, regather = 2).
 constexpr double kRegatherMode = 2;
 }  // namespace
@@ -40,9 +59,7 @@ const std::vector<std::string>& run_table_columns() {
   return names;
 }
 
-bool RunTable::has(const std::string& name) const {
-  return std::find(names.begin(), names.end(), name) != names.end();
-}
+bool RunTable::has(const std::string& name) const { return std::find(names.begin(), names.end(), name) != names.end(); }
 
 const std::vector<double>& RunTable::column(const std::string& name) const {
   auto it = std::find(names.begin(), names.end(), name);

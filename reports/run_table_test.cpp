@@ -105,8 +105,8 @@ TEST(RunTable, BadFilesNameFileAndLine) {
   make_dirs(dir);
   run_to("door", 0.1, dir);
   std::string text = read_file(dir + "/trajectory.csv");
-  const std::size_t second = text.find('\n', text.find('\n') + 1) + 1;  // start of line 3
-  const std::size_t comma = text.find(',', text.find(',', second) + 1);   // after step, t_s
+  const std::size_t second = text.find('\n', text.find('\n') + 1) + 1;   // start of line 3
+  const std::size_t comma = text.find(',', text.find(',', second) + 1);  // after step, t_s
   const std::size_t end = text.find(',', comma + 1);
   std::string broken = text.substr(0, comma + 1) + "flying" + text.substr(end);
   write_file_atomic(dir + "/trajectory.csv", broken);

@@ -40,7 +40,8 @@ std::vector<double> sheet_times(const SheetSpec& sheet, const std::vector<const 
     throw Error(fmt::format("sheet: {} runs for {} rows", rows.size(), sheet.rows.size()));
   double length_s = 0;
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (rows[i]->snapshots.empty()) throw Error(fmt::format("{}: the run has no saved frame (robots.csv)", rows[i]->dir));
+    if (rows[i]->snapshots.empty())
+      throw Error(fmt::format("{}: the run has no saved frame (robots.csv)", rows[i]->dir));
     const double end_s = rows[i]->snapshots.back().t_s;
     length_s = i == 0 ? end_s : std::min(length_s, end_s);
   }
@@ -67,7 +68,8 @@ std::vector<double> sheet_times(const SheetSpec& sheet, const std::vector<const 
 
 render::Image render_sheet(const FigureSpec& spec, const std::vector<const render::RunData*>& rows,
                            render::Renderer& renderer) {
-  if (spec.kind != FigureKind::sheet) throw Error(fmt::format("{}: figure '{}' is not a contact sheet", spec.source, spec.name));
+  if (spec.kind != FigureKind::sheet)
+    throw Error(fmt::format("{}: figure '{}' is not a contact sheet", spec.source, spec.name));
   const std::vector<double> times = sheet_times(spec.sheet, rows);
   render::ViewSettings view;
   view.width_px = spec.sheet.tile_width_px;
@@ -98,14 +100,15 @@ std::string write_sheet_png(const render::Image& sheet, const std::string& out_d
 
 std::vector<std::string> render_sheet_figure(const FigureSpec& spec, const std::string& out_dir,
                                              const FigureRunOptions& options) {
-  if (spec.kind != FigureKind::sheet) throw Error(fmt::format("{}: figure '{}' is not a contact sheet", spec.source, spec.name));
+  if (spec.kind != FigureKind::sheet)
+    throw Error(fmt::format("{}: figure '{}' is not a contact sheet", spec.source, spec.name));
   // The context first: without one, fail before minutes of simulation.
   std::unique_ptr<render::Renderer> renderer;
   try {
     renderer = std::make_unique<render::Renderer>(render::RendererOptions{});
   } catch (const Error& e) {
-    throw Error(fmt::format("figure '{}' is a contact sheet and needs an OpenGL context; none could be made ({})", spec.name,
-                            e.what()));
+    throw Error(fmt::format("figure '{}' is a contact sheet and needs an OpenGL context; none could be made ({})",
+                            spec.name, e.what()));
   }
   std::vector<FigureJob> jobs = figure_jobs(spec, options.quick);
   make_dirs(out_dir);

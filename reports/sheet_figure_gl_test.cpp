@@ -58,7 +58,8 @@ TEST_P(EverySheet, RendersOnePngOfItsTilesAndLeavesNoRuns) {
   ASSERT_EQ((img.width - gap) % (tw + gap), 0) << img.width;
   const int columns = (img.width - gap) / (tw + gap);
   EXPECT_GE(columns, 2);
-  EXPECT_LE(columns, static_cast<int>(spec.sheet.times_s.size() + spec.sheet.fractions.size()) + spec.sheet.target_switches);
+  EXPECT_LE(columns,
+            static_cast<int>(spec.sheet.times_s.size() + spec.sheet.fractions.size()) + spec.sheet.target_switches);
   // Every tile has a drawn scene (not the white background): count non-white pixels per tile.
   for (std::size_t r = 0; r < spec.sheet.rows.size(); ++r)
     for (int c = 0; c < columns; ++c) {
@@ -74,7 +75,8 @@ TEST_P(EverySheet, RendersOnePngOfItsTilesAndLeavesNoRuns) {
   fs::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Builtin, EverySheet, ::testing::ValuesIn(sheet_names()), [](const auto& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(Builtin, EverySheet, ::testing::ValuesIn(sheet_names()),
+                         [](const auto& info) { return info.param; });
 
 TEST(SheetFigure, TheThreeTimeKindsOfAMadeUpDefinition) {
   // A 2 s door run at 0.5 s (explicit), 1/2 and the end (fractions, rounded to 0.5 s).

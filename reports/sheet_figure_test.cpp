@@ -158,7 +158,8 @@ TEST(SheetSpecs, PlotsAndSheetsDoNotMix) {
     build_figure(f6, {});
     ADD_FAILURE();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("builtin:fig6: figure 'fig6' is a contact sheet"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("builtin:fig6: figure 'fig6' is a contact sheet"), std::string::npos)
+        << e.what();
   }
   try {
     render_sheet_figure(load_figure_spec("fig2"), "/nonexistent-dir-never-created", {});

@@ -19,7 +19,7 @@ std::string file_part(const std::string& s) {
   return o;
 }
 
-const plot::Color kColors[] = {plot::colors::matlab_blue, plot::colors::red, plot::colors::green,
+const plot::Color kColors[] = {plot::colors::matlab_blue, plot::colors::red,     plot::colors::green,
                                plot::colors::orange,      plot::colors::magenta, plot::colors::cyan};
 
 }  // namespace

@@ -13,9 +13,8 @@ namespace gs::reports {
 namespace {
 
 sweep::SweepDef def_of(const std::string& params) {
-  return sweep::parse_sweep("[sweep]\nscenario = 'door'\nseeds = 2\n" + params +
-                                "[outputs]\nsummary = ['outcome.rotation_deg']\n",
-                            "p.toml");
+  return sweep::parse_sweep(
+      "[sweep]\nscenario = 'door'\nseeds = 2\n" + params + "[outputs]\nsummary = ['outcome.rotation_deg']\n", "p.toml");
 }
 
 // Runs with value = 10 * (first parameter) + (second parameter index) + (seed slot) / 2.
@@ -35,8 +34,9 @@ sweep::SweepResults results_of(const sweep::SweepDef& d, std::size_t fail_index 
 }
 
 TEST(SweepPlots, OneLineAndBandPerGroupOfTheOtherParameter) {
-  auto d = def_of("[[parameter]]\nkey = 'controller.C'\nvalues = [0.5, 0.75, 1.0]\n"
-                  "[[parameter]]\nkey = 'robots.count'\nvalues = [60, 144]\n");
+  auto d = def_of(
+      "[[parameter]]\nkey = 'controller.C'\nvalues = [0.5, 0.75, 1.0]\n"
+      "[[parameter]]\nkey = 'robots.count'\nvalues = [60, 144]\n");
   auto r = results_of(d, 0);  // run 0 (C 0.5, count 60, slot 0) failed
   plot::Figure f = sweep_figure(r, 0, 0);
   ASSERT_EQ(f.panels.size(), 1u);
@@ -58,8 +58,9 @@ TEST(SweepPlots, OneLineAndBandPerGroupOfTheOtherParameter) {
 }
 
 TEST(SweepPlots, ManyGroupsGiveTheMarginalMean) {
-  auto d = def_of("[[parameter]]\nkey = 'controller.C'\nvalues = [0.5, 1.0]\n"
-                  "[[parameter]]\nkey = 'robots.count'\nstart = 10\nstop = 80\nstep = 10\n");
+  auto d = def_of(
+      "[[parameter]]\nkey = 'controller.C'\nvalues = [0.5, 1.0]\n"
+      "[[parameter]]\nkey = 'robots.count'\nstart = 10\nstop = 80\nstep = 10\n");
   auto r = results_of(d);
   plot::Figure f = sweep_figure(r, 0, 0);  // 8 values of robots.count > kMaxSweepGroups
   ASSERT_EQ(f.panels.size(), 1u);
@@ -69,8 +70,9 @@ TEST(SweepPlots, ManyGroupsGiveTheMarginalMean) {
 }
 
 TEST(SweepPlots, NothingToDrawForStringsAndSingleValues) {
-  auto d = def_of("[[parameter]]\nkey = 'controller.C'\nvalues = [0.5]\n"
-                  "[[parameter]]\nkey = 'controller.torque_law'\nvalues = ['paper', 'original']\n");
+  auto d = def_of(
+      "[[parameter]]\nkey = 'controller.C'\nvalues = [0.5]\n"
+      "[[parameter]]\nkey = 'controller.torque_law'\nvalues = ['paper', 'original']\n");
   auto r = results_of(d);
   EXPECT_TRUE(sweep_figure(r, 0, 0).panels.empty());
   EXPECT_TRUE(sweep_figure(r, 0, 1).panels.empty());

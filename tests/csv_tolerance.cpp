@@ -13,8 +13,7 @@
 
 namespace gs::tests {
 
-CsvComparison compare_csv(const std::string& expected_path, const std::string& actual_path,
-                          const CsvTolerance& tol) {
+CsvComparison compare_csv(const std::string& expected_path, const std::string& actual_path, const CsvTolerance& tol) {
   CsvComparison c;
   CsvReader e(expected_path), a(actual_path);
   std::ostringstream msg;
@@ -22,10 +21,8 @@ CsvComparison compare_csv(const std::string& expected_path, const std::string& a
   std::vector<std::string> missing;
   for (std::size_t i = 0; i < e.header().size(); ++i) {
     const int j = a.find(e.header()[i]);
-    if (j < 0)
-      missing.push_back(e.header()[i]);
-    else
-      cols.emplace_back(static_cast<int>(i), j);
+    if (j < 0) missing.push_back(e.header()[i]);
+    else cols.emplace_back(static_cast<int>(i), j);
   }
   for (const auto& name : a.header())
     if (e.find(name) < 0) c.new_columns.push_back(name);
@@ -36,8 +33,8 @@ CsvComparison compare_csv(const std::string& expected_path, const std::string& a
     const bool more_e = e.next();
     const bool more_a = a.next();
     if (more_e != more_a) {
-      msg << fmt::format("row count differs: {} has {} {} rows than {}\n", actual_path,
-                         more_e ? "fewer" : "more", "data", expected_path);
+      msg << fmt::format("row count differs: {} has {} {} rows than {}\n", actual_path, more_e ? "fewer" : "more",
+                         "data", expected_path);
       c.cells_out_of_tolerance += 1;
       break;
     }
@@ -78,20 +75,22 @@ CsvComparison compare_csv(const std::string& expected_path, const std::string& a
     for (const auto& m : missing) list += (list.empty() ? "" : ", ") + m;
     msg << fmt::format("columns of {} missing from {}: {}\n", expected_path, actual_path, list);
   }
-  if (text_mismatches > 0) msg << fmt::format("{} non-numeric cells differ; first: {}\n", text_mismatches, first_text_mismatch);
+  if (text_mismatches > 0)
+    msg << fmt::format("{} non-numeric cells differ; first: {}\n", text_mismatches, first_text_mismatch);
   c.passed = missing.empty() && c.cells_out_of_tolerance == 0;
   const std::string worst =
       c.worst_column.empty()
           ? std::string("no numeric cells")
-          : fmt::format("worst cell {}:{} column '{}': {} vs expected {} (|diff| {:.3g} = {:.3g} x the tolerance "
-                        "{:g} + {:g} |expected|)",
-                        expected_path, c.worst_line, c.worst_column, c.worst_actual, c.worst_expected,
-                        std::abs(c.worst_actual - c.worst_expected), c.worst_ratio, c.worst_tolerance.abs_tol,
-                        c.worst_tolerance.rel_tol);
-  std::string verdict = c.passed ? fmt::format("{} rows within tolerance; {}", c.rows_compared, worst)
-                                 : fmt::format("{} differs from {}: {} cells out of tolerance in {} rows; {}\n{}",
-                                               actual_path, expected_path, c.cells_out_of_tolerance,
-                                               c.rows_compared, worst, msg.str());
+          : fmt::format(
+                "worst cell {}:{} column '{}': {} vs expected {} (|diff| {:.3g} = {:.3g} x the tolerance "
+                "{:g} + {:g} |expected|)",
+                expected_path, c.worst_line, c.worst_column, c.worst_actual, c.worst_expected,
+                std::abs(c.worst_actual - c.worst_expected), c.worst_ratio, c.worst_tolerance.abs_tol,
+                c.worst_tolerance.rel_tol);
+  std::string verdict =
+      c.passed ? fmt::format("{} rows within tolerance; {}", c.rows_compared, worst)
+               : fmt::format("{} differs from {}: {} cells out of tolerance in {} rows; {}\n{}", actual_path,
+                             expected_path, c.cells_out_of_tolerance, c.rows_compared, worst, msg.str());
   if (!c.new_columns.empty()) {
     std::string list;
     for (const auto& m : c.new_columns) list += (list.empty() ? "" : ", ") + m;

@@ -6,8 +6,8 @@
 // machines and still catches every change a person would call a change. A numeric cell passes
 // when |actual - expected| <= abs_tol + rel_tol * |expected|; other cells (mode names, empty
 // cells) must be equal. Tolerances may differ by column, columns may be skipped, and the rows
-// compared may be limited to a window (e.g. t_s <= 1.15). Columns are matched by name: a baseline column missing from the actual
-// file fails, a new column in the actual file is reported but not compared.
+// compared may be limited to a window (e.g. t_s <= 1.15). Columns are matched by name: a baseline column missing from
+// the actual file fails, a new column in the actual file is reported but not compared.
 #pragma once
 
 #include <map>
@@ -25,7 +25,7 @@ struct ColumnTolerance {
 struct CsvTolerance {
   ColumnTolerance defaults;
   std::map<std::string, ColumnTolerance> columns;  ///< per-column overrides
-  std::set<std::string> skip;                       ///< columns not compared
+  std::set<std::string> skip;                      ///< columns not compared
   /// Only rows whose expected `window_column` value is <= window_max are compared (empty: all).
   std::string window_column;
   double window_max = 0.0;
@@ -43,7 +43,7 @@ struct CsvComparison {
   double worst_expected = 0.0, worst_actual = 0.0, worst_ratio = 0.0;
   ColumnTolerance worst_tolerance;
   std::vector<std::string> new_columns;  ///< in the actual file only
-  std::string message;  ///< verdict and the worst cell (always filled)
+  std::string message;                   ///< verdict and the worst cell (always filled)
 };
 
 /// Compares the files. Throws gs::Error (naming file and line) when either cannot be read.

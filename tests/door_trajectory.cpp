@@ -14,9 +14,9 @@ namespace gs::tests {
 
 const std::vector<std::string>& door_trajectory_columns() {
   static const std::vector<std::string> cols = {
-      "step",     "t_s",      "mode",     "object_x_m", "object_y_m",  "object_theta_rad",
-      "mean_x_m", "mean_y_m", "var_x_m2", "var_y_m2",   "cov_xy_m2",   "goal_x_m",
-      "goal_y_m", "u_x_N",    "u_y_N",    "n_contact",  "torque_input_Nm", "torque_contact_Nm",
+      "step",        "t_s",        "mode",     "object_x_m", "object_y_m",      "object_theta_rad",
+      "mean_x_m",    "mean_y_m",   "var_x_m2", "var_y_m2",   "cov_xy_m2",       "goal_x_m",
+      "goal_y_m",    "u_x_N",      "u_y_N",    "n_contact",  "torque_input_Nm", "torque_contact_Nm",
       "vmean_x_mps", "vmean_y_mps"};
   return cols;
 }

@@ -52,12 +52,11 @@ TEST_P(FrameGolden, StartContactLate) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, FrameGolden, ::testing::ValuesIn(golden_scenarios()),
-                         [](const auto& info) {
-                           std::string n = info.param.name;
-                           std::replace(n.begin(), n.end(), '-', '_');
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(Scenarios, FrameGolden, ::testing::ValuesIn(golden_scenarios()), [](const auto& info) {
+  std::string n = info.param.name;
+  std::replace(n.begin(), n.end(), '-', '_');
+  return n;
+});
 
 }  // namespace
 }  // namespace gs::tests

@@ -9,14 +9,8 @@ const std::vector<GoldenScenario>& golden_scenarios() {
   // later. Late = 10 s; rig-door 60 s (46 kilobots on the door, turned 14°). kilobot has no
   // object: its middle frame is at 15 s, its late one at the end of its 30 s run.
   static const std::vector<GoldenScenario> all = {
-      {"door", 78, 600},
-      {"orientation", 20, 600},
-      {"translation", 25, 600},
-      {"line", 40, 600},
-      {"pose-naive", 28, 600},
-      {"pose", 30, 600},
-      {"kilobot", 900, 1800, false},
-      {"rig-door", 540, 3600},
+      {"door", 78, 600},       {"orientation", 20, 600}, {"translation", 25, 600},      {"line", 40, 600},
+      {"pose-naive", 28, 600}, {"pose", 30, 600},        {"kilobot", 900, 1800, false}, {"rig-door", 540, 3600},
   };
   return all;
 }

@@ -135,8 +135,8 @@ void write_state_file(const std::string& path, const std::map<std::string, State
                      r.step, r.fnv1a64);
     s += fmt::format("object_x_m = {}\nobject_y_m = {}\nobject_theta_rad = {}\n", toml_double(r.object_x_m),
                      toml_double(r.object_y_m), toml_double(r.object_theta_rad));
-    s += fmt::format("mean_x_m = {}\nmean_y_m = {}\nn_contact = {}\n", toml_double(r.mean_x_m),
-                     toml_double(r.mean_y_m), r.n_contact);
+    s += fmt::format("mean_x_m = {}\nmean_y_m = {}\nn_contact = {}\n", toml_double(r.mean_x_m), toml_double(r.mean_y_m),
+                     r.n_contact);
   }
   const std::filesystem::path p(path);
   if (p.has_parent_path()) make_dirs(p.parent_path().string());
@@ -215,8 +215,8 @@ StateCheck check_states(const std::string& path, const std::vector<StateRecord>&
         "  object moved {:.3g} m (now ({}, {}), expected ({}, {})), turned {:.3g} rad (now {}, expected {})\n"
         "  swarm mean moved {:.3g} m (now ({}, {}), expected ({}, {})); n_contact {} (expected {})\n",
         key, path, r.fnv1a64, e.fnv1a64, dpos, r.object_x_m, r.object_y_m, e.object_x_m, e.object_y_m,
-        r.object_theta_rad - e.object_theta_rad, r.object_theta_rad, e.object_theta_rad, dmean, r.mean_x_m,
-        r.mean_y_m, e.mean_x_m, e.mean_y_m, r.n_contact, e.n_contact);
+        r.object_theta_rad - e.object_theta_rad, r.object_theta_rad, e.object_theta_rad, dmean, r.mean_x_m, r.mean_y_m,
+        e.mean_x_m, e.mean_y_m, r.n_contact, e.n_contact);
     if (dpos < 1e-9 && dmean < 1e-9 && std::abs(r.object_theta_rad - e.object_theta_rad) < 1e-9)
       msg << "  (differences below 1e-9: a different binary or libm? tests/trajectory_golden_test compares "
              "with tolerances)\n";

@@ -36,7 +36,7 @@ namespace gs::tests {
 class Fnv1a64 {
  public:
   void add_u64(std::uint64_t bits);
-  void add(double x);       ///< the bit pattern of x (so -0.0 != 0.0, as a determinism test wants)
+  void add(double x);  ///< the bit pattern of x (so -0.0 != 0.0, as a determinism test wants)
   void add(std::int64_t x);
   std::uint64_t value() const { return h_; }
 

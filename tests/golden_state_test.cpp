@@ -99,7 +99,8 @@ TEST(GoldenState, CiNeverUpdates) {
   EXPECT_THROW(update_golden_requested(), Error);
   ::unsetenv("GLOBALSWARM_UPDATE_GOLDEN");
   EXPECT_FALSE(update_golden_requested());
-  if (ci) ::setenv("CI", saved_ci.c_str(), 1); else ::unsetenv("CI");
+  if (ci) ::setenv("CI", saved_ci.c_str(), 1);
+  else ::unsetenv("CI");
   if (up) ::setenv("GLOBALSWARM_UPDATE_GOLDEN", saved_up.c_str(), 1);
 }
 

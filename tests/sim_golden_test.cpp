@@ -50,12 +50,11 @@ TEST_P(SimGolden, StateHashes) {
   EXPECT_TRUE(r.passed) << r.message;
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, SimGolden, ::testing::ValuesIn(golden_scenarios()),
-                         [](const auto& info) {
-                           std::string n = info.param.name;
-                           std::replace(n.begin(), n.end(), '-', '_');
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(Scenarios, SimGolden, ::testing::ValuesIn(golden_scenarios()), [](const auto& info) {
+  std::string n = info.param.name;
+  std::replace(n.begin(), n.end(), '-', '_');
+  return n;
+});
 
 TEST(SimGoldenCoverage, EveryCoveredScenarioIsBuiltIn) {
   for (const auto& g : golden_scenarios()) {

@@ -183,8 +183,7 @@ std::string incomplete(const fs::path& p) {
 int expect_no_half_written(const std::string& dir, const std::string& when) {
   int checked = 0;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (!e.is_regular_file() || is_temporary(e.path().filename().string()) ||
-        is_journal(e.path().filename().string()))
+    if (!e.is_regular_file() || is_temporary(e.path().filename().string()) || is_journal(e.path().filename().string()))
       continue;
     ++checked;
     const std::string why = incomplete(e.path());
@@ -211,7 +210,8 @@ TEST(KillTest, CheckerCatchesHalfWrittenFiles) {
   img.height = 48;
   img.pixels.assign(64 * 48 * 3, 200);
   render::write_png(dir + "/image.png", img, 0);
-  write_file_atomic(dir + "/page.html", "<!doctype html>\n<html><body><p>" + std::string(4000, 'x') + "</p></body></html>\n");
+  write_file_atomic(dir + "/page.html",
+                    "<!doctype html>\n<html><body><p>" + std::string(4000, 'x') + "</p></body></html>\n");
   int n = 0;
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
@@ -231,8 +231,8 @@ TEST(KillTest, RunNeverLeavesAHalfWrittenFile) {
   const std::string dir = scratch("run");
   // Long enough that every moment below lands during the run: a 15 s door with robots.csv every
   // step (65,000 rows, about 3 s here).
-  const std::vector<std::string> args = {kBinary, "run", "door", "--out", dir, "--duration", "15",
-                                         "--robots-every", "1", "--quiet"};
+  const std::vector<std::string> args = {kBinary,      "run", "door",           "--out", dir,
+                                         "--duration", "15",  "--robots-every", "1",     "--quiet"};
   double full_s = 0;
   ASSERT_EQ(run_to_end(args, 60, &full_s), 0) << "a complete run failed";
   std::fprintf(stderr, "[ run: %.2f s uninterrupted ]\n", full_s);
@@ -242,8 +242,8 @@ TEST(KillTest, RunNeverLeavesAHalfWrittenFile) {
   for (int ms : kill_moments_ms(full_s, 20261213, 4)) {
     // Alternate between a fresh folder and one holding a finished run.
     const std::string d = (during % 2) ? dir : scratch("run_fresh_" + std::to_string(ms));
-    const auto a = std::vector<std::string>{kBinary, "run", "door", "--out", d, "--duration", "15",
-                                            "--robots-every", "1", "--quiet"};
+    const auto a = std::vector<std::string>{kBinary,      "run", "door",           "--out", d,
+                                            "--duration", "15",  "--robots-every", "1",     "--quiet"};
     during += run_and_kill(a, ms);
     expect_no_half_written(d, "run killed after " + std::to_string(ms) + " ms");
     // A summary.json says the run is complete: if present, it must be this run's and the CSVs complete.
@@ -267,10 +267,11 @@ TEST(KillTest, RunNeverLeavesAHalfWrittenFile) {
 TEST(KillTest, SweepNeverLeavesAHalfWrittenFileAndResumes) {
   const std::string dir = scratch("sweep");
   const std::string file = scratch("sweep_def") + "/door_kill.toml";
-  write_file_atomic(file,
-                    "[sweep]\nname = \"door_kill\"\nscenario = \"door\"\noverrides = [\"run.duration_s=10\"]\n"
-                    "seed = 3\nseeds = 12\n[[parameter]]\nkey = \"controller.C\"\nvalues = [0.4, 0.6, 0.8, 1.0, 1.2, 1.4]\n"
-                    "[outputs]\nsummary = [\"outcome.rotation_deg\"]\ntrajectory = true\n");
+  write_file_atomic(
+      file,
+      "[sweep]\nname = \"door_kill\"\nscenario = \"door\"\noverrides = [\"run.duration_s=10\"]\n"
+      "seed = 3\nseeds = 12\n[[parameter]]\nkey = \"controller.C\"\nvalues = [0.4, 0.6, 0.8, 1.0, 1.2, 1.4]\n"
+      "[outputs]\nsummary = [\"outcome.rotation_deg\"]\ntrajectory = true\n");
   auto args = [&] {
     std::vector<std::string> a = {kBinary, "sweep", file, "--out", dir, "--jobs", "2", "--quiet"};
     if (fs::exists(dir + "/journal.log")) a.push_back("--resume");
@@ -290,7 +291,8 @@ TEST(KillTest, SweepNeverLeavesAHalfWrittenFileAndResumes) {
   long rows = 0;
   while (runs.next()) ++rows;
   EXPECT_EQ(rows, 72);
-  for (const char* f : {"aggregate.csv", "sweep.toml", "base_scenario.toml"}) EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
+  for (const char* f : {"aggregate.csv", "sweep.toml", "base_scenario.toml"})
+    EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
 }
 
 TEST(KillTest, ReportNeverLeavesAHalfWrittenFile) {

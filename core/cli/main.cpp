@@ -10,8 +10,9 @@
 #include "core/version.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"globalswarm: steering robot swarms with one global input.\n"
-               "Simulates, renders, fits and drives the tasks of Shahrokhi & Becker (CASE 2016)."};
+  CLI::App app{
+      "globalswarm: steering robot swarms with one global input.\n"
+      "Simulates, renders, fits and drives the tasks of Shahrokhi & Becker (CASE 2016)."};
   app.name("globalswarm");
   app.set_version_flag("--version", std::string("globalswarm ") + gs::kVersion);
   app.require_subcommand(1);

@@ -39,5 +39,4 @@ struct Registrar {
 
 }  // namespace gs::cli
 
-#define GS_REGISTER_COMMAND(name, order, setup) \
-  static ::gs::cli::Registrar gs_registrar_##name(#name, order, setup)
+#define GS_REGISTER_COMMAND(name, order, setup) static ::gs::cli::Registrar gs_registrar_##name(#name, order, setup)

@@ -10,8 +10,8 @@ namespace {
 void setup(CLI::App& app) {
   auto* cmd = app.add_subcommand("version", "Print the version of globalswarm and of its libraries");
   cmd->callback([] {
-    fmt::print("globalswarm {}\nBox2D 2.4.1 (Debian libbox2d-dev)\nfmt {}\nCLI11 {}\n", gs::kVersion,
-               FMT_VERSION, CLI11_VERSION);
+    fmt::print("globalswarm {}\nBox2D 2.4.1 (Debian libbox2d-dev)\nfmt {}\nCLI11 {}\n", gs::kVersion, FMT_VERSION,
+               CLI11_VERSION);
   });
 }
 }  // namespace

@@ -26,8 +26,8 @@ TEST(Pd, Eq4) {
 TEST(Hysteresis, EntersAboveMaxLeavesBelowMin) {
   EXPECT_FALSE(next_regather(false, 8.9, 8.9, 9, 2, false));
   EXPECT_TRUE(next_regather(false, 9.1, 1.0, 9, 2, false));
-  EXPECT_TRUE(next_regather(false, 1.0, 1.0, 9, 2, true));   // the door's extra trigger
-  EXPECT_TRUE(next_regather(true, 1.9, 2.1, 9, 2, false));   // one variance still above the minimum
+  EXPECT_TRUE(next_regather(false, 1.0, 1.0, 9, 2, true));  // the door's extra trigger
+  EXPECT_TRUE(next_regather(true, 1.9, 2.1, 9, 2, false));  // one variance still above the minimum
   EXPECT_FALSE(next_regather(true, 1.9, 1.9, 9, 2, false));
 }
 
@@ -251,7 +251,7 @@ TEST(Task, Alg2SwitchesToTheFinalLineWhenNear) {
   EXPECT_NEAR(c.target_theta_rad, kPi / 2, 1e-12);  // long axis parallel to the final line
   ASSERT_TRUE(c.has_line);
   EXPECT_NEAR(c.line.a * 30 + c.line.b * 25 + c.line.c, 0.0, 1e-9);  // the auxiliary line passes through O
-  m.object = {39.5, 25, rad(3)};  // d = 0.5 < C, axis within 5 deg of the new target
+  m.object = {39.5, 25, rad(3)};                                     // d = 0.5 < C, axis within 5 deg of the new target
   c = control(s, m, st);
   EXPECT_EQ(c.mode, Mode::follow);
   EXPECT_NEAR(c.target_theta_rad, 0.0, 1e-9);  // perpendicular to x = 40 (nearest representative)

@@ -9,8 +9,8 @@ namespace gs {
 
 /// Next regather flag. `extra_trigger`: a task-specific reason to regather (the door task's
 /// "the mean reached its goal", i.e. the swarm flowed past the door).
-inline bool next_regather(bool regathering, double var_x_m2, double var_y_m2, double var_max_m2,
-                          double var_min_m2, bool extra_trigger) {
+inline bool next_regather(bool regathering, double var_x_m2, double var_y_m2, double var_max_m2, double var_min_m2,
+                          bool extra_trigger) {
   if (regathering) return !(var_x_m2 < var_min_m2 && var_y_m2 < var_min_m2);
   return var_x_m2 > var_max_m2 || var_y_m2 > var_max_m2 || extra_trigger;
 }

@@ -174,7 +174,8 @@ Command task_goal(const Scenario& s, const Measurement& m, ControllerState& st) 
         const Vec2 axis = st.mode == Mode::translate_x ? ex : ey;
         const double e = st.mode == Mode::translate_x ? x : y;
         const Vec2 d = (e > 0 ? -1.0 : 1.0) * axis;  // push toward the goal
-        cmd.goal_m = translation_goal(o, cmd.target_theta_rad, c.k_tau_m_per_rad, std::atan2(d.y, d.x), c.k_tau_clamp_m);
+        cmd.goal_m =
+            translation_goal(o, cmd.target_theta_rad, c.k_tau_m_per_rad, std::atan2(d.y, d.x), c.k_tau_clamp_m);
       } else {
         cmd.goal_m = m.swarm.mean_m;
         cmd.force_on = false;
@@ -196,14 +197,14 @@ Command task_goal(const Scenario& s, const Measurement& m, ControllerState& st) 
   }
 
   // Force off near the goal pose (stop_radius_m, infinity norm: the original's per-axis box).
-  const bool has_pose = c.type == ControllerType::pose || c.type == ControllerType::pose_prev ||
-                        c.type == ControllerType::pose_naive;
+  const bool has_pose =
+      c.type == ControllerType::pose || c.type == ControllerType::pose_prev || c.type == ControllerType::pose_naive;
   // Alg. 2 also holds the goal angle: it is done only with the axis within T_theta of it; once
   // done it stays done until the pose is off by twice the tolerances (the robots settling after
   // the force goes off nudge the object, and must not restart the task).
   const double slack = c.type == ControllerType::pose && st.mode == Mode::done ? 2.0 : 1.0;
-  const bool angle_ok = c.type != ControllerType::pose ||
-                        std::abs(wrap_half_pi(o.theta_rad - c.pose_theta_rad)) <= slack * c.T_theta_rad;
+  const bool angle_ok =
+      c.type != ControllerType::pose || std::abs(wrap_half_pi(o.theta_rad - c.pose_theta_rad)) <= slack * c.T_theta_rad;
   if (has_pose && c.stop_radius_m > 0 && angle_ok &&
       inf_dist(o.position(), {c.pose_x_m, c.pose_y_m}) < slack * c.stop_radius_m) {
     cmd.mode = Mode::done;
@@ -238,8 +239,8 @@ Command control(const Scenario& s, const Measurement& m, ControllerState& st) {
   const auto& h = c.hysteresis;
   if (h.enabled && cmd.mode != Mode::park && cmd.mode != Mode::done) {
     const bool reached_goal = h.reach_trigger_m > 0 && inf_dist(m.swarm.mean_m, cmd.goal_m) < h.reach_trigger_m;
-    st.regather = next_regather(st.regather, m.swarm.var_x_m2, m.swarm.var_y_m2, h.var_max_m2, h.var_min_m2,
-                                reached_goal);
+    st.regather =
+        next_regather(st.regather, m.swarm.var_x_m2, m.swarm.var_y_m2, h.var_max_m2, h.var_min_m2, reached_goal);
     if (st.regather && h.corner_rule == CornerRule::behind && norm(cmd.push_dir) > 0) {
       const double W = s.workspace.width_m, H = s.workspace.height_m;
       const Vec2 O = m.object.position();

@@ -25,8 +25,8 @@ struct Measurement {
   double t_s = 0.0;
   SwarmStats swarm;
   bool has_object = false;
-  Pose object;          ///< COM and major-axis angle (unwrapped)
-  Vec2 pivot_m;         ///< the door's hinge point (door only)
+  Pose object;   ///< COM and major-axis angle (unwrapped)
+  Vec2 pivot_m;  ///< the door's hinge point (door only)
 };
 
 /// What the controller is doing; recorded in every trajectory row.
@@ -59,13 +59,13 @@ struct ControllerState {
 
 struct Command {
   Vec2 goal_m;
-  Vec2 u_N;             ///< the force on every robot, eq. (4), or zero when the force is off
+  Vec2 u_N;  ///< the force on every robot, eq. (4), or zero when the force is off
   Mode mode = Mode::mean;
   bool force_on = true;
   double target_theta_rad = std::numeric_limits<double>::quiet_NaN();  ///< NaN: no target angle
   bool has_line = false;
-  Line line;            ///< the line being followed, when has_line
-  Vec2 push_dir;        ///< unit direction the task wants the object pushed; zero when none
+  Line line;      ///< the line being followed, when has_line
+  Vec2 push_dir;  ///< unit direction the task wants the object pushed; zero when none
 };
 
 /// One control step. Pure apart from `state`, which carries the task's memory.

@@ -18,9 +18,7 @@ std::string journal_payload(const std::string& row, double wall_s, const std::st
   return fmt::format("{}\t{}\t{}", row, wall_s, worker);
 }
 
-std::string journal_line(const std::string& payload) {
-  return fmt::format("{}\t{:016x}\n", payload, fnv1a64(payload));
-}
+std::string journal_line(const std::string& payload) { return fmt::format("{}\t{:016x}\n", payload, fnv1a64(payload)); }
 
 std::size_t payload_index(const std::string& p) {
   std::size_t i = 0, v = 0;

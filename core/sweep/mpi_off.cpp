@@ -8,7 +8,9 @@
 namespace gs::sweep::mpi {
 
 bool built() { return false; }
-Session::Session() { throw Error("this globalswarm was built without MPI (configure with -DGS_WITH_MPI=ON and libopenmpi-dev)"); }
+Session::Session() {
+  throw Error("this globalswarm was built without MPI (configure with -DGS_WITH_MPI=ON and libopenmpi-dev)");
+}
 Session::~Session() = default;
 void Session::abort(int code) { std::exit(code); }
 void broadcast(std::string&) {}

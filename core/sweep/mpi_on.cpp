@@ -41,10 +41,11 @@ Session::Session() {
   // Open MPI 4.1 aborts such a launch in MPI_Init with a banner and exit code 1 on every task;
   // other MPIs may instead start each task as a singleton. Either way, say what to do first.
   if (srun_without_pmi())
-    throw Error(fmt::format("srun started {} tasks without MPI process management (srun --mpi=none, or a plain srun "
-                            "where MpiDefault=none), so each task would run the whole sweep: launch with "
-                            "`srun --mpi=pmix` (or export SLURM_MPI_TYPE=pmix), or run mpirun inside salloc/sbatch",
-                            std::getenv("SLURM_STEP_NUM_TASKS")));
+    throw Error(
+        fmt::format("srun started {} tasks without MPI process management (srun --mpi=none, or a plain srun "
+                    "where MpiDefault=none), so each task would run the whole sweep: launch with "
+                    "`srun --mpi=pmix` (or export SLURM_MPI_TYPE=pmix), or run mpirun inside salloc/sbatch",
+                    std::getenv("SLURM_STEP_NUM_TASKS")));
   int provided = 0;
   check(MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
@@ -52,9 +53,10 @@ Session::Session() {
   const char* n = std::getenv("SLURM_STEP_NUM_TASKS");
   if (size_ == 1 && n && std::atoi(n) > 1) {
     MPI_Finalize();
-    throw Error(fmt::format("srun started {} tasks but MPI sees each as a separate 1-rank job (every task would run "
-                            "the whole sweep): launch with `srun --mpi=pmix` (or export SLURM_MPI_TYPE=pmix)",
-                            n));
+    throw Error(
+        fmt::format("srun started {} tasks but MPI sees each as a separate 1-rank job (every task would run "
+                    "the whole sweep): launch with `srun --mpi=pmix` (or export SLURM_MPI_TYPE=pmix)",
+                    n));
   }
 }
 
@@ -111,8 +113,7 @@ void coordinate(const std::vector<std::size_t>& pending, const ResultFn& on_resu
       int len = 0;
       MPI_Get_count(&st, MPI_CHAR, &len);
       buf.assign(std::size_t(len), '\0');
-      check(MPI_Recv(buf.data(), len, MPI_CHAR, st.MPI_SOURCE, kResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
-            "MPI_Recv");
+      check(MPI_Recv(buf.data(), len, MPI_CHAR, st.MPI_SOURCE, kResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv");
       on_result(std::move(buf));
       reply(st.MPI_SOURCE);
     } else {

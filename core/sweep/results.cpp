@@ -64,7 +64,9 @@ double summary_value(const nlohmann::json& summary, const std::string& path, std
     } else if (j->is_array()) {
       std::int64_t i = -1;
       if (!parse_int(part, i) || i < 0 || std::size_t(i) >= j->size()) {
-        if (why) *why = fmt::format("'{}' is an array of {}; '{}' is not an index in it", path.substr(0, pos ? pos - 1 : 0), j->size(), part);
+        if (why)
+          *why = fmt::format("'{}' is an array of {}; '{}' is not an index in it", path.substr(0, pos ? pos - 1 : 0),
+                             j->size(), part);
         return NAN;
       }
       j = &(*j)[std::size_t(i)];
@@ -85,7 +87,8 @@ namespace {
 
 void leaves(const nlohmann::json& j, const std::string& prefix, std::vector<std::string>& out) {
   if (j.is_object()) {
-    for (auto it = j.begin(); it != j.end(); ++it) leaves(*it, prefix.empty() ? it.key() : prefix + "." + it.key(), out);
+    for (auto it = j.begin(); it != j.end(); ++it)
+      leaves(*it, prefix.empty() ? it.key() : prefix + "." + it.key(), out);
   } else if (j.is_array()) {
     for (std::size_t i = 0; i < j.size(); ++i) leaves(j[i], prefix + "." + std::to_string(i), out);
   } else if (j.is_number() || j.is_boolean() || j.is_null()) {

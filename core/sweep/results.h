@@ -22,8 +22,8 @@ std::string runs_header(const SweepDef& def);
 
 /// Executes one run in memory (or into DIR/runs/NNNNNN/ when def.trajectory) and returns its
 /// runs.csv row. Never throws: a failed run gives status "error" and the message.
-std::string run_row(const SweepDef& def, const std::string& base_toml, const RunSpec& spec,
-                    const std::string& out_dir, double* wall_s = nullptr);
+std::string run_row(const SweepDef& def, const std::string& base_toml, const RunSpec& spec, const std::string& out_dir,
+                    double* wall_s = nullptr);
 
 /// The row of a run given its outcome (`error` empty = ok).
 std::string format_row(const SweepDef& def, const RunSpec& spec, const std::vector<double>& values,
@@ -49,8 +49,8 @@ struct RunRow {
 RunRow parse_row(const SweepDef& def, const std::string& row);
 
 struct Stats {
-  long n = 0;                 ///< finite values
-  double mean = NAN, sd = NAN;  ///< sd: sample standard deviation (n - 1); NaN for n < 2
+  long n = 0;                     ///< finite values
+  double mean = NAN, sd = NAN;    ///< sd: sample standard deviation (n - 1); NaN for n < 2
   std::vector<double> quantiles;  ///< linear interpolation between order statistics (R type 7)
 };
 Stats summarize(std::vector<double> values, const std::vector<double>& probabilities);

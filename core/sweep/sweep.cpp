@@ -73,9 +73,10 @@ SweepReport execute_sweep(const SweepDef& def, const std::string& sweep_text, co
   if (exists) {
     auto j = parse_journal(read_file(journal_path), journal_path);
     if (j.fingerprint != fp || j.runs != rep.runs)
-      throw Error(fmt::format("{}: made by a different sweep (fingerprint {}, {} runs; this sweep: {}, {} runs); "
-                              "--resume needs the same sweep file and base scenario",
-                              journal_path, j.fingerprint, j.runs, fp, rep.runs));
+      throw Error(
+          fmt::format("{}: made by a different sweep (fingerprint {}, {} runs; this sweep: {}, {} runs); "
+                      "--resume needs the same sweep file and base scenario",
+                      journal_path, j.fingerprint, j.runs, fp, rep.runs));
     rows = std::move(j.rows);
     valid_bytes = j.valid_bytes;
     if (j.rejected && !opt.quiet)
@@ -107,8 +108,8 @@ SweepReport execute_sweep(const SweepDef& def, const std::string& sweep_text, co
     rows.emplace(i, std::move(payload));
     ++rep.executed;
     progress.update(long(rep.executed));
-    if (opt.write_results && std::chrono::steady_clock::now() - last_rebuild >
-                                 std::chrono::duration<double>(opt.rebuild_interval_s)) {
+    if (opt.write_results &&
+        std::chrono::steady_clock::now() - last_rebuild > std::chrono::duration<double>(opt.rebuild_interval_s)) {
       write_file_atomic(runs_path, runs_csv_text(def, rows));
       last_rebuild = std::chrono::steady_clock::now();
     }

@@ -19,9 +19,9 @@ namespace gs::sweep {
 
 struct SweepOptions {
   std::string out_dir;
-  int jobs = 0;            ///< local threads (0 = all hardware threads); under MPI: threads per worker rank (0 = 1)
-  bool resume = false;     ///< continue from DIR/journal.log
-  bool quiet = false;      ///< no progress line, no summary line
+  int jobs = 0;         ///< local threads (0 = all hardware threads); under MPI: threads per worker rank (0 = 1)
+  bool resume = false;  ///< continue from DIR/journal.log
+  bool quiet = false;   ///< no progress line, no summary line
   double sync_interval_s = 0.5;    ///< journal fdatasync interval
   double rebuild_interval_s = 10;  ///< runs.csv is also rebuilt this often while the sweep runs
   bool write_results = true;       ///< runs.csv, aggregate.csv and the result writers at the end
@@ -37,7 +37,7 @@ struct SweepReport {
   /// under MPI the reply with the next run), in total: divided by `executed` it is the
   /// coordinator's overhead per run.
   double coordinator_s = 0;
-  std::string executor;         ///< "2 threads", "MPI: 2 worker ranks x 1 thread"
+  std::string executor;  ///< "2 threads", "MPI: 2 worker ranks x 1 thread"
   std::vector<std::string> files;
 };
 

@@ -21,7 +21,8 @@ namespace {
 using namespace gs::sweep;
 
 std::string temp_dir(const char* name) {
-  auto d = std::filesystem::temp_directory_path() / (std::string("gs_sweep_bench_") + name + std::to_string(::getpid()));
+  auto d =
+      std::filesystem::temp_directory_path() / (std::string("gs_sweep_bench_") + name + std::to_string(::getpid()));
   std::filesystem::remove_all(d);
   return d.string();
 }

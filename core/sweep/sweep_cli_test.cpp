@@ -148,7 +148,7 @@ summary = ["outcome.rotation_deg", "final_object.x_m"]
       << r.out;
   const std::string after = gs::read_file(journal.string());
   EXPECT_EQ(after.substr(0, before.size()), before);  // finished runs kept, torn line cut
-  EXPECT_EQ(count_lines(after), 41);                   // every run exactly once
+  EXPECT_EQ(count_lines(after), 41);                  // every run exactly once
   EXPECT_EQ(gs::read_file((dir / "runs.csv").string()), gs::read_file((ref / "runs.csv").string()));
   // Resuming a finished sweep runs nothing.
   Result again = run("sweep " + sweep + " --out " + dir.string() + " --resume");
@@ -182,7 +182,7 @@ summary = ["outcome.rotation_deg"]
   EXPECT_EQ(r1.rfind("1,-4,", 0), 0u);
   EXPECT_NE(r1.find(",error,"), std::string::npos) << r1;
   EXPECT_NE(r1.find("robots.count"), std::string::npos) << r1;  // the scenario validator's message
-  EXPECT_EQ(r1.back(), ',');                                     // no outcome value
+  EXPECT_EQ(r1.back(), ',');                                    // no outcome value
   EXPECT_NE(r2.find(",ok,,"), std::string::npos);
   EXPECT_NE(gs::read_file((dir / "aggregate.csv").string()).find("\n1,-4,1,1,0,,,"), std::string::npos);
 }

@@ -19,30 +19,42 @@ namespace gs::sweep {
 
 std::string Value::csv() const {
   switch (kind) {
-    case Kind::integer: return std::to_string(i);
-    case Kind::real: return fmt::format("{}", x);
-    case Kind::boolean: return b ? "true" : "false";
-    case Kind::text: return s;
+    case Kind::integer:
+      return std::to_string(i);
+    case Kind::real:
+      return fmt::format("{}", x);
+    case Kind::boolean:
+      return b ? "true" : "false";
+    case Kind::text:
+      return s;
   }
   return {};
 }
 
 std::string Value::toml() const {
   switch (kind) {
-    case Kind::integer: return std::to_string(i);
-    case Kind::real: return toml_double(x);
-    case Kind::boolean: return b ? "true" : "false";
-    case Kind::text: return toml_string(s);
+    case Kind::integer:
+      return std::to_string(i);
+    case Kind::real:
+      return toml_double(x);
+    case Kind::boolean:
+      return b ? "true" : "false";
+    case Kind::text:
+      return toml_string(s);
   }
   return {};
 }
 
 std::optional<double> Value::number() const {
   switch (kind) {
-    case Kind::integer: return double(i);
-    case Kind::real: return x;
-    case Kind::boolean: return b ? 1.0 : 0.0;
-    case Kind::text: return std::nullopt;
+    case Kind::integer:
+      return double(i);
+    case Kind::real:
+      return x;
+    case Kind::boolean:
+      return b ? 1.0 : 0.0;
+    case Kind::text:
+      return std::nullopt;
   }
   return std::nullopt;
 }
@@ -162,10 +174,10 @@ ParameterDef parse_parameter(const Ctx& c, const toml::table& t, std::size_t k, 
   const toml::node* key = t.get("key");
   if (!key) c.fail(line, pre + "key", "missing: the scenario key to vary, e.g. \"controller.C\"");
   p.key = c.str(*key, pre + "key");
-  if (p.key.empty() || p.key.find_first_of(" =\t") != std::string::npos || p.key.front() == '.' ||
-      p.key.back() == '.')
+  if (p.key.empty() || p.key.find_first_of(" =\t") != std::string::npos || p.key.front() == '.' || p.key.back() == '.')
     c.fail(*key, pre + "key", fmt::format("'{}' is not a scenario key like \"controller.C\"", p.key));
-  if (p.key == "run.seed") c.fail(*key, pre + "key", "the seed is set by [sweep] seed/seeds/seed_list, not a parameter");
+  if (p.key == "run.seed")
+    c.fail(*key, pre + "key", "the seed is set by [sweep] seed/seeds/seed_list, not a parameter");
   const toml::node* values = t.get("values");
   const toml::node *start = t.get("start"), *stop = t.get("stop"), *step = t.get("step");
   if (values && (start || stop || step))
@@ -301,7 +313,8 @@ SweepDef parse_sweep(const std::string& text, const std::string& source) {
   c.only_keys(ot, "outputs.", {"summary", "trajectory"});
   if (auto* n = ot.get("trajectory")) d.trajectory = c.boolean(*n, "outputs.trajectory");
   const toml::node* summ = ot.get("summary");
-  if (!summ) c.fail(*outs, "outputs.summary", "missing: the summary.json values to keep, e.g. [\"outcome.rotation_deg\"]");
+  if (!summ)
+    c.fail(*outs, "outputs.summary", "missing: the summary.json values to keep, e.g. [\"outcome.rotation_deg\"]");
   const auto& sa = c.array(*summ, "outputs.summary");
   if (sa.empty()) c.fail(*summ, "outputs.summary", "is empty");
   std::set<std::string> seen;

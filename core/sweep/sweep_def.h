@@ -54,14 +54,14 @@ struct OutputDef {
 enum class Combine { product, zip };
 
 struct SweepDef {
-  std::string source;       ///< the sweep file (messages)
-  std::string name;         ///< [sweep] name; default: the file's stem
-  std::string scenario;     ///< base scenario as written: a built-in name or a TOML path
+  std::string source;                  ///< the sweep file (messages)
+  std::string name;                    ///< [sweep] name; default: the file's stem
+  std::string scenario;                ///< base scenario as written: a built-in name or a TOML path
   std::vector<std::string> overrides;  ///< fixed "key=value" overrides applied to every run
   std::vector<ParameterDef> parameters;
   Combine combine = Combine::product;
-  std::uint64_t seed = 1;   ///< the sweep's seed; run seeds derive from it and the run index
-  int seeds = 1;            ///< runs per parameter point (when seed_list is empty)
+  std::uint64_t seed = 1;                ///< the sweep's seed; run seeds derive from it and the run index
+  int seeds = 1;                         ///< runs per parameter point (when seed_list is empty)
   std::vector<std::uint64_t> seed_list;  ///< explicit scenario seeds per point, instead of derived ones
   std::vector<OutputDef> outputs;
   bool trajectory = false;  ///< also write each run's files to DIR/runs/NNNNNN/
@@ -88,9 +88,9 @@ std::uint64_t derived_seed(std::uint64_t sweep_seed, std::uint64_t run_index);
 /// One run of the sweep, fully determined by its index.
 struct RunSpec {
   std::size_t index = 0;
-  std::size_t point = 0;             ///< parameter point (row of aggregate.csv)
-  std::vector<Value> values;         ///< one per parameter
-  std::uint64_t seed = 0;            ///< run.seed of the scenario
+  std::size_t point = 0;               ///< parameter point (row of aggregate.csv)
+  std::vector<Value> values;           ///< one per parameter
+  std::uint64_t seed = 0;              ///< run.seed of the scenario
   std::vector<std::string> overrides;  ///< parameter overrides, "key=value"
 };
 

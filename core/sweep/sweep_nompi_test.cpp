@@ -31,8 +31,9 @@ namespace fs = std::filesystem;
 
 // Every variable the launcher detection reads (mpi_env.cpp). Cleared for each test and restored
 // after it, so that the test behaves the same when ctest itself runs under a launcher.
-const char* const kLauncherVars[] = {"OMPI_COMM_WORLD_SIZE", "OMPI_COMM_WORLD_RANK", "PMIX_RANK",    "PMI_RANK",
-                                     "PMI_SIZE",             "SLURM_STEP_NUM_TASKS", "SLURM_NTASKS", "SLURM_PROCID"};
+const char* const kLauncherVars[] = {
+    "OMPI_COMM_WORLD_SIZE", "OMPI_COMM_WORLD_RANK", "PMIX_RANK",   "PMI_RANK", "PMI_SIZE",
+    "SLURM_STEP_NUM_TASKS", "SLURM_NTASKS",         "SLURM_PROCID"};
 
 class SweepNoMpi : public ::testing::Test {
  protected:
@@ -149,7 +150,8 @@ TEST_F(SweepNoMpi, MultiRankLaunchIsRefusedOnEveryRankBeforeDirIsTouched) {
   const std::vector<Launch> launches = {
       {"mpirun -n 3, rank 0", {{"OMPI_COMM_WORLD_SIZE", "3"}, {"OMPI_COMM_WORLD_RANK", "0"}}, "rank 0 of 3"},
       {"mpirun -n 3, rank 2", {{"OMPI_COMM_WORLD_SIZE", "3"}, {"OMPI_COMM_WORLD_RANK", "2"}}, "rank 2 of 3"},
-      {"srun --mpi=pmix -n 3", {{"PMIX_RANK", "1"}, {"SLURM_STEP_NUM_TASKS", "3"}, {"SLURM_PROCID", "1"}},
+      {"srun --mpi=pmix -n 3",
+       {{"PMIX_RANK", "1"}, {"SLURM_STEP_NUM_TASKS", "3"}, {"SLURM_PROCID", "1"}},
        "rank 1 of 3"},
       {"srun --mpi=none -n 4", {{"SLURM_STEP_NUM_TASKS", "4"}, {"SLURM_PROCID", "3"}}, "rank 3 of 4"},
       {"mpiexec (MPICH) -n 2", {{"PMI_RANK", "0"}, {"PMI_SIZE", "2"}}, "rank 0 of 2"},

@@ -127,11 +127,17 @@ TEST(SweepDef, MalformedFilesNameFileLineAndKey) {
   EXPECT_EQ(error_of("[sweep]\nscenario = 'door'\nspeed = 1\n[outputs]\nsummary=['a']\n"),
             "s.toml:3: field 'sweep.speed': unknown key (expected one of: name, scenario, overrides, combine, seed, "
             "seeds, seed_list)");
-  std::string e = error_of("[sweep]\nscenario = 'door'\n[[parameter]]\nkey = 'controller.C'\nstart = 1\nstop = 0\nstep = 0.1\n[outputs]\nsummary=['a']\n");
+  std::string e = error_of(
+      "[sweep]\nscenario = 'door'\n[[parameter]]\nkey = 'controller.C'\nstart = 1\nstop = 0\nstep = "
+      "0.1\n[outputs]\nsummary=['a']\n");
   EXPECT_NE(e.find("s.toml:7: field 'parameter[0].step': goes away from stop"), std::string::npos) << e;
-  e = error_of("[sweep]\nscenario = 'door'\n[[parameter]]\nkey = 'controller.C'\nstart = 0\nstop = 1\nstep = 0\n[outputs]\nsummary=['a']\n");
+  e = error_of(
+      "[sweep]\nscenario = 'door'\n[[parameter]]\nkey = 'controller.C'\nstart = 0\nstop = 1\nstep = "
+      "0\n[outputs]\nsummary=['a']\n");
   EXPECT_NE(e.find("s.toml:7: field 'parameter[0].step': must not be 0"), std::string::npos) << e;
-  e = error_of("[sweep]\nscenario = 'door'\n[[parameter]]\nkey = 'controller.C'\nvalues = [0.5, 'x']\n[outputs]\nsummary=['a']\n");
+  e = error_of(
+      "[sweep]\nscenario = 'door'\n[[parameter]]\nkey = 'controller.C'\nvalues = [0.5, "
+      "'x']\n[outputs]\nsummary=['a']\n");
   EXPECT_NE(e.find("s.toml:5: field 'parameter[0].values[1]': all values of a parameter must have one type"),
             std::string::npos)
       << e;
@@ -141,8 +147,9 @@ TEST(SweepDef, MalformedFilesNameFileLineAndKey) {
   EXPECT_NE(e.find("s.toml:3: field 'sweep.seeds'"), std::string::npos) << e;
   e = error_of("[sweep\nscenario = 'door'\n");
   EXPECT_EQ(e.rfind("s.toml:1:", 0), 0u) << e;
-  e = error_of("[sweep]\nscenario = 'door'\ncombine = 'zip'\n[[parameter]]\nkey='controller.C'\nvalues=[1.0,2.0]\n"
-               "[[parameter]]\nkey='robots.count'\nvalues=[1]\n[outputs]\nsummary=['a']\n");
+  e = error_of(
+      "[sweep]\nscenario = 'door'\ncombine = 'zip'\n[[parameter]]\nkey='controller.C'\nvalues=[1.0,2.0]\n"
+      "[[parameter]]\nkey='robots.count'\nvalues=[1]\n[outputs]\nsummary=['a']\n");
   EXPECT_NE(e.find("needs equal lengths"), std::string::npos) << e;
   e = error_of("[sweep]\nscenario = 'door'\n[outputs]\nsummary=['a..b']\n");
   EXPECT_NE(e.find("s.toml:4: field 'outputs.summary[0]': 'a..b' is not a dotted path"), std::string::npos) << e;
@@ -160,8 +167,12 @@ TEST(SweepDef, BadBaseScenarioNamesTheSweepLine) {
 }
 
 TEST(Results, SummaryPathsAndPreflightMessage) {
-  nlohmann::json j = {{"outcome", {{"rotation_deg", 12.5}, {"reached", true}, {"reached_s", nullptr},
-                                   {"targets", {{{"reached_s", 3.0}}}}, {"task", "torque"}}}};
+  nlohmann::json j = {{"outcome",
+                       {{"rotation_deg", 12.5},
+                        {"reached", true},
+                        {"reached_s", nullptr},
+                        {"targets", {{{"reached_s", 3.0}}}},
+                        {"task", "torque"}}}};
   EXPECT_EQ(summary_value(j, "outcome.rotation_deg"), 12.5);
   EXPECT_EQ(summary_value(j, "outcome.reached"), 1.0);
   EXPECT_TRUE(std::isnan(summary_value(j, "outcome.reached_s")));
@@ -169,16 +180,17 @@ TEST(Results, SummaryPathsAndPreflightMessage) {
   std::string why;
   EXPECT_TRUE(std::isnan(summary_value(j, "outcome.task", &why)));
   EXPECT_EQ(why, "'outcome.task' is a string, not a number");
-  SweepDef d = parse_sweep("[sweep]\nscenario='door'\n[outputs]\nsummary=['outcome.rotation_deg',\n 'outcome.rotaton_deg']\n",
-                           "s.toml");
+  SweepDef d = parse_sweep(
+      "[sweep]\nscenario='door'\n[outputs]\nsummary=['outcome.rotation_deg',\n 'outcome.rotaton_deg']\n", "s.toml");
   try {
     check_outputs(d, j);
     FAIL();
   } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("s.toml:5: field 'outputs.summary[1]': summary.json has no 'outcome.rotaton_deg' "
-                                          "(numeric values of this scenario's summary.json: outcome.reached, ",
-                                          0),
-              0u)
+    EXPECT_EQ(
+        std::string(e.what()).rfind("s.toml:5: field 'outputs.summary[1]': summary.json has no 'outcome.rotaton_deg' "
+                                    "(numeric values of this scenario's summary.json: outcome.reached, ",
+                                    0),
+        0u)
         << e.what();
   }
 }
@@ -293,8 +305,8 @@ TEST(SweepDef, ExamplesAreValid) {
 
 // Launcher detection decides whether MPI_Init is called at all (never for a plain run).
 TEST(Mpi, LauncherDetectionFromTheEnvironment) {
-  const char* vars[] = {"OMPI_COMM_WORLD_SIZE", "OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK", "PMI_SIZE",
-                        "SLURM_STEP_NUM_TASKS", "SLURM_NTASKS", "SLURM_PROCID"};
+  const char* vars[] = {"OMPI_COMM_WORLD_SIZE", "OMPI_COMM_WORLD_RANK", "PMIX_RANK",   "PMI_RANK", "PMI_SIZE",
+                        "SLURM_STEP_NUM_TASKS", "SLURM_NTASKS",         "SLURM_PROCID"};
   std::vector<std::pair<std::string, std::string>> saved;
   for (const char* v : vars)
     if (const char* x = std::getenv(v)) saved.emplace_back(v, x);

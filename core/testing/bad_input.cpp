@@ -74,7 +74,8 @@ void expect_refused(const std::function<void()>& load, const std::string& path,
 }
 
 void expect_1gb_file_refused(const std::string& path, const std::string& head,
-                             const std::function<void(const std::string&)>& load, const std::vector<std::string>& expected) {
+                             const std::function<void(const std::string&)>& load,
+                             const std::vector<std::string>& expected) {
   put_sparse(path, head, 1LL << 30);
   expect_refused([&] { load(path); }, path, expected, path);
   std::filesystem::remove(path);

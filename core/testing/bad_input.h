@@ -51,7 +51,8 @@ void expect_refused(const std::function<void()>& load, const std::string& path,
 /// `load` to refuse it quickly with `expected` (a reader must refuse it from its size, not read
 /// it), then removes it.
 void expect_1gb_file_refused(const std::string& path, const std::string& head,
-                             const std::function<void(const std::string&)>& load, const std::vector<std::string>& expected);
+                             const std::function<void(const std::string&)>& load,
+                             const std::vector<std::string>& expected);
 
 /// For each case: writes its text to "<dir>/<name><ext>" and expects `load(path)` to refuse it.
 void expect_all_refused(const std::vector<BadInput>& cases, const std::string& dir, const std::string& ext,

@@ -42,7 +42,7 @@ struct Case {
   const char* name;
   const char* robots;  // nullptr = file absent
   const char* lights;
-  const char* object;  // nullptr = no object.csv
+  const char* object;                 // nullptr = no object.csv
   std::vector<std::string> expected;  // substrings of the message
 };
 
@@ -54,12 +54,25 @@ const Case kCases[] = {
     {"object_missing_column", kRobots, kLights, "t_s,x_m,y_m\n0,0.7,0.6\n", {"object.csv:1", "'theta_rad'"}},
     {"robots_nan", "t_s,id,x_m,y_m\n0,0,0.5,0.5\n0.1,0,nan,0.5\n", kLights, nullptr, {"robots.csv:3: field 'x_m'"}},
     {"lights_nan", kRobots, "t_s,mask\n0,1\nnan,4\n", nullptr, {"lights.csv:3: field 't_s'"}},
-    {"object_nan", kRobots, kLights, "t_s,x_m,y_m,theta_rad\n0,0.7,0.6,0.1\n0.1,0.71,NaN,0.11\n",
+    {"object_nan",
+     kRobots,
+     kLights,
+     "t_s,x_m,y_m,theta_rad\n0,0.7,0.6,0.1\n0.1,0.71,NaN,0.11\n",
      {"object.csv:3: field 'y_m'"}},
-    {"robots_backwards", "t_s,id,x_m,y_m\n0.2,0,0.5,0.5\n0.1,0,0.5,0.5\n", kLights, nullptr,
+    {"robots_backwards",
+     "t_s,id,x_m,y_m\n0.2,0,0.5,0.5\n0.1,0,0.5,0.5\n",
+     kLights,
+     nullptr,
      {"robots.csv:3: field 't_s': time goes backwards"}},
-    {"lights_backwards", kRobots, "t_s,mask\n1,1\n0.5,2\n", nullptr, {"lights.csv:3: field 't_s': time goes backwards"}},
-    {"object_backwards", kRobots, kLights, "t_s,x_m,y_m,theta_rad\n0.1,0.7,0.6,0.1\n0,0.71,0.6,0.11\n",
+    {"lights_backwards",
+     kRobots,
+     "t_s,mask\n1,1\n0.5,2\n",
+     nullptr,
+     {"lights.csv:3: field 't_s': time goes backwards"}},
+    {"object_backwards",
+     kRobots,
+     kLights,
+     "t_s,x_m,y_m,theta_rad\n0.1,0.7,0.6,0.1\n0,0.71,0.6,0.11\n",
      {"object.csv:3: field 't_s'"}},
     {"unknown_bits", kRobots, "t_s,mask\n0,1\n1,256\n", nullptr, {"lights.csv:3: field 'mask'", "unknown light bits"}},
     {"negative_bits", kRobots, "t_s,mask\n0,-1\n", nullptr, {"lights.csv:2: field 'mask'", "unknown light bits"}},
@@ -86,7 +99,8 @@ TEST_P(FitCommandBadRecording, ExitsTwoNamingTheProblemAndWritesNothing) {
   const Result r = run_fit((d / "rec").string(), out);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_EQ(r.output.rfind("globalswarm: error: ", 0), 0u) << r.output;
-  for (const auto& e : c.expected) EXPECT_NE(r.output.find(e), std::string::npos) << "want '" << e << "' in: " << r.output;
+  for (const auto& e : c.expected)
+    EXPECT_NE(r.output.find(e), std::string::npos) << "want '" << e << "' in: " << r.output;
   EXPECT_FALSE(fs::exists(out)) << "a calibration was written";
   fs::remove_all(d);
 }

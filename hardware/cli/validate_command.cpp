@@ -42,13 +42,17 @@ void run(const Args& a) {
   using R = gs::hardware::StopReason;
   switch (r.reason) {
     case R::kDuration:
-    case R::kEndOfStream: break;
-    case R::kSignal: gs::cli::set_exit_code(128 + r.signal_number); break;
+    case R::kEndOfStream:
+      break;
+    case R::kSignal:
+      gs::cli::set_exit_code(128 + r.signal_number);
+      break;
     case R::kTrackerSilent:
       fmt::print(stderr, "globalswarm: validate: the tracker was silent for {} s\n", a.opt.tracker_timeout_s);
       gs::cli::set_exit_code(3);
       break;
-    case R::kRigError: throw gs::Error("validate: " + r.error + " (recording written to " + a.opt.out + ")");
+    case R::kRigError:
+      throw gs::Error("validate: " + r.error + " (recording written to " + a.opt.out + ")");
   }
 }
 
@@ -61,7 +65,8 @@ void setup(CLI::App& app) {
   cmd->add_option("--tracker", o.tracker, "Tracker lines: a file, a FIFO or tcp://127.0.0.1:PORT")->required();
   cmd->add_option("--out", o.out, "Recording folder to write (created)")->required();
   cmd->add_option("--duration", o.duration_s, "Tracker seconds to run (default: the scenario's run.duration_s)");
-  cmd->add_option("--tracker-timeout", o.tracker_timeout_s, "Stop when no tracker frame came for this long, s (default 2)");
+  cmd->add_option("--tracker-timeout", o.tracker_timeout_s,
+                  "Stop when no tracker frame came for this long, s (default 2)");
   cmd->add_option("--frame-flush", o.frame_flush_s, "Silence that completes a tracker frame, s (default 0.03)");
   cmd->add_option("--ready-wait", o.ready_wait_s, "Seconds to wait for the firmware's READY (default 3)");
   cmd->add_option("--camera-hz", o.camera_hz, "Nominal camera rate for rig.toml and gap counting (default 10)");

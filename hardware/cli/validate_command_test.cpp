@@ -77,7 +77,8 @@ LastCommand last_light_command(const std::string& rig_log) {
 TEST(Validate, FullRunOfRigDoorAgainstTheVirtualRigRotatesTheDoor) {
   TempDir d;
   const std::string rec_dir = d.path + "/rec";
-  Proc rig({"virtual-rig", "rig-door", "--duration", "90", "--speed", "30", "--set", "controller.C=0.5", "--wait", "10"});
+  Proc rig(
+      {"virtual-rig", "rig-door", "--duration", "90", "--speed", "30", "--set", "controller.C=0.5", "--wait", "10"});
   ASSERT_TRUE(rig.wait_lines(2, 10)) << rig.output();
   const std::string port = after(rig.line(0), "serial ");
   const std::string tracker = after(rig.line(1), "tracker ");
@@ -114,8 +115,8 @@ TEST(Validate, RunsAgainstTheVirtualRigThroughAFifo) {
   TempDir d;
   const std::string fifo = d.path + "/camera.fifo";
   const std::string rec_dir = d.path + "/rec";
-  Proc rig({"virtual-rig", "rig-door", "--duration", "20", "--speed", "20", "--set", "controller.C=0.5", "--wait",
-            "10", "--tracker-fifo", fifo});
+  Proc rig({"virtual-rig", "rig-door", "--duration", "20", "--speed", "20", "--set", "controller.C=0.5", "--wait", "10",
+            "--tracker-fifo", fifo});
   ASSERT_TRUE(rig.wait_lines(2, 10)) << rig.output();
   const std::string port = after(rig.line(0), "serial ");
   ASSERT_FALSE(port.empty()) << rig.output();
@@ -263,7 +264,8 @@ TEST(Validate, MalformedTrackerLinesAreSkippedAndCounted) {
 
 TEST(Validate, UsageErrorsExit2WithAMessage) {
   TempDir d;
-  Proc v({"validate", "rig-door", "--port", d.path + "/nope", "--tracker", d.path + "/none.csv", "--out", d.path + "/r"});
+  Proc v(
+      {"validate", "rig-door", "--port", d.path + "/nope", "--tracker", d.path + "/none.csv", "--out", d.path + "/r"});
   EXPECT_EQ(v.wait(10), 2) << v.output();
   EXPECT_NE(v.output().find("error"), std::string::npos) << v.output();
   EXPECT_FALSE(std::filesystem::exists(d.path + "/r"));

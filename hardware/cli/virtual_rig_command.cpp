@@ -92,7 +92,8 @@ void run(const Args& a) {
   server.publish(table.frame());
   for (long k = 1; k <= steps && !guard.stop_requested(); ++k) {
     if (a.speed > 0) {
-      const auto due = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(double(k) * dt / a.speed));
+      const auto due =
+          t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(double(k) * dt / a.speed));
       const auto now = Clock::now();
       if (due > now && guard.wait_for(due - now)) break;
     }
@@ -120,8 +121,9 @@ void run(const Args& a) {
   }
   const double theta = table.has_object() ? table.object_pose().theta_rad : std::nan("");
   fmt::print("done t_s={:.3f} door_theta_rad={:.5f} lit_fraction={:.3f} frames_dropped={} commands={} timeouts={}\n",
-             table.time_s(), theta, steps > 0 ? double(lit_steps) / double(table.step_index() ? table.step_index() : 1) : 0.0,
-             dropped, firmware.valid_commands(), firmware.timeouts());
+             table.time_s(), theta,
+             steps > 0 ? double(lit_steps) / double(table.step_index() ? table.step_index() : 1) : 0.0, dropped,
+             firmware.valid_commands(), firmware.timeouts());
   std::fflush(stdout);
   if (guard.stop_requested()) gs::cli::set_exit_code(128 + guard.signal_number());
 }
@@ -130,12 +132,14 @@ void setup(CLI::App& app) {
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("virtual-rig",
                                  "Simulated kilobots under the lights: a firmware pty and tracker lines, for validate");
-  cmd->add_option("scenario", args->scenario, "A kilobot scenario (physics.input = \"lights\"), e.g. rig-door")->required();
+  cmd->add_option("scenario", args->scenario, "A kilobot scenario (physics.input = \"lights\"), e.g. rig-door")
+      ->required();
   cmd->add_option("--duration", args->duration_s, "Simulated seconds (default: the scenario's run.duration_s)");
   cmd->add_option("--speed", args->speed, "Simulated seconds per wall-clock second (default 1; 0 = unpaced)");
   cmd->add_option("--camera-hz", args->camera_hz, "Tracker frames per simulated second (default 10)");
   cmd->add_option("--wait", args->wait_s, "Seconds to wait for a tracker reader before starting (default 30)");
-  cmd->add_option("--linger", args->linger_s, "Seconds to keep the pty up after the end for the host to switch off (3)");
+  cmd->add_option("--linger", args->linger_s,
+                  "Seconds to keep the pty up after the end for the host to switch off (3)");
   cmd->add_option("--tcp-port", args->tcp_port, "Tracker port on 127.0.0.1 (default: a free one)");
   cmd->add_option("--tracker-fifo", args->fifo,
                   "Write the tracker lines into this FIFO instead of TCP (made if absent, removed at the end)");

@@ -40,16 +40,16 @@
 #error "built for a 16 MHz Uno: pass -DF_CPU=16000000UL"
 #endif
 #define CHECK_PIN(p) ((p) >= 2 && (p) <= 13)
-#if !(CHECK_PIN(PIN_N) && CHECK_PIN(PIN_NE) && CHECK_PIN(PIN_E) && CHECK_PIN(PIN_SE) && \
-      CHECK_PIN(PIN_S) && CHECK_PIN(PIN_SW) && CHECK_PIN(PIN_W) && CHECK_PIN(PIN_NW))
+#if !(CHECK_PIN(PIN_N) && CHECK_PIN(PIN_NE) && CHECK_PIN(PIN_E) && CHECK_PIN(PIN_SE) && CHECK_PIN(PIN_S) && \
+      CHECK_PIN(PIN_SW) && CHECK_PIN(PIN_W) && CHECK_PIN(PIN_NW))
 #error "relay pins must be Uno digital pins 2..13 (0 and 1 are the serial port)"
 #endif
 
 /* Mask bit (N, NE, E, SE, S, SW, W, NW) -> Uno pin; D0..D7 are PORTD, D8..D13 PORTB. */
 static const uint8_t kLightPin[8] = {PIN_N, PIN_NE, PIN_E, PIN_SE, PIN_S, PIN_SW, PIN_W, PIN_NW};
 
-static volatile uint32_t g_ms;          /* milliseconds since boot (Timer0) */
-static volatile uint8_t g_rx[64];       /* UART receive ring */
+static volatile uint32_t g_ms;    /* milliseconds since boot (Timer0) */
+static volatile uint8_t g_rx[64]; /* UART receive ring */
 static volatile uint8_t g_rx_head, g_rx_tail;
 uint8_t g_reset_cause __attribute__((section(".noinit")));
 

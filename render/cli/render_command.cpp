@@ -67,8 +67,9 @@ void run_sheet(const RenderArgs& a, const RunData& run, Renderer& renderer) {
   const std::filesystem::path out(a.out);
   if (out.has_parent_path()) make_dirs(out.parent_path().string());
   write_frame_png(a.out, sheet, 6);  // one image: spend the time on a smaller file
-  if (!a.quiet) fmt::print("{}: {} frames at t = {} -> {} ({}x{})\n", a.run_dir, tiles.size(), a.sheet, a.out,
-                           sheet.width, sheet.height);
+  if (!a.quiet)
+    fmt::print("{}: {} frames at t = {} -> {} ({}x{})\n", a.run_dir, tiles.size(), a.sheet, a.out, sheet.width,
+               sheet.height);
 }
 
 void run_frames(const RenderArgs& a, const RunData& run, Renderer& renderer) {
@@ -97,8 +98,8 @@ void run_frames(const RenderArgs& a, const RunData& run, Renderer& renderer) {
     if (a.fps > 0.0) {
       vo.fps = a.fps;
     } else if (picks.size() >= 2) {  // real time: the simulated time between rendered frames
-      const double dt = (run.snapshots[picks.back()].t_s - run.snapshots[picks.front()].t_s) /
-                        static_cast<double>(picks.size() - 1);
+      const double dt =
+          (run.snapshots[picks.back()].t_s - run.snapshots[picks.front()].t_s) / static_cast<double>(picks.size() - 1);
       vo.fps = dt > 0.0 ? std::clamp(1.0 / dt, 1.0, 60.0) : 30.0;
     }
     encode_video(a.out, count, a.video, vo);

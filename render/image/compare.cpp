@@ -17,8 +17,8 @@ namespace {
 void check_consistent(const Image& img, const char* which) {
   if ((img.channels != 3 && img.channels != 4) || img.width < 0 || img.height < 0 ||
       img.pixels.size() != static_cast<std::size_t>(img.width) * img.height * img.channels)
-    throw Error(fmt::format("compare: {} image is inconsistent ({}x{}x{}, {} bytes)", which, img.width,
-                            img.height, img.channels, img.pixels.size()));
+    throw Error(fmt::format("compare: {} image is inconsistent ({}x{}x{}, {} bytes)", which, img.width, img.height,
+                            img.channels, img.pixels.size()));
 }
 
 struct Worst {
@@ -40,8 +40,8 @@ CompareResult compare(const Image& actual, const Image& expected, const CompareO
   r.expected_height = expected.height;
   r.same_size = actual.width == expected.width && actual.height == expected.height;
   if (!r.same_size) {
-    r.message = fmt::format("size mismatch: actual {}x{}, expected {}x{} (width x height, pixels)",
-                            actual.width, actual.height, expected.width, expected.height);
+    r.message = fmt::format("size mismatch: actual {}x{}, expected {}x{} (width x height, pixels)", actual.width,
+                            actual.height, expected.width, expected.height);
     return r;
   }
 
@@ -91,23 +91,24 @@ CompareResult compare(const Image& actual, const Image& expected, const CompareO
     static const char* names = "RGB";
     const std::uint8_t* a = actual.row(r.max_y) + r.max_x * ca;
     const std::uint8_t* e = expected.row(r.max_y) + r.max_x * ce;
-    r.message += fmt::format("\n  largest difference at x={} y={} (row 0 = top), channel {}: expected "
-                             "({},{},{}) actual ({},{},{})",
-                             r.max_x, r.max_y, names[r.max_channel], e[0], e[1], e[2], a[0], a[1], a[2]);
+    r.message += fmt::format(
+        "\n  largest difference at x={} y={} (row 0 = top), channel {}: expected "
+        "({},{},{}) actual ({},{},{})",
+        r.max_x, r.max_y, names[r.max_channel], e[0], e[1], e[2], a[0], a[1], a[2]);
     r.message += "\n  worst pixels (x,y:delta):";
     for (const Worst& w : worst)
       if (w.delta > 0) r.message += fmt::format(" {},{}:{}", w.x, w.y, w.delta);
   }
-  if (!r.passed) r.message += "\n  delta map (' ' same, '.' within tolerance, ':+#@' <=16/64/128/255):\n" +
-                              delta_map(actual, expected, options);
+  if (!r.passed)
+    r.message += "\n  delta map (' ' same, '.' within tolerance, ':+#@' <=16/64/128/255):\n" +
+                 delta_map(actual, expected, options);
   return r;
 }
 
 std::string delta_map(const Image& actual, const Image& expected, const CompareOptions& options, int columns) {
   check_consistent(actual, "actual");
   check_consistent(expected, "expected");
-  if (actual.width != expected.width || actual.height != expected.height || actual.width == 0 || columns < 1)
-    return {};
+  if (actual.width != expected.width || actual.height != expected.height || actual.width == 0 || columns < 1) return {};
   const int cell_w = (actual.width + std::min(columns, actual.width) - 1) / std::min(columns, actual.width);
   const int cell_h = 2 * cell_w;
   const int cols = (actual.width + cell_w - 1) / cell_w;  // <= columns, and no column past the image

@@ -32,18 +32,18 @@ struct CompareOptions {
 
 struct CompareResult {
   bool passed = false;
-  bool identical = false;       ///< tier 1: identical RGB pixels
+  bool identical = false;  ///< tier 1: identical RGB pixels
   bool same_size = false;
   int actual_width = 0, actual_height = 0, expected_width = 0, expected_height = 0;
-  double rms = 0;               ///< RMS of RGB channel differences, 0-255 units
-  int max_delta = 0;            ///< largest per-channel difference, 0-255
-  int max_x = -1, max_y = -1;   ///< first pixel (raster order, row 0 = top) with max_delta; -1 if none
-  int max_channel = -1;         ///< 0=R 1=G 2=B of that largest difference
+  double rms = 0;                  ///< RMS of RGB channel differences, 0-255 units
+  int max_delta = 0;               ///< largest per-channel difference, 0-255
+  int max_x = -1, max_y = -1;      ///< first pixel (raster order, row 0 = top) with max_delta; -1 if none
+  int max_channel = -1;            ///< 0=R 1=G 2=B of that largest difference
   long long differing_pixels = 0;  ///< pixels with any RGB difference
   long long above_tolerance = 0;   ///< pixels whose difference exceeds options.max_delta
   double differing_fraction = 0;   ///< differing_pixels / (width*height)
-  CompareOptions options;       ///< the tolerances the verdict used
-  std::string message;          ///< multi-line human-readable report (verdict + metrics)
+  CompareOptions options;          ///< the tolerances the verdict used
+  std::string message;             ///< multi-line human-readable report (verdict + metrics)
 };
 
 /// Compares `actual` against `expected` (see the formulas above). Never throws on a mismatch;
@@ -55,8 +55,7 @@ CompareResult compare(const Image& actual, const Image& expected, const CompareO
 /// largest per-pixel difference: ' ' none, '.' within max_delta, then ':' <= 16, '+' <= 64,
 /// '#' <= 128, '@' above. Framed with '|'; empty for images of different size. compare() appends
 /// it to the message of a failed comparison.
-std::string delta_map(const Image& actual, const Image& expected, const CompareOptions& options = {},
-                      int columns = 48);
+std::string delta_map(const Image& actual, const Image& expected, const CompareOptions& options = {}, int columns = 48);
 
 /// A diff picture of the size of `expected`, RGB: the expected image faded to grey
 /// (grey = 0.25 * luma, i.e. 0-64 of 255, so the picture stays recognisable but dark), with

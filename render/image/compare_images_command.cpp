@@ -28,8 +28,8 @@ void run(const Args& a) {
   const gs::render::Image expected = gs::render::read_png(a.expected);
   const gs::render::Image actual = gs::render::read_png(a.actual);
   const auto r = gs::render::compare(actual, expected, a.options);
-  fmt::print("expected: {} ({}x{})\nactual:   {} ({}x{})\n{}\n", a.expected, expected.width, expected.height,
-             a.actual, actual.width, actual.height, r.message);
+  fmt::print("expected: {} ({}x{})\nactual:   {} ({}x{})\n{}\n", a.expected, expected.width, expected.height, a.actual,
+             actual.width, actual.height, r.message);
   if (!a.diff.empty()) {
     gs::render::write_png(a.diff, gs::render::diff_image(actual, expected, a.options));
     fmt::print("diff:     {}\n", a.diff);

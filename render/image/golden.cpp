@@ -50,8 +50,8 @@ Image to_rgb(const Image& in) {
   return out;
 }
 
-GoldenResult update(const std::string& key, const std::string& name, const Image& actual,
-                    const GoldenOptions& o, const std::string& golden_dir, const std::string& baseline) {
+GoldenResult update(const std::string& key, const std::string& name, const Image& actual, const GoldenOptions& o,
+                    const std::string& golden_dir, const std::string& baseline) {
   GoldenResult r;
   r.passed = true;
   r.baseline_path = baseline;
@@ -113,8 +113,9 @@ GoldenResult check_golden(const std::string& name, const Image& actual, const Go
   // CI never rewrites the committed baselines: asked for by the environment there, it is an error
   // (the test fails) rather than a silent pass.
   if (do_update && !o.update && o.golden_dir.empty() && under_ci())
-    throw Error(fmt::format("golden '{}': GLOBALSWARM_UPDATE_GOLDEN=1 while CI is set: CI never updates the baselines in {}",
-                            golden_key(o.suite, name), golden_dir));
+    throw Error(
+        fmt::format("golden '{}': GLOBALSWARM_UPDATE_GOLDEN=1 while CI is set: CI never updates the baselines in {}",
+                    golden_key(o.suite, name), golden_dir));
   const std::string key = golden_key(o.suite, name);
   const std::string baseline = (fs::path(golden_dir) / o.suite / (name + ".png")).string();
   const GoldenOutputs out = golden_outputs(out_dir, o.suite, name);

@@ -38,13 +38,13 @@
 namespace gs::render {
 
 struct GoldenOptions {
-  std::string suite;     ///< subdirectory of golden_dir: "frames", "sheets", "plots"; [A-Za-z0-9_.-]
-  std::string command;   ///< what makes the image (recorded in the manifest on update)
-  std::string renderer;  ///< GL_RENDERER + " / " + GL_VERSION, or "cairo" (recorded on update)
+  std::string suite;                        ///< subdirectory of golden_dir: "frames", "sheets", "plots"; [A-Za-z0-9_.-]
+  std::string command;                      ///< what makes the image (recorded in the manifest on update)
+  std::string renderer;                     ///< GL_RENDERER + " / " + GL_VERSION, or "cairo" (recorded on update)
   std::optional<CompareOptions> tolerance;  ///< written on update; unset keeps the entry's (or defaults)
-  std::string golden_dir;  ///< empty: <source>/tests/golden
-  std::string out_dir;     ///< empty: $GLOBALSWARM_GOLDEN_OUT, else <build>/golden-out
-  std::optional<bool> update;  ///< unset: true iff GLOBALSWARM_UPDATE_GOLDEN=1
+  std::string golden_dir;                   ///< empty: <source>/tests/golden
+  std::string out_dir;                      ///< empty: $GLOBALSWARM_GOLDEN_OUT, else <build>/golden-out
+  std::optional<bool> update;               ///< unset: true iff GLOBALSWARM_UPDATE_GOLDEN=1
 };
 
 struct GoldenResult {

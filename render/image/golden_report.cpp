@@ -58,11 +58,20 @@ std::string html(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -97,13 +106,13 @@ void rebuild_index(const std::string& out_dir) {
       "Accept with <code>GLOBALSWARM_UPDATE_GOLDEN=1 ctest -L golden</code>.</p>\n",
       records.size(), records.size());
   for (const auto& r : records) {
-    s += fmt::format("<h2>{}</h2>\n<p>baseline: <code>{}</code></p>\n<pre>{}</pre>\n",
-                     html(r.value("key", "")), html(r.value("baseline", "")), html(r.value("metrics", "")));
+    s += fmt::format("<h2>{}</h2>\n<p>baseline: <code>{}</code></p>\n<pre>{}</pre>\n", html(r.value("key", "")),
+                     html(r.value("baseline", "")), html(r.value("metrics", "")));
     for (const char* k : {"expected", "actual", "diff"}) {
       const std::string img = r.value(k, "");
       if (!img.empty())
-        s += fmt::format("<figure><img src=\"{}\" alt=\"{}\"><figcaption>{}: {}</figcaption></figure>", html(img), k,
-                         k, html(img));
+        s += fmt::format("<figure><img src=\"{}\" alt=\"{}\"><figcaption>{}: {}</figcaption></figure>", html(img), k, k,
+                         html(img));
     }
     s += "\n";
   }
@@ -113,13 +122,13 @@ void rebuild_index(const std::string& out_dir) {
 
 }  // namespace
 
-void record_golden_failure(const GoldenOutputs& out, const std::string& key, const Image& actual,
-                           const Image* expected, GoldenResult& r) {
+void record_golden_failure(const GoldenOutputs& out, const std::string& key, const Image& actual, const Image* expected,
+                           GoldenResult& r) {
   make_dirs(out.dir);
   write_png(out.actual, actual);
   r.actual_path = out.actual;
-  nlohmann::json j = {{"key", key}, {"baseline", r.baseline_path}, {"metrics", r.metrics.message},
-                      {"actual", rel(out, out.actual)}};
+  nlohmann::json j = {
+      {"key", key}, {"baseline", r.baseline_path}, {"metrics", r.metrics.message}, {"actual", rel(out, out.actual)}};
   if (expected) {
     write_png(out.expected, *expected);
     write_png(out.diff, diff_image(actual, *expected, r.metrics.options));

@@ -30,8 +30,8 @@ GoldenOutputs golden_outputs(const std::string& out_dir, const std::string& suit
 
 /// Writes the actual (and, when given, expected and diff) PNGs and the .result.json record, rebuilds
 /// index.html, and fills r's paths. r.metrics must be set.
-void record_golden_failure(const GoldenOutputs& out, const std::string& key, const Image& actual,
-                           const Image* expected, GoldenResult& r);
+void record_golden_failure(const GoldenOutputs& out, const std::string& key, const Image& actual, const Image* expected,
+                           GoldenResult& r);
 /// Removes that image's failure outputs (if any) and rebuilds index.html.
 void clear_golden_failure(const GoldenOutputs& out);
 

@@ -228,7 +228,8 @@ TEST_F(Golden, CiNeverUpdatesTheBaselines) {
   o.golden_dir = opt_.golden_dir;
   EXPECT_TRUE(gs::render::check_golden("start", scene(20), o).updated);
   ::unsetenv("GLOBALSWARM_UPDATE_GOLDEN");
-  if (ci) ::setenv("CI", saved.c_str(), 1); else ::unsetenv("CI");
+  if (ci) ::setenv("CI", saved.c_str(), 1);
+  else ::unsetenv("CI");
 }
 
 TEST_F(Golden, BadInputsAreErrors) {

@@ -14,8 +14,8 @@ namespace gs::render {
 struct Image {
   int width = 0;
   int height = 0;
-  int channels = 3;                 ///< 3 = RGB, 4 = RGBA
-  std::vector<std::uint8_t> pixels; ///< width*height*channels bytes, row 0 = top row
+  int channels = 3;                  ///< 3 = RGB, 4 = RGBA
+  std::vector<std::uint8_t> pixels;  ///< width*height*channels bytes, row 0 = top row
 
   std::uint8_t* row(int y) { return pixels.data() + static_cast<std::size_t>(y) * width * channels; }
   const std::uint8_t* row(int y) const { return pixels.data() + static_cast<std::size_t>(y) * width * channels; }

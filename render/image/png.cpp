@@ -33,8 +33,8 @@
 namespace gs::render {
 namespace {
 
-constexpr png_uint_32 kMaxSide = 32768;                 // pixels; rejects absurd headers
-constexpr std::size_t kMaxBytes = std::size_t{1} << 29; // decoded size limit (512 MiB; README "Input limits")
+constexpr png_uint_32 kMaxSide = 32768;                  // pixels; rejects absurd headers
+constexpr std::size_t kMaxBytes = std::size_t{1} << 29;  // decoded size limit (512 MiB; README "Input limits")
 // Deflate expands at most about 1032:1, so a file of B bytes cannot hold more than this many
 // bytes of image data: a header claiming more is a truncated file or a decompression bomb, and
 // is refused before the pixel buffer is allocated.
@@ -73,9 +73,10 @@ void on_warning(png_structp png, png_const_charp msg) {
 
 // Stops the reading: the file ends at byte `end`, inside the chunk being read.
 [[noreturn]] void truncated(png_structp png, PngCtx* ctx, unsigned long long end) {
-  std::snprintf(ctx->io_message, sizeof ctx->io_message,
-                "truncated: the file ends at byte %llu, %llu bytes before the end of this chunk (%llu data bytes + CRC)",
-                end, ctx->chunk_offset + 12 + ctx->chunk_length - end, ctx->chunk_length);
+  std::snprintf(
+      ctx->io_message, sizeof ctx->io_message,
+      "truncated: the file ends at byte %llu, %llu bytes before the end of this chunk (%llu data bytes + CRC)", end,
+      ctx->chunk_offset + 12 + ctx->chunk_length - end, ctx->chunk_length);
   png_error(png, ctx->io_message);
 }
 
@@ -93,7 +94,8 @@ void on_read(png_structp png, png_bytep data, png_size_t n) {
   const std::size_t got = std::fread(data, 1, n, ctx->file);
   ctx->offset += got;
   if (header && got == 8) {
-    ctx->chunk_length = (png_uint_32(data[0]) << 24) | (png_uint_32(data[1]) << 16) | (png_uint_32(data[2]) << 8) | data[3];
+    ctx->chunk_length =
+        (png_uint_32(data[0]) << 24) | (png_uint_32(data[1]) << 16) | (png_uint_32(data[2]) << 8) | data[3];
     for (int k = 0; k < 4; ++k) {
       const char c = char(data[4 + k]);
       ctx->chunk[k] = ((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z')) ? c : '?';
@@ -150,8 +152,7 @@ bool read_header(PngCtx* ctx, png_uint_32* w, png_uint_32* h, int* channels, std
   if (color_type == PNG_COLOR_TYPE_GRAY && bit_depth < 8) png_set_expand_gray_1_2_4_to_8(ctx->png);
   if (png_get_valid(ctx->png, ctx->info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(ctx->png);
   if (bit_depth == 16) png_set_strip_16(ctx->png);
-  if (color_type == PNG_COLOR_TYPE_GRAY || color_type == PNG_COLOR_TYPE_GRAY_ALPHA)
-    png_set_gray_to_rgb(ctx->png);
+  if (color_type == PNG_COLOR_TYPE_GRAY || color_type == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(ctx->png);
   png_set_interlace_handling(ctx->png);
   png_read_update_info(ctx->png, ctx->info);
   *channels = png_get_channels(ctx->png, ctx->info);
@@ -167,8 +168,7 @@ bool read_rows(PngCtx* ctx, png_bytepp rows) {
 }
 
 // ---- write stage -------------------------------------------------------------------------
-bool write_all(PngCtx* ctx, std::FILE* f, png_uint_32 w, png_uint_32 h, int channels, int level,
-               png_bytepp rows) {
+bool write_all(PngCtx* ctx, std::FILE* f, png_uint_32 w, png_uint_32 h, int channels, int level, png_bytepp rows) {
   if (setjmp(png_jmpbuf(ctx->png))) return false;
   png_init_io(ctx->png, f);
   png_set_compression_level(ctx->png, level);
@@ -270,8 +270,8 @@ void write_png(const std::string& path, const Image& image, int zlib_level) {
 
   std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
   for (int y = 0; y < image.height; ++y) rows[y] = const_cast<png_bytep>(image.row(y));
-  if (!write_all(&ctx, out.stream(), static_cast<png_uint_32>(image.width),
-                 static_cast<png_uint_32>(image.height), image.channels, zlib_level, rows.data()))
+  if (!write_all(&ctx, out.stream(), static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height),
+                 image.channels, zlib_level, rows.data()))
     throw Error(path + ": PNG write failed: " + ctx.message);
   out.commit();
 }

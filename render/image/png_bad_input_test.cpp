@@ -63,7 +63,8 @@ TEST(PngBadInput, Catalogue) {
   ASSERT_GT(good.size(), 3000u);
   // The file our writer makes: signature (8 bytes), IHDR (25), one IDAT from byte 33, IEND.
   ASSERT_EQ(good.substr(37, 4), "IDAT");
-  const std::uint32_t idat_len = (std::uint32_t(std::uint8_t(good[33])) << 24) | (std::uint32_t(std::uint8_t(good[34])) << 16) |
+  const std::uint32_t idat_len = (std::uint32_t(std::uint8_t(good[33])) << 24) |
+                                 (std::uint32_t(std::uint8_t(good[34])) << 16) |
                                  (std::uint32_t(std::uint8_t(good[35])) << 8) | std::uint8_t(good[36]);
   const std::size_t iend_at = 33 + 12 + idat_len;
   ASSERT_EQ(good.size(), iend_at + 12);
@@ -75,24 +76,38 @@ TEST(PngBadInput, Catalogue) {
   bad_idat_crc[iend_at - 1] ^= 0x55;  // the last byte of IDAT's CRC
   const std::vector<test::BadInput> cases = {
       // truncated files: where the file ends, in which chunk, how much of it is missing
-      {"only_signature", kSig, {"@: byte 8: chunk header: truncated: the file ends at byte 8, inside a chunk's length and type"}},
-      {"cut_in_signature", kSig.substr(0, 5), {"@: byte 5: signature: truncated", "after 5 of the 8 signature bytes", "not a PNG file"}},
+      {"only_signature",
+       kSig,
+       {"@: byte 8: chunk header: truncated: the file ends at byte 8, inside a chunk's length and type"}},
+      {"cut_in_signature",
+       kSig.substr(0, 5),
+       {"@: byte 5: signature: truncated", "after 5 of the 8 signature bytes", "not a PNG file"}},
       {"cut_in_chunk_header", good.substr(0, 12), {"@: byte 8: chunk header: truncated: the file ends at byte 12"}},
-      {"cut_in_ihdr", good.substr(0, 20),
-       {"@: byte 8: chunk 'IHDR': truncated: the file ends at byte 20, 13 bytes before the end of this chunk (13 data bytes + CRC)"}},
-      {"cut_in_idat", good.substr(0, 237),
+      {"cut_in_ihdr",
+       good.substr(0, 20),
+       {"@: byte 8: chunk 'IHDR': truncated: the file ends at byte 20, 13 bytes before the end of this chunk (13 data "
+        "bytes + CRC)"}},
+      {"cut_in_idat",
+       good.substr(0, 237),
        {"@: byte 33: chunk 'IDAT': truncated: the file ends at byte 237, " + std::to_string(iend_at - 237) +
         " bytes before the end of this chunk (" + std::to_string(idat_len) + " data bytes + CRC)"}},
-      {"cut_before_iend", good.substr(0, iend_at),
-       {"@: byte " + std::to_string(iend_at) + ": chunk header: truncated: the file ends at byte " + std::to_string(iend_at)}},
-      {"cut_in_iend", good.substr(0, good.size() - 2),
-       {"@: byte " + std::to_string(iend_at) + ": chunk 'IEND': truncated: the file ends at byte " + std::to_string(good.size() - 2) +
-        ", 2 bytes before the end of this chunk"}},
+      {"cut_before_iend",
+       good.substr(0, iend_at),
+       {"@: byte " + std::to_string(iend_at) + ": chunk header: truncated: the file ends at byte " +
+        std::to_string(iend_at)}},
+      {"cut_in_iend",
+       good.substr(0, good.size() - 2),
+       {"@: byte " + std::to_string(iend_at) + ": chunk 'IEND': truncated: the file ends at byte " +
+        std::to_string(good.size() - 2) + ", 2 bytes before the end of this chunk"}},
       // wrong types: other formats under a .png name (a wrong signature)
-      {"jpeg", std::string("\xff\xd8\xff\xe0\0\x10JFIF\0", 11) + noise, {"@: byte 0: signature: not a PNG file (bad signature)"}},
+      {"jpeg",
+       std::string("\xff\xd8\xff\xe0\0\x10JFIF\0", 11) + noise,
+       {"@: byte 0: signature: not a PNG file (bad signature)"}},
       {"gif", "GIF89a" + noise, {"@: byte 0: signature: not a PNG file"}},
       {"text", "width,height\n40,30\n", {"@: byte 0: signature: not a PNG file"}},
-      {"signature_one_bit_off", std::string("\x89PNG\r\n\x1a\x0b", 8) + good.substr(8), {"@: byte 0: signature: not a PNG file"}},
+      {"signature_one_bit_off",
+       std::string("\x89PNG\r\n\x1a\x0b", 8) + good.substr(8),
+       {"@: byte 0: signature: not a PNG file"}},
       {"bad_colour_type", kSig + ihdr(4, 4, 8, 5) + iend, {"@: byte 8: chunk 'IHDR': ", "color type"}},
       {"bad_bit_depth", kSig + ihdr(4, 4, 7, 2) + iend, {"@: byte 8: chunk 'IHDR': ", "bit depth"}},
       // bad CRCs: in the header, and in the image data of an otherwise valid file
@@ -105,13 +120,18 @@ TEST(PngBadInput, Catalogue) {
       // huge declared sizes: a chunk claiming more data than a PNG chunk may hold, more than the file
       // holds, or more than libpng keeps in memory for an ancillary chunk; and a header claiming
       // far more pixels than the file can hold
-      {"chunk_length_beyond_31_bits", head + be32(0xfffffff0u) + "IDAT" + noise, {"@: byte 33: chunk 'IDAT': ", "out of range"}},
+      {"chunk_length_beyond_31_bits",
+       head + be32(0xfffffff0u) + "IDAT" + noise,
+       {"@: byte 33: chunk 'IDAT': ", "out of range"}},
       {"chunk_length_2gb", head + be32(0x7ffffff0u) + "tEXt" + noise, {"@: byte 33: chunk 'tEXt': "}},
       {"idat_length_beyond_file", head + be32(0x10000000u) + "IDAT" + noise, {"@: byte 33: chunk 'IDAT': "}},
-      {"too_large_decoded", kSig + ihdr(16000, 16000, 8, 2) + chunk("IDAT", "x") + iend,
+      {"too_large_decoded",
+       kSig + ihdr(16000, 16000, 8, 2) + chunk("IDAT", "x") + iend,
        {"@: byte 8: chunk 'IHDR': PNG too large", "512 MiB"}},
-      {"decompression_bomb", kSig + ihdr(10000, 10000, 8, 0) + chunk("IDAT", noise.substr(0, 50)) + iend,
-       {"@: byte 8: chunk 'IHDR': ", "claims 10000x10000 pixels", "more than deflate can expand", "decompression bomb"}},
+      {"decompression_bomb",
+       kSig + ihdr(10000, 10000, 8, 0) + chunk("IDAT", noise.substr(0, 50)) + iend,
+       {"@: byte 8: chunk 'IHDR': ", "claims 10000x10000 pixels", "more than deflate can expand",
+        "decompression bomb"}},
       // binary garbage after a valid signature and header, including NUL bytes
       {"garbage_after_signature", kSig + noise, {"@: byte 8: chunk '", "': "}},
       {"garbage_idat", kSig + ihdr(40, 30) + chunk("IDAT", noise) + iend, {"@: byte 33: chunk 'IDAT': "}},

@@ -19,9 +19,8 @@ using gs::render::Image;
 namespace {
 
 fs::path temp_dir() {
-  fs::path d = fs::temp_directory_path() /
-               ("gs_png_test_" + std::to_string(::getpid()) + "_" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::path d = fs::temp_directory_path() / ("gs_png_test_" + std::to_string(::getpid()) + "_" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
   fs::create_directories(d);
   return d;
 }
@@ -102,9 +101,7 @@ TEST(Png, SixteenBitGreyIsConvertedToRgb8) {
   fs::remove_all(dir);
 }
 
-TEST(Png, MissingFileNamesTheFile) {
-  expect_png_error("/nonexistent/dir/none.png", "cannot open");
-}
+TEST(Png, MissingFileNamesTheFile) { expect_png_error("/nonexistent/dir/none.png", "cannot open"); }
 
 TEST(Png, RandomBytesAreAClearError) {
   const auto dir = temp_dir();

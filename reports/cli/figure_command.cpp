@@ -25,7 +25,9 @@ void setup_figure(CLI::App& app) {
   auto* cmd = app.add_subcommand("figure", "Render one figure of the paper from fresh simulations");
   cmd->add_option("name", a->name, "A built-in figure (see `globalswarm figures`) or a figure definition .toml")
       ->required();
-  cmd->add_option("--out", a->out, "Output directory (created); writes NAME.png, .svg, .pdf and .csv (a contact sheet: NAME.png)")->required();
+  cmd->add_option("--out", a->out,
+                  "Output directory (created); writes NAME.png, .svg, .pdf and .csv (a contact sheet: NAME.png)")
+      ->required();
   cmd->add_flag("--quick", a->quick, "Shorter runs and fewer seeds (the definition's quick_duration_s, quick_seeds)");
   cmd->add_option("--jobs", a->jobs, "Parallel simulations (default: all cores)")->check(CLI::NonNegativeNumber);
   cmd->add_flag("--quiet", a->quiet, "No progress line");
@@ -36,7 +38,8 @@ void setup_figure(CLI::App& app) {
     opt.jobs = a->jobs;
     opt.quiet = a->quiet;
     const bool sheet = spec.kind == gs::reports::FigureKind::sheet;
-    for (const std::string& p : sheet ? gs::reports::render_sheet_figure(spec, a->out, opt) : gs::reports::render_figure(spec, a->out, opt))
+    for (const std::string& p :
+         sheet ? gs::reports::render_sheet_figure(spec, a->out, opt) : gs::reports::render_figure(spec, a->out, opt))
       if (!a->quiet) fmt::print("{}\n", p);
   });
 }

@@ -25,7 +25,8 @@ void setup_report(CLI::App& app) {
     if (!a->quiet) {
       for (const auto& n : r.notes) fmt::print("note: {}\n", n);
       std::string stages;
-      for (const auto& [name, sec] : r.stages_s) stages += fmt::format("{}{} {:.1f} s", stages.empty() ? "" : ", ", name, sec);
+      for (const auto& [name, sec] : r.stages_s)
+        stages += fmt::format("{}{} {:.1f} s", stages.empty() ? "" : ", ", name, sec);
       fmt::print("{} ({} files, {:.1f} s: {})\n", r.index_html, r.files.size(), r.wall_s, stages);
     }
   });

@@ -150,8 +150,6 @@ std::string figure_csv(const Figure& f) {
   return out;
 }
 
-void write_figure_csv(const Figure& figure, const std::string& path) {
-  write_file_atomic(path, figure_csv(figure));
-}
+void write_figure_csv(const Figure& figure, const std::string& path) { write_file_atomic(path, figure_csv(figure)); }
 
 }  // namespace gs::plot

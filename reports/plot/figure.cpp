@@ -13,20 +13,19 @@
 
 namespace gs::plot {
 
-LineSeries& Panel::add_line(std::string label, std::vector<double> x, std::vector<double> y,
-                            Stroke stroke) {
+LineSeries& Panel::add_line(std::string label, std::vector<double> x, std::vector<double> y, Stroke stroke) {
   lines.push_back({std::move(label), std::move(x), std::move(y), stroke});
   return lines.back();
 }
 
-ScatterSeries& Panel::add_scatter(std::string label, std::vector<double> x, std::vector<double> y,
-                                  Color color, Marker marker) {
+ScatterSeries& Panel::add_scatter(std::string label, std::vector<double> x, std::vector<double> y, Color color,
+                                  Marker marker) {
   scatters.push_back({std::move(label), std::move(x), std::move(y), color, marker});
   return scatters.back();
 }
 
-Band& Panel::add_band(std::string label, std::vector<double> x, std::vector<double> lower,
-                      std::vector<double> upper, Color color) {
+Band& Panel::add_band(std::string label, std::vector<double> x, std::vector<double> lower, std::vector<double> upper,
+                      Color color) {
   bands.push_back({std::move(label), std::move(x), std::move(lower), std::move(upper), color});
   return bands.back();
 }
@@ -80,10 +79,10 @@ Color parse_color(std::string_view text) {
     Color color;
   };
   static constexpr Named kNamed[] = {
-      {"black", colors::black},     {"white", colors::white},     {"red", colors::red},
-      {"green", colors::green},     {"blue", colors::blue},       {"cyan", colors::cyan},
-      {"magenta", colors::magenta}, {"yellow", {1, 0.85, 0}},     {"gray", colors::gray},
-      {"grey", colors::gray},       {"orange", colors::orange},   {"matlab-blue", colors::matlab_blue},
+      {"black", colors::black},         {"white", colors::white},   {"red", colors::red},
+      {"green", colors::green},         {"blue", colors::blue},     {"cyan", colors::cyan},
+      {"magenta", colors::magenta},     {"yellow", {1, 0.85, 0}},   {"gray", colors::gray},
+      {"grey", colors::gray},           {"orange", colors::orange}, {"matlab-blue", colors::matlab_blue},
       {"light-red", colors::light_red},
   };
   for (const auto& n : kNamed)
@@ -105,7 +104,8 @@ Color parse_color(std::string_view text) {
     while (ok) {
       std::size_t comma = t.find(',', start);
       double d;
-      std::string cell = trim(std::string_view(t).substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+      std::string cell =
+          trim(std::string_view(t).substr(start, comma == std::string::npos ? std::string::npos : comma - start));
       if (!parse_double(cell, d) || d < 0 || d > 1) ok = false;
       else v.push_back(d);
       if (comma == std::string::npos) break;
@@ -113,9 +113,8 @@ Color parse_color(std::string_view text) {
     }
     if (ok && (v.size() == 3 || v.size() == 4)) return {v[0], v[1], v[2], v.size() == 4 ? v[3] : 1.0};
   }
-  throw Error(fmt::format(
-      "colour '{}' is not a colour name, '#rrggbb[aa]' or 'r,g,b[,a]' with components in [0, 1]",
-      std::string(text)));
+  throw Error(fmt::format("colour '{}' is not a colour name, '#rrggbb[aa]' or 'r,g,b[,a]' with components in [0, 1]",
+                          std::string(text)));
 }
 
 Dash parse_dash(std::string_view text) {
@@ -134,8 +133,7 @@ Marker parse_marker(std::string_view text) {
   if (t == "triangle") return Marker::triangle;
   if (t == "cross") return Marker::cross;
   if (t == "plus") return Marker::plus;
-  throw Error(fmt::format("marker '{}' is not one of circle, square, triangle, cross, plus",
-                          std::string(text)));
+  throw Error(fmt::format("marker '{}' is not one of circle, square, triangle, cross, plus", std::string(text)));
 }
 
 LegendPosition parse_legend_position(std::string_view text) {
@@ -145,9 +143,8 @@ LegendPosition parse_legend_position(std::string_view text) {
   if (t == "upper-left") return LegendPosition::upper_left;
   if (t == "lower-right") return LegendPosition::lower_right;
   if (t == "lower-left") return LegendPosition::lower_left;
-  throw Error(fmt::format(
-      "legend position '{}' is not one of none, upper-right, upper-left, lower-right, lower-left",
-      std::string(text)));
+  throw Error(fmt::format("legend position '{}' is not one of none, upper-right, upper-left, lower-right, lower-left",
+                          std::string(text)));
 }
 
 namespace {
@@ -225,8 +222,9 @@ class Checker {
     if (a.min) finite(*a.min, fmt::format("{}-axis min", name));
     if (a.max) finite(*a.max, fmt::format("{}-axis max", name));
     if (a.min && a.max && !(*a.min < *a.max))
-      throw Error(where() + fmt::format("{}-axis fixed limits [{}, {}] are inverted or empty (min must be less than max)",
-                                        name, *a.min, *a.max));
+      throw Error(where() +
+                  fmt::format("{}-axis fixed limits [{}, {}] are inverted or empty (min must be less than max)", name,
+                              *a.min, *a.max));
   }
   static std::string named(const char* kind, const std::string& label, std::size_t i) {
     return label.empty() ? fmt::format("{} {}", kind, i + 1) : fmt::format("{} '{}'", kind, label);

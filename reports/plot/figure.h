@@ -27,9 +27,8 @@ struct Color {
 Color parse_color(std::string_view text);
 
 namespace colors {
-inline constexpr Color black{0, 0, 0}, white{1, 1, 1}, red{1, 0, 0}, green{0, 0.6, 0},
-    blue{0, 0, 1}, cyan{0, 0.75, 0.75}, magenta{1, 0, 1}, gray{0.5, 0.5, 0.5},
-    orange{1, 0.5, 0}, matlab_blue{0, 0.447, 0.741};
+inline constexpr Color black{0, 0, 0}, white{1, 1, 1}, red{1, 0, 0}, green{0, 0.6, 0}, blue{0, 0, 1},
+    cyan{0, 0.75, 0.75}, magenta{1, 0, 1}, gray{0.5, 0.5, 0.5}, orange{1, 0.5, 0}, matlab_blue{0, 0.447, 0.741};
 /// The default fill of a Span (regather periods, as the red "variance control" marks of Fig. 2).
 inline constexpr Color light_red{1, 0, 0, 0.15};
 }  // namespace colors
@@ -93,9 +92,9 @@ struct RefLine {
 };
 
 struct Axis {
-  std::string label;           ///< UTF-8, e.g. "θ (°)", "σ² (m²)"
-  std::optional<double> min;   ///< fixed lower limit; unset = from the data, widened to a tick
-  std::optional<double> max;   ///< fixed upper limit; unset = from the data, widened to a tick
+  std::string label;          ///< UTF-8, e.g. "θ (°)", "σ² (m²)"
+  std::optional<double> min;  ///< fixed lower limit; unset = from the data, widened to a tick
+  std::optional<double> max;  ///< fixed upper limit; unset = from the data, widened to a tick
   /// Column name of this quantity in the CSV ("t_s", "theta_deg"); empty = derived from the
   /// label ("Time (s)" -> "time_s").
   std::string csv_name;
@@ -108,7 +107,7 @@ LegendPosition parse_legend_position(std::string_view text);
 struct Panel {
   std::string title;
   Axis x, y;
-  bool grid = false;  ///< light grid lines at the ticks
+  bool grid = false;                                    ///< light grid lines at the ticks
   LegendPosition legend = LegendPosition::upper_right;  ///< drawn only if an item has a label
 
   std::vector<Span> spans;  // drawn in this order: spans, grid, bands, ref lines, lines, scatters
@@ -117,17 +116,14 @@ struct Panel {
   std::vector<LineSeries> lines;
   std::vector<ScatterSeries> scatters;
 
-  LineSeries& add_line(std::string label, std::vector<double> x, std::vector<double> y,
-                       Stroke stroke = {});
+  LineSeries& add_line(std::string label, std::vector<double> x, std::vector<double> y, Stroke stroke = {});
   ScatterSeries& add_scatter(std::string label, std::vector<double> x, std::vector<double> y,
                              Color color = colors::black, Marker marker = Marker::circle);
-  Band& add_band(std::string label, std::vector<double> x, std::vector<double> lower,
-                 std::vector<double> upper, Color color = {0, 0, 1, 0.2});
+  Band& add_band(std::string label, std::vector<double> x, std::vector<double> lower, std::vector<double> upper,
+                 Color color = {0, 0, 1, 0.2});
   Span& add_span(double x0, double x1, std::string label = {}, Color color = colors::light_red);
-  RefLine& add_hline(double y, std::string label = {},
-                     Stroke stroke = {colors::green, 1.5, Dash::dashed});
-  RefLine& add_vline(double x, std::string label = {},
-                     Stroke stroke = {colors::green, 1.5, Dash::dashed});
+  RefLine& add_hline(double y, std::string label = {}, Stroke stroke = {colors::green, 1.5, Dash::dashed});
+  RefLine& add_vline(double x, std::string label = {}, Stroke stroke = {colors::green, 1.5, Dash::dashed});
 };
 
 /// Where DejaVu Sans lives on Debian (package fonts-dejavu-core).

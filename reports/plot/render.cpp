@@ -282,7 +282,8 @@ class Painter {
       fixed += above[i] + below[i] + (i + 1 < n ? m_.panel_gap : 0);
     }
     const double plot_h = (L.height_pt - fixed) / static_cast<double>(n);
-    if (plot_h < 20) throw Error(fmt::format("plot: figure height {} pt leaves no room for {} panel(s)", L.height_pt, n));
+    if (plot_h < 20)
+      throw Error(fmt::format("plot: figure height {} pt leaves no room for {} panel(s)", L.height_pt, n));
 
     // y limits and ticks, then the left margin from the widest y tick label.
     L.panels.resize(n);
@@ -382,8 +383,7 @@ class Painter {
 
   // Draws `s` with its anchor point at (x, y) on the baseline, rotated by angle_deg
   // (counter-clockwise on the page), and records it for the SVG text layer.
-  void text(cairo_t* cr, const std::string& s, double x, double y, double size, double angle_deg,
-            const char* anchor) {
+  void text(cairo_t* cr, const std::string& s, double x, double y, double size, double angle_deg, const char* anchor) {
     if (s.empty()) return;
     cairo_set_font_size(cr, size);
     double w = text_width(cr, s);
@@ -508,7 +508,8 @@ class Painter {
     for (const LineSeries& s : p.lines)
       if (s.markers)
         for (std::size_t k = 0; k < s.x.size(); ++k)
-          if (inside(s.x[k], s.y[k])) paint_marker(cr, s.marker, X(s.x[k]), Y(s.y[k]), s.marker_size_pt, s.stroke.color);
+          if (inside(s.x[k], s.y[k]))
+            paint_marker(cr, s.marker, X(s.x[k]), Y(s.y[k]), s.marker_size_pt, s.stroke.color);
     for (const ScatterSeries& s : p.scatters)
       for (std::size_t k = 0; k < s.x.size(); ++k)
         if (inside(s.x[k], s.y[k])) paint_marker(cr, s.marker, X(s.x[k]), Y(s.y[k]), s.size_pt, s.color);
@@ -574,7 +575,8 @@ class Painter {
       if (!l.label.empty()) e.push_back({LegendEntry::Kind::line, l.label, l.stroke, {}, {}});
     std::set<std::string> seen;
     for (const auto& s : p.spans)
-      if (!s.label.empty() && seen.insert(s.label).second) e.push_back({LegendEntry::Kind::fill, s.label, {}, s.color, {}});
+      if (!s.label.empty() && seen.insert(s.label).second)
+        e.push_back({LegendEntry::Kind::fill, s.label, {}, s.color, {}});
     if (e.empty()) return;
 
     const double fs = m_.fs * 0.95, row = fs * 1.45, sample = 22, padx = 6, pady = 4;
@@ -635,11 +637,20 @@ std::string xml_escape(const std::string& s) {
   std::string o;
   for (char c : s) {
     switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
     }
   }
   return o;
@@ -681,8 +692,8 @@ std::string add_svg_text_layer(const std::string& svg, const Figure& fig, const 
   if (!fig.title.empty()) layer += "<title>" + xml_escape(fig.title) + "</title>\n";
   layer += "<g id=\"text-layer\" font-family=\"DejaVu Sans\" fill=\"#000000\" fill-opacity=\"0\">\n";
   for (const TextItem& t : texts) {
-    layer += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"{:.2f}\" text-anchor=\"{}\"", t.x, t.y,
-                         t.size, t.anchor);
+    layer += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"{:.2f}\" text-anchor=\"{}\"", t.x, t.y, t.size,
+                         t.anchor);
     if (t.angle_deg != 0) layer += fmt::format(" transform=\"rotate({:.2f} {:.2f} {:.2f})\"", -t.angle_deg, t.x, t.y);
     layer += ">" + xml_escape(t.text) + "</text>\n";
   }
@@ -693,7 +704,8 @@ std::string add_svg_text_layer(const std::string& svg, const Figure& fig, const 
 }
 
 SurfacePtr raster_surface(const Layout& L, double scale, int& w, int& h) {
-  if (!(scale > 0) || !std::isfinite(scale)) throw Error(fmt::format("plot: raster scale must be positive, got {}", scale));
+  if (!(scale > 0) || !std::isfinite(scale))
+    throw Error(fmt::format("plot: raster scale must be positive, got {}", scale));
   w = static_cast<int>(std::lround(L.width_pt * scale));
   h = static_cast<int>(std::lround(L.height_pt * scale));
   if (w < 1 || h < 1 || static_cast<double>(w) * h > 400e6)
@@ -748,7 +760,8 @@ std::string render_bytes(const Figure& figure, Format format) {
       // Pinned dates: without them cairo writes the current time and no two PDFs are equal.
       cairo_pdf_surface_set_metadata(surf.get(), CAIRO_PDF_METADATA_CREATE_DATE, "2000-01-01T00:00:00Z");
       cairo_pdf_surface_set_metadata(surf.get(), CAIRO_PDF_METADATA_MOD_DATE, "2000-01-01T00:00:00Z");
-      if (!figure.title.empty()) cairo_pdf_surface_set_metadata(surf.get(), CAIRO_PDF_METADATA_TITLE, figure.title.c_str());
+      if (!figure.title.empty())
+        cairo_pdf_surface_set_metadata(surf.get(), CAIRO_PDF_METADATA_TITLE, figure.title.c_str());
       CairoPtr cr(cairo_create(surf.get()));
       painter.draw(cr.get());
       cr.reset();

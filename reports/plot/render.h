@@ -35,10 +35,10 @@ struct Rect {
 
 /// Where one panel ended up on the page, and the data-to-page mapping it uses.
 struct PanelLayout {
-  Rect plot;                     ///< the axes box (data area)
-  Limits x, y;                   ///< resolved axis limits (data units)
+  Rect plot;    ///< the axes box (data area)
+  Limits x, y;  ///< resolved axis limits (data units)
   Ticks x_ticks, y_ticks;
-  bool x_tick_labels = true;     ///< false on all but the bottom panel of a shared-x stack
+  bool x_tick_labels = true;  ///< false on all but the bottom panel of a shared-x stack
   double page_x(double x) const { return plot.x + (x - this->x.lo) / (this->x.hi - this->x.lo) * plot.w; }
   double page_y(double y) const { return plot.y + plot.h - (y - this->y.lo) / (this->y.hi - this->y.lo) * plot.h; }
 };

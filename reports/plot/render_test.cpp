@@ -28,8 +28,8 @@ Rgb at(const gs::render::Image& img, double px, double py) {
 ::testing::AssertionResult RgbNear(Rgb c, int r, int g, int b, int tol) {
   if (std::abs(c.r - r) <= tol && std::abs(c.g - g) <= tol && std::abs(c.b - b) <= tol)
     return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "pixel (" << c.r << ", " << c.g << ", " << c.b << ") is not ("
-                                       << r << ", " << g << ", " << b << ") ± " << tol;
+  return ::testing::AssertionFailure() << "pixel (" << c.r << ", " << c.g << ", " << c.b << ") is not (" << r << ", "
+                                       << g << ", " << b << ") ± " << tol;
 }
 #define EXPECT_RGB(c, R, G, B, tol) EXPECT_TRUE(RgbNear((c), (R), (G), (B), (tol)))
 
@@ -105,7 +105,7 @@ TEST(Raster, LineColourAtMappedPixelsBackgroundElsewhere) {
   Rgb edge = at(img, p.plot.x, p.page_y(8));
   EXPECT_LT(edge.r, 160);
   EXPECT_RGB(at(img, p.plot.x + 3, p.page_y(7)), 255, 255, 255, 0);  // between ticks
-  EXPECT_LT(at(img, p.plot.x + 3, p.page_y(8)).r, 160);                 // on the tick at y = 8
+  EXPECT_LT(at(img, p.plot.x + 3, p.page_y(8)).r, 160);              // on the tick at y = 8
   // At scale 2 the same data lands at twice the page coordinates.
   gs::render::Image big = render_image(f, 2.0);
   EXPECT_EQ(big.width, 800);

@@ -51,10 +51,10 @@ TEST(NiceTicks, FractionalRangeStepsByHalf) {
 }
 
 TEST(NiceTicks, PaperAxes) {
-  expect_values(nice_ticks(-30, 30), seq(-30, 10, 7));     // Fig. 4 Δθ
-  expect_values(nice_ticks(0, 200), seq(0, 50, 5));        // Figs. 3 and 5 time
-  expect_values(nice_ticks(10, 28), {10, 15, 20, 25});     // Fig. 4 x-position
-  Ticks small = nice_ticks(0.1, 0.3, 5);                   // exact decimal multiples
+  expect_values(nice_ticks(-30, 30), seq(-30, 10, 7));  // Fig. 4 Δθ
+  expect_values(nice_ticks(0, 200), seq(0, 50, 5));     // Figs. 3 and 5 time
+  expect_values(nice_ticks(10, 28), {10, 15, 20, 25});  // Fig. 4 x-position
+  Ticks small = nice_ticks(0.1, 0.3, 5);                // exact decimal multiples
   EXPECT_DOUBLE_EQ(small.step, 0.05);
   EXPECT_EQ(small.decimals, 2);
   EXPECT_EQ(small.values[4], 0.3);

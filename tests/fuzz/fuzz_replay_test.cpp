@@ -24,10 +24,13 @@ struct Target {
   Entry entry;
 };
 const Target kTargets[] = {
-    {"scenario_toml", gs::fuzz::scenario_toml},         {"sweep_toml", gs::fuzz::sweep_toml},
+    {"scenario_toml", gs::fuzz::scenario_toml},
+    {"sweep_toml", gs::fuzz::sweep_toml},
     {"figure_toml", gs::fuzz::figure_toml},
-    {"recording_csv", gs::fuzz::recording_csv},         {"tracker_lines", gs::fuzz::tracker_lines},
-    {"rig_replies", gs::fuzz::rig_replies},             {"firmware_commands", gs::fuzz::firmware_commands},
+    {"recording_csv", gs::fuzz::recording_csv},
+    {"tracker_lines", gs::fuzz::tracker_lines},
+    {"rig_replies", gs::fuzz::rig_replies},
+    {"firmware_commands", gs::fuzz::firmware_commands},
     {"png_reader", gs::fuzz::png_reader},
 };
 

@@ -21,10 +21,9 @@ namespace gs::fuzz {
 struct CheckFailed : std::logic_error {
   using std::logic_error::logic_error;
 };
-#define GS_FUZZ_CHECK(cond, what)                                                        \
-  do {                                                                                   \
-    if (!(cond)) throw ::gs::fuzz::CheckFailed(std::string(__FILE__ ":") +               \
-                                               std::to_string(__LINE__) + ": " + (what)); \
+#define GS_FUZZ_CHECK(cond, what)                                                                                     \
+  do {                                                                                                                \
+    if (!(cond)) throw ::gs::fuzz::CheckFailed(std::string(__FILE__ ":") + std::to_string(__LINE__) + ": " + (what)); \
   } while (0)
 
 inline std::string_view as_text(const std::uint8_t* data, std::size_t size) {

@@ -62,8 +62,7 @@ AvrSim::AvrSim(const std::string& elf_path) {
 
   std::uint32_t flags = 0;  // no POLL_SLEEP (usleep per poll), no STDIO echo
   avr_ioctl(avr_, AVR_IOCTL_UART_SET_FLAGS('0'), &flags);
-  avr_irq_register_notify(avr_io_getirq(avr_, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUTPUT), on_uart_out,
-                          this);
+  avr_irq_register_notify(avr_io_getirq(avr_, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUTPUT), on_uart_out, this);
   avr_irq_register_notify(avr_io_getirq(avr_, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUT_XON), on_xon, this);
   avr_irq_register_notify(avr_io_getirq(avr_, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUT_XOFF), on_xoff, this);
   for (int pin : kReferencePins) {
@@ -125,8 +124,8 @@ void AvrSim::run_for(double dt_s) {
   while (avr_->cycle < end) {
     step_feed();
     int st = avr_run(avr_);
-    if (st == cpu_Done || st == cpu_Crashed) throw gs::Error("simavr: the firmware stopped (state " +
-                                                             std::to_string(st) + ")");
+    if (st == cpu_Done || st == cpu_Crashed)
+      throw gs::Error("simavr: the firmware stopped (state " + std::to_string(st) + ")");
   }
 }
 

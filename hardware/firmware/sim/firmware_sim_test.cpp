@@ -88,11 +88,19 @@ TEST_F(Booted, CommandsAndReplies) {
 TEST_F(Booted, MalformedLinesAreRejectedAndChangeNothing) {
   ASSERT_EQ(ask(sim, "L 0x81 1"), "OK 129 1");
   const std::pair<const char*, const char*> cases[] = {
-      {"L 256 2", "ERR bad mask"},      {"L 5", "ERR missing seq"},   {"L", "ERR missing mask"},
-      {"L 0x1ff 2", "ERR bad mask"},    {"L -1 2", "ERR bad mask"},   {"L 5 x", "ERR bad seq"},
-      {"L 5 4294967296", "ERR bad seq"}, {"L 5 1 9", "ERR trailing characters"},
-      {"X", "ERR unknown command"},     {"l 5 1", "ERR unknown command"}, {"", "ERR empty line"},
-      {"Q 1", "ERR trailing characters"}, {"P", "ERR missing seq"},
+      {"L 256 2", "ERR bad mask"},
+      {"L 5", "ERR missing seq"},
+      {"L", "ERR missing mask"},
+      {"L 0x1ff 2", "ERR bad mask"},
+      {"L -1 2", "ERR bad mask"},
+      {"L 5 x", "ERR bad seq"},
+      {"L 5 4294967296", "ERR bad seq"},
+      {"L 5 1 9", "ERR trailing characters"},
+      {"X", "ERR unknown command"},
+      {"l 5 1", "ERR unknown command"},
+      {"", "ERR empty line"},
+      {"Q 1", "ERR trailing characters"},
+      {"P", "ERR missing seq"},
   };
   for (const auto& [line, reply] : cases) {
     EXPECT_EQ(ask(sim, line), reply) << line;
@@ -153,7 +161,7 @@ TEST_F(Booted, WatchdogResetsAHungFirmware) {
   SimLine l;
   ASSERT_TRUE(sim.run_until_line(l, 1.0));
   EXPECT_EQ(l.text, "READY globalswarm-lights 1.0.0");
-  EXPECT_GT(l.t_s - t0, 0.4);   // WDTO_500MS, nominal 0.512 s
+  EXPECT_GT(l.t_s - t0, 0.4);  // WDTO_500MS, nominal 0.512 s
   EXPECT_LT(l.t_s - t0, 0.65);
   EXPECT_EQ(sim.ready_count(), 2);
   EXPECT_TRUE(sim.all_relays_driven_off());
