@@ -15,6 +15,7 @@ add_library(gs_core STATIC
   error.cpp
   atomic_file.cpp
   csv.cpp
+  html.cpp
   progress.cpp
   cli/registry.cpp
   scenario_io.cpp
@@ -47,7 +48,7 @@ target_link_libraries(gs_core_cli PRIVATE gs_core)
 add_subdirectory(sweep)
 
 gs_add_test(core_test
-  SOURCES csv_test.cpp scenario_test.cpp stats_test.cpp world_test.cpp equalized_position_solver_test.cpp controllers/controllers_test.cpp
+  SOURCES csv_test.cpp html_test.cpp scenario_test.cpp stats_test.cpp world_test.cpp equalized_position_solver_test.cpp controllers/controllers_test.cpp
           equalized_position_solver_cache_test.cpp
   LIBS gs_core box2d::box2d)
 gs_add_test(core_run_test
