@@ -33,6 +33,7 @@ add_library(gs_core STATIC
   sanity.cpp
   input_limits.cpp
   recording.cpp
+  camera_rig.cpp
   calibration.cpp
 )
 target_include_directories(gs_core PUBLIC ${GS_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -58,7 +59,7 @@ gs_add_test(core_run_test
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/core_bench.cpp)
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_core box2d::box2d)
 gs_add_test(core_kilobot_test
-  SOURCES kilobot_test.cpp recording_test.cpp
+  SOURCES kilobot_test.cpp recording_test.cpp camera_rig_test.cpp
   LIBS gs_core)
 
 # The bad-input catalogue (issue 9): one table-driven test per input kind, beside its parser,

@@ -61,10 +61,14 @@ RecordingRig read_recording_rig(const std::string& path) {
   RecordingRig r;
   std::set<std::string> known = {"table_width_m", "table_height_m",  "light_square_m", "light_height_m",
                                  "light_x_m",     "light_y_m",       "light_z_m",      "robot_radius_m",
-                                 "camera_hz",     "object_length_m", "object_width_m"};
+                                 "camera_hz",     "object_length_m", "object_width_m", "camera"};
   for (auto& [k, n] : doc) {
     const std::string key(k.str());
     if (!known.count(key)) input_error(path, long(n.source().begin.line), key, "unknown key");
+    if (key == "camera") {
+      if (!n.is_table()) input_error(path, long(n.source().begin.line), key, "expected a [camera] table");
+      r.camera = read_camera_table(*n.as_table(), path, long(n.source().begin.line));
+    }
     if (key == "table_width_m") r.rig.table_width_m = toml_number(n, path, key, 0.01, 1e4);
     if (key == "table_height_m") r.rig.table_height_m = toml_number(n, path, key, 0.01, 1e4);
     if (key == "light_square_m") r.rig.light_square_m = toml_number(n, path, key, 0, 1e5);
@@ -208,7 +212,8 @@ void write_recording(const std::string& dir, const Recording& rec) {
                   num(rec.rig.robot_radius_m), num(rec.rig.camera_hz),
                   rec.rig.object_length_m > 0 ? fmt::format("object_length_m = {}\nobject_width_m = {}\n",
                                                             num(rec.rig.object_length_m), num(rec.rig.object_width_m))
-                                              : std::string()));
+                                              : std::string()) +
+          camera_table_toml(rec.rig.camera));
 }
 
 namespace {

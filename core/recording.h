@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "core/camera_rig.h"
 #include "core/run.h"
 #include "core/scenario.h"
 
@@ -31,6 +32,7 @@ struct RecordingRig {
   double camera_hz = 10.0;         ///< nominal frame rate
   double object_length_m = 0.0;    ///< the pushed object's size (major, minor axis); 0 = not given
   double object_width_m = 0.0;
+  CameraRig camera;                ///< [camera]: the overhead camera (core/camera_rig.h); absent = not given
 };
 
 struct Detection {
