@@ -194,7 +194,11 @@ void write_recording(const std::string& dir, const Recording& rec) {
       fmt::print(f.stream(), "{},{},{},{}\n", num(o.t_s), num(o.x_m), num(o.y_m), num(o.theta_rad));
     f.commit();
   }
-  const auto lights = kilobot::light_positions(rec.rig.rig);
+  write_recording_rig(dir + "/rig.toml", rec.rig);
+}
+
+void write_recording_rig(const std::string& path, const RecordingRig& rig) {
+  const auto lights = kilobot::light_positions(rig.rig);
   std::string xs, ys, zs;
   for (int k = 0; k < kilobot::kLightCount; ++k) {
     const char* sep = k ? ", " : "";
@@ -203,17 +207,16 @@ void write_recording(const std::string& dir, const Recording& rec) {
     zs += sep + num(lights[k].z_m);
   }
   write_file_atomic(
-      dir + "/rig.toml",
-      fmt::format("# globalswarm recording rig: table frame, origin at the south-west corner, x east, y north.\n"
-                  "# Lights in order N, NE, E, SE, S, SW, W, NW (mask bits 0..7).\n"
-                  "table_width_m = {}\ntable_height_m = {}\nlight_x_m = [{}]\nlight_y_m = [{}]\n"
-                  "light_z_m = [{}]\nrobot_radius_m = {}\ncamera_hz = {}\n{}",
-                  num(rec.rig.rig.table_width_m), num(rec.rig.rig.table_height_m), xs, ys, zs,
-                  num(rec.rig.robot_radius_m), num(rec.rig.camera_hz),
-                  rec.rig.object_length_m > 0 ? fmt::format("object_length_m = {}\nobject_width_m = {}\n",
-                                                            num(rec.rig.object_length_m), num(rec.rig.object_width_m))
-                                              : std::string()) +
-          camera_table_toml(rec.rig.camera));
+      path, fmt::format("# globalswarm recording rig: table frame, origin at the south-west corner, x east, y north.\n"
+                        "# Lights in order N, NE, E, SE, S, SW, W, NW (mask bits 0..7).\n"
+                        "table_width_m = {}\ntable_height_m = {}\nlight_x_m = [{}]\nlight_y_m = [{}]\n"
+                        "light_z_m = [{}]\nrobot_radius_m = {}\ncamera_hz = {}\n{}",
+                        num(rig.rig.table_width_m), num(rig.rig.table_height_m), xs, ys, zs, num(rig.robot_radius_m),
+                        num(rig.camera_hz),
+                        rig.object_length_m > 0 ? fmt::format("object_length_m = {}\nobject_width_m = {}\n",
+                                                              num(rig.object_length_m), num(rig.object_width_m))
+                                                : std::string()) +
+                camera_table_toml(rig.camera));
 }
 
 namespace {

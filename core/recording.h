@@ -32,7 +32,7 @@ struct RecordingRig {
   double camera_hz = 10.0;         ///< nominal frame rate
   double object_length_m = 0.0;    ///< the pushed object's size (major, minor axis); 0 = not given
   double object_width_m = 0.0;
-  CameraRig camera;                ///< [camera]: the overhead camera (core/camera_rig.h); absent = not given
+  CameraRig camera;  ///< [camera]: the overhead camera (core/camera_rig.h); absent = not given
 };
 
 struct Detection {
@@ -66,6 +66,8 @@ RecordingRig read_recording_rig(const std::string& path);
 
 /// Writes a recording folder atomically per file (object.csv only when there are samples).
 void write_recording(const std::string& dir, const Recording& rec);
+/// Writes only rig.toml (atomically), as write_recording() does.
+void write_recording_rig(const std::string& path, const RecordingRig& rig);
 
 /// What `run --record` adds to a simulated run: the camera's rate and its imperfections, so tests
 /// can make realistic recordings whose truth is known.

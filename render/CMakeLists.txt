@@ -24,11 +24,16 @@ add_library(gs_render STATIC
   run_source.cpp
   run_reader.cpp
   live_frames.cpp
+  # the overhead camera's view (synthetic footage for the tracker) and the raw-frame ffmpeg pipe
+  camera_model.cpp
+  camera_view.cpp
+  camera_footage.cpp
+  video_pipe.cpp
 )
-target_link_libraries(gs_render PUBLIC gs_core gs_image Threads::Threads PRIVATE PkgConfig::CAIRO PNG::PNG ${CMAKE_DL_LIBS})
+target_link_libraries(gs_render PUBLIC gs_core gs_image Threads::Threads PRIVATE PkgConfig::CAIRO PNG::PNG Eigen3::Eigen ${CMAKE_DL_LIBS})
 
 # `globalswarm render` and the `run --frames` extension.
-add_library(gs_render_cli OBJECT cli/render_command.cpp cli/run_frames.cpp)
+add_library(gs_render_cli OBJECT cli/render_command.cpp cli/run_frames.cpp cli/camera_render.cpp)
 target_link_libraries(gs_render_cli PRIVATE gs_render)
 target_link_libraries(gs_render_cli INTERFACE gs_render)
 

@@ -28,7 +28,7 @@ std::vector<FrameRecord> read_trajectory(const std::string& path) {
             c_nc = csv.require("n_contact"), c_ti = csv.require("torque_input_Nm"),
             c_tc = csv.require("torque_contact_Nm");
   const int c_tt = csv.find("target_theta_rad"), c_la = csv.find("line_a"), c_lb = csv.find("line_b"),
-            c_lc = csv.find("line_c");
+            c_lc = csv.find("line_c"), c_lm = csv.find("light_mask");
   std::vector<FrameRecord> rows;
   while (csv.next()) {
     FrameRecord f;
@@ -64,6 +64,11 @@ std::vector<FrameRecord> read_trajectory(const std::string& path) {
       } else if (a || b || c) {
         input_error(path, csv.line(), "line_a", "line_a, line_b and line_c must all be given or all be empty");
       }
+    }
+    if (c_lm >= 0 && !csv.cell(c_lm).empty()) {
+      const std::int64_t m = csv.integer(c_lm);
+      if (m < 0 || m > 255) input_error(path, csv.line(), "light_mask", "must be 0..255");
+      f.light_mask = int(m);
     }
     rows.push_back(std::move(f));
   }

@@ -52,6 +52,7 @@ struct FrameRecord {
   double torque_input_Nm = 0.0, torque_contact_Nm = 0.0;
   std::optional<double> target_theta_rad;
   std::optional<TargetLine> line;
+  int light_mask = -1;  ///< lights mode: the mask lit at this step; -1 = none (force mode, older files)
 };
 
 /// One robot of one robots.csv snapshot.

@@ -62,6 +62,7 @@ FrameRecord frame_record(const gs::TrajectoryRow& r) {
   f.torque_contact_Nm = r.torque_contact_Nm;
   if (!std::isnan(r.target_theta_rad)) f.target_theta_rad = r.target_theta_rad;
   if (r.has_line) f.line = TargetLine{r.line.a, r.line.b, r.line.c};
+  f.light_mask = r.light_mask;
   return f;
 }
 

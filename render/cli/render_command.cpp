@@ -14,6 +14,7 @@
 #include "core/csv.h"
 #include "core/error.h"
 #include "core/progress.h"
+#include "render/cli/camera_render.h"
 #include "render/live_frames.h"
 #include "render/png_pool.h"
 #include "render/renderer.h"
@@ -31,6 +32,8 @@ struct RenderArgs {
   double fps = 0.0;
   int zlib = kFrameZlibLevel, threads = 0, columns = 0;
   bool quiet = false;
+  std::string camera_rig;  // --camera-rig: the overhead camera's footage instead (cli/camera_render.h)
+  double start_s = 0, duration_s = -1;
 };
 
 /// Removes frame_NNNNNN.png files numbered `count` or higher left by an earlier, longer render.
@@ -126,7 +129,16 @@ void setup(CLI::App& app) {
   cmd->add_option("--zlib", a->zlib, "PNG zlib level of frames, 0-9 (default 3)")->check(CLI::Range(0, 9));
   cmd->add_option("--threads", a->threads, "PNG encoding threads (default: one per core)");
   cmd->add_flag("--quiet", a->quiet, "No progress line or summary");
+  cmd->add_option("--camera-rig", a->camera_rig,
+                  "Film the run through the overhead camera of this rig.toml ([camera]); --fps default 30");
+  cmd->add_option("--start", a->start_s, "With --camera-rig: start this many seconds after the first snapshot");
+  cmd->add_option("--duration", a->duration_s, "With --camera-rig: seconds of footage (default: to the end)");
   cmd->callback([a] {
+    if (!a->camera_rig.empty()) {
+      if (!a->sheet.empty()) throw Error("--camera-rig and --sheet cannot be combined");
+      return render_camera_footage(
+          {a->run_dir, a->camera_rig, a->out, a->video, a->size, a->fps, a->start_s, a->duration_s, 18, a->quiet});
+    }
     const RunData run = load_run(a->run_dir);  // fails before any output on a bad folder
     Renderer renderer(RendererOptions{parse_gl_backend(a->gl), 4});
     if (!a->sheet.empty()) {
