@@ -70,3 +70,4 @@ add_dependencies(hardware_validate_test globalswarm)
 gs_add_test(hardware_bad_input_test
   SOURCES tracker_bad_input_test.cpp light_rig_bad_input_test.cpp
   LIBS gs_hardware util)
+add_subdirectory(vision)

@@ -1,0 +1,54 @@
+# hardware/vision: the overhead camera tracker (`globalswarm track`, `globalswarm camera-calibrate`,
+# `validate --tracker camera:SOURCE`). The one target of the project that links OpenCV.
+#
+# Debian 12's component packages (libopencv-{core,imgproc,imgcodecs,videoio,calib3d}-dev) ship
+# headers and libraries but no CMake config: OpenCVConfig.cmake is in libopencv-dev, which also
+# pulls contrib, dnn and viz (VTK). So the config is used when present, else the components are
+# found directly. The assignment between frames uses LEMON's weighted matching (liblemon-dev).
+set(GS_VISION_MODULES core imgproc imgcodecs videoio calib3d)
+find_package(OpenCV 4 QUIET COMPONENTS ${GS_VISION_MODULES})
+if(OpenCV_FOUND)
+  set(GS_OPENCV_LIBS ${OpenCV_LIBS})
+  set(GS_OPENCV_INCLUDE ${OpenCV_INCLUDE_DIRS})
+else()
+  find_path(GS_OPENCV_INCLUDE opencv2/core.hpp PATH_SUFFIXES opencv4)
+  set(GS_OPENCV_LIBS)
+  foreach(m ${GS_VISION_MODULES})
+    find_library(GS_OPENCV_${m} opencv_${m})
+    if(GS_OPENCV_${m})
+      list(APPEND GS_OPENCV_LIBS ${GS_OPENCV_${m}})
+    else()
+      set(GS_OPENCV_INCLUDE GS_OPENCV_INCLUDE-NOTFOUND)
+    endif()
+  endforeach()
+endif()
+find_package(lemon CONFIG QUIET)
+
+if(GS_OPENCV_INCLUDE AND lemon_FOUND)
+  set(GS_HAVE_VISION ON PARENT_SCOPE)
+  add_library(gs_vision STATIC
+    table_camera.cpp
+    robot_detector.cpp
+    object_locator.cpp
+    camera_tracker.cpp
+  )
+  target_include_directories(gs_vision SYSTEM PUBLIC ${GS_OPENCV_INCLUDE})
+  # LEMON 1.3.1's maps call std::allocator<T>::construct/destroy, which C++20 removed: the one
+  # file that includes LEMON is compiled as C++17 (the same libstdc++ ABI).
+  add_library(gs_vision_assignment OBJECT robot_tracker.cpp)
+  set_target_properties(gs_vision_assignment PROPERTIES CXX_STANDARD 17 POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(gs_vision_assignment PRIVATE ${GS_SOURCE_DIR})
+  target_include_directories(gs_vision_assignment SYSTEM PRIVATE ${GS_OPENCV_INCLUDE} ${LEMON_INCLUDE_DIRS})
+  target_compile_options(gs_vision_assignment PRIVATE -Wno-deprecated-declarations)
+  target_sources(gs_vision PRIVATE $<TARGET_OBJECTS:gs_vision_assignment>)
+  target_link_libraries(gs_vision PUBLIC gs_core gs_hardware ${GS_OPENCV_LIBS} ${LEMON_LIBRARIES})
+
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scratch_eval.cpp)  # SCRATCH: removed before merging
+    add_executable(vision_scratch scratch_eval.cpp)
+    target_link_libraries(vision_scratch PRIVATE gs_vision gs_render)
+  endif()
+else()
+  message(STATUS "hardware/vision: OpenCV (libopencv-{core,imgproc,imgcodecs,videoio,calib3d}-dev) or LEMON "
+                 "(liblemon-dev) not found: `track` and `camera-calibrate` are not built, their tests skip")
+  set(GS_HAVE_VISION OFF PARENT_SCOPE)
+endif()
