@@ -75,7 +75,7 @@ add_subdirectory(tests/fuzz)
 # library (gs_<module>_cli) whose static registrars add them to core's registry.
 add_executable(globalswarm core/cli/main.cpp)
 target_link_libraries(globalswarm PRIVATE gs_core_cli gs_core)
-foreach(mod image render fit hardware reports)
+foreach(mod image render fit hardware vision reports)
   if(TARGET gs_${mod}_cli)
     target_link_libraries(globalswarm PRIVATE gs_${mod}_cli)
   endif()

@@ -87,6 +87,32 @@ RecordingRig read_recording_rig(const std::string& path) {
   return r;
 }
 
+std::vector<LightChange> read_light_changes(const std::string& path) {
+  std::vector<LightChange> lights;
+  {
+    CsvReader csv(path);
+    csv.require_final_newline(true);
+    const int ct = csv.require("t_s"), cm = csv.require("mask");
+    double last_t = -std::numeric_limits<double>::infinity();
+    while (csv.next()) {
+      LightChange l;
+      l.t_s = csv.number(ct);
+      const std::int64_t m = csv.integer(cm);
+      if (l.t_s < last_t)
+        input_error(csv.path(), csv.line(), "t_s",
+                    fmt::format("time goes backwards ({} after {})", num(l.t_s), num(last_t)));
+      if (m < 0 || m > 255)
+        input_error(csv.path(), csv.line(), "mask",
+                    fmt::format("{} has unknown light bits: a mask is 0..255 (bit 0 = N ... bit 7 = NW)", m));
+      l.mask = unsigned(m);
+      last_t = l.t_s;
+      lights.push_back(l);
+    }
+    if (lights.empty()) input_error(csv.path(), 2, "", "no light changes: the file has a header but no rows");
+  }
+  return lights;
+}
+
 Recording read_recording(const std::string& dir) {
   if (!std::filesystem::is_directory(dir))
     throw Error(fmt::format("{}: not a recording folder (no such directory)", dir));
@@ -99,8 +125,9 @@ Recording read_recording(const std::string& dir) {
     CsvReader csv(dir + "/robots.csv");
     csv.require_final_newline(true);
     const int ct = csv.require("t_s"), ci = csv.require("id"), cx = csv.require("x_m"), cy = csv.require("y_m");
-    const int cth = csv.find("theta_rad");
+    const int cth = csv.find("theta_rad"), cfr = csv.find("frame");
     rec.has_theta = cth >= 0;
+    rec.has_frame = cfr >= 0;
     double last_t = -std::numeric_limits<double>::infinity();
     std::set<std::int64_t> frame_ids;
     while (csv.next()) {
@@ -110,6 +137,7 @@ Recording read_recording(const std::string& dir) {
       d.x_m = csv.number(cx);
       d.y_m = csv.number(cy);
       if (cth >= 0) d.theta_rad = csv.number(cth);
+      if (cfr >= 0) d.frame = long(csv.integer(cfr));
       if (d.t_s < last_t)
         input_error(csv.path(), csv.line(), "t_s",
                     fmt::format("time goes backwards ({} after {})", num(d.t_s), num(last_t)));
@@ -130,34 +158,16 @@ Recording read_recording(const std::string& dir) {
     }
     if (rec.robots.empty()) input_error(csv.path(), 2, "", "no detections: the file has a header but no rows");
   }
-  {
-    CsvReader csv(dir + "/lights.csv");
-    csv.require_final_newline(true);
-    const int ct = csv.require("t_s"), cm = csv.require("mask");
-    double last_t = -std::numeric_limits<double>::infinity();
-    while (csv.next()) {
-      LightChange l;
-      l.t_s = csv.number(ct);
-      const std::int64_t m = csv.integer(cm);
-      if (l.t_s < last_t)
-        input_error(csv.path(), csv.line(), "t_s",
-                    fmt::format("time goes backwards ({} after {})", num(l.t_s), num(last_t)));
-      if (m < 0 || m > 255)
-        input_error(csv.path(), csv.line(), "mask",
-                    fmt::format("{} has unknown light bits: a mask is 0..255 (bit 0 = N ... bit 7 = NW)", m));
-      l.mask = unsigned(m);
-      last_t = l.t_s;
-      rec.lights.push_back(l);
-    }
-    if (rec.lights.empty()) input_error(csv.path(), 2, "", "no light changes: the file has a header but no rows");
-  }
+  rec.lights = read_light_changes(dir + "/lights.csv");
   if (exists(dir + "/object.csv")) {
     CsvReader csv(dir + "/object.csv");
     csv.require_final_newline(true);
     const int ct = csv.require("t_s"), cx = csv.require("x_m"), cy = csv.require("y_m"), cth = csv.require("theta_rad");
+    const int cfr = csv.find("frame");
     double last_t = -std::numeric_limits<double>::infinity();
     while (csv.next()) {
       ObjectSample o{csv.number(ct), csv.number(cx), csv.number(cy), csv.number(cth)};
+      if (cfr >= 0) o.frame = long(csv.integer(cfr));
       if (o.t_s <= last_t)
         input_error(csv.path(), csv.line(), "t_s",
                     fmt::format("time must increase ({} after {})", num(o.t_s), num(last_t)));
@@ -173,15 +183,18 @@ void write_recording(const std::string& dir, const Recording& rec) {
   make_dirs(dir);
   {
     AtomicFile f(dir + "/robots.csv");
-    f.write(rec.has_theta ? "t_s,id,x_m,y_m,theta_rad\n" : "t_s,id,x_m,y_m\n");
+    f.write(std::string(rec.has_theta ? "t_s,id,x_m,y_m,theta_rad" : "t_s,id,x_m,y_m") +
+            (rec.has_frame ? ",frame\n" : "\n"));
     for (const auto& d : rec.robots) {
       if (rec.has_theta)
-        fmt::print(f.stream(), "{},{},{},{},{}\n", num(d.t_s), d.id, num(d.x_m), num(d.y_m), num(d.theta_rad));
-      else fmt::print(f.stream(), "{},{},{},{}\n", num(d.t_s), d.id, num(d.x_m), num(d.y_m));
+        fmt::print(f.stream(), "{},{},{},{},{}", num(d.t_s), d.id, num(d.x_m), num(d.y_m), num(d.theta_rad));
+      else fmt::print(f.stream(), "{},{},{},{}", num(d.t_s), d.id, num(d.x_m), num(d.y_m));
+      if (rec.has_frame) fmt::print(f.stream(), ",{}", d.frame);
+      f.write("\n");
     }
     f.commit();
   }
-  {
+  if (!rec.lights.empty()) {
     AtomicFile f(dir + "/lights.csv");
     fmt::print(f.stream(), "t_s,mask\n");
     for (const auto& l : rec.lights) fmt::print(f.stream(), "{},{}\n", num(l.t_s), l.mask);
@@ -189,9 +202,12 @@ void write_recording(const std::string& dir, const Recording& rec) {
   }
   if (!rec.object.empty()) {
     AtomicFile f(dir + "/object.csv");
-    fmt::print(f.stream(), "t_s,x_m,y_m,theta_rad\n");
-    for (const auto& o : rec.object)
-      fmt::print(f.stream(), "{},{},{},{}\n", num(o.t_s), num(o.x_m), num(o.y_m), num(o.theta_rad));
+    f.write(rec.has_frame ? "t_s,x_m,y_m,theta_rad,frame\n" : "t_s,x_m,y_m,theta_rad\n");
+    for (const auto& o : rec.object) {
+      fmt::print(f.stream(), "{},{},{},{}", num(o.t_s), num(o.x_m), num(o.y_m), num(o.theta_rad));
+      if (rec.has_frame) fmt::print(f.stream(), ",{}", o.frame);
+      f.write("\n");
+    }
     f.commit();
   }
   write_recording_rig(dir + "/rig.toml", rec.rig);

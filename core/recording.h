@@ -2,7 +2,7 @@
 // Recordings of kilobots on the rig: the folder format shared by the hardware tracker, the
 // simulator (`globalswarm run --record DIR`) and the fit (`globalswarm fit`). fit/README.md
 // documents the format; in short, a recording is a folder holding
-//   robots.csv  t_s,id,x_m,y_m[,theta_rad]  one row per detected robot per camera frame; times
+//   robots.csv  t_s,id,x_m,y_m[,theta_rad][,frame]  one row per detected robot per camera frame; times
 //               never decrease; integer ids, unique within a frame; robots may be missing
 //   lights.csv  t_s,mask   one row per change of the lights; mask 0..255, bit 0 = N ... 7 = NW
 //   object.csv  t_s,x_m,y_m,theta_rad   (optional) the pushed object
@@ -40,6 +40,7 @@ struct Detection {
   int id = 0;
   double x_m = 0, y_m = 0;
   double theta_rad = std::numeric_limits<double>::quiet_NaN();  ///< NaN when not recorded
+  long frame = -1;  ///< the camera's frame index (video trackers); -1 when not recorded
 };
 struct LightChange {
   double t_s = 0;
@@ -47,6 +48,7 @@ struct LightChange {
 };
 struct ObjectSample {
   double t_s = 0, x_m = 0, y_m = 0, theta_rad = 0;
+  long frame = -1;  ///< the camera's frame index; -1 when not recorded
 };
 
 struct Recording {
@@ -55,16 +57,20 @@ struct Recording {
   std::vector<ObjectSample> object;  ///< empty when there is no object.csv
   RecordingRig rig;
   bool has_theta = false;  ///< robots.csv had a theta_rad column
+  bool has_frame = false;  ///< robots.csv and object.csv had a frame column (the video's frame index)
 };
 
 /// Reads a recording folder. Every problem throws gs::Error naming the file, line and column:
 /// a missing folder, robots.csv or lights.csv, a missing column, NaN or garbage, time going
 /// backwards, a mask outside 0..255 (unknown light bits), a duplicate id within one frame.
 Recording read_recording(const std::string& dir);
+/// Reads a lights.csv (t_s,mask) with read_recording's checks (a light log of the rig).
+std::vector<LightChange> read_light_changes(const std::string& path);
 /// Reads only rig.toml (defaults for absent keys; unknown keys are errors).
 RecordingRig read_recording_rig(const std::string& path);
 
-/// Writes a recording folder atomically per file (object.csv only when there are samples).
+/// Writes a recording folder atomically per file (object.csv only when there are samples,
+/// lights.csv only when there are light changes: a video tracked without its light log).
 void write_recording(const std::string& dir, const Recording& rec);
 /// Writes only rig.toml (atomically), as write_recording() does.
 void write_recording_rig(const std::string& path, const RecordingRig& rig);

@@ -31,6 +31,8 @@ if(GS_OPENCV_INCLUDE AND lemon_FOUND)
     robot_detector.cpp
     object_locator.cpp
     camera_tracker.cpp
+    video_source.cpp
+    track_setup.cpp
   )
   target_include_directories(gs_vision SYSTEM PUBLIC ${GS_OPENCV_INCLUDE})
   # LEMON 1.3.1's maps call std::allocator<T>::construct/destroy, which C++20 removed: the one
@@ -42,6 +44,11 @@ if(GS_OPENCV_INCLUDE AND lemon_FOUND)
   target_compile_options(gs_vision_assignment PRIVATE -Wno-deprecated-declarations)
   target_sources(gs_vision PRIVATE $<TARGET_OBJECTS:gs_vision_assignment>)
   target_link_libraries(gs_vision PUBLIC gs_core gs_hardware ${GS_OPENCV_LIBS} ${LEMON_LIBRARIES})
+
+  # `globalswarm track` and `globalswarm camera-calibrate`
+  add_library(gs_vision_cli OBJECT cli/track_command.cpp)
+  target_link_libraries(gs_vision_cli PRIVATE gs_vision gs_core)
+  target_link_libraries(gs_vision_cli INTERFACE gs_vision)
 
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scratch_eval.cpp)  # SCRATCH: removed before merging
     add_executable(vision_scratch scratch_eval.cpp)
