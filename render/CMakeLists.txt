@@ -63,5 +63,6 @@ gs_add_test(render_cli_test
 target_compile_definitions(render_cli_test PRIVATE GS_GLOBALSWARM_EXE="$<TARGET_FILE:globalswarm>")
 add_dependencies(render_cli_test globalswarm)
 
-set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/render_bench.cpp)
+set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/render_bench.cpp
+                                                 ${CMAKE_CURRENT_SOURCE_DIR}/camera_view_bench.cpp)
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_render)

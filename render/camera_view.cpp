@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 #include "core/error.h"
 
@@ -25,6 +26,15 @@ double unit(std::uint64_t x) { return double(x >> 11) * 0x1.0p-53; }
 // The LED colours kilobots show (linear RGB emission, in units of the white table's radiance).
 constexpr std::array<std::array<float, 3>, 4> kLedColours = {
     {{0.25f, 1.0f, 0.35f}, {1.0f, 0.18f, 0.12f}, {0.30f, 0.45f, 1.0f}, {1.0f, 1.0f, 0.95f}}};
+
+// Runs f(0) .. f(n - 1), each on its own thread (f(0) on this one).
+template <class F>
+void parallel(int n, const F& f) {
+  std::vector<std::thread> t;
+  for (int i = 1; i < n; ++i) t.emplace_back([&f, i] { f(i); });
+  f(0);
+  for (auto& th : t) th.join();
+}
 
 }  // namespace
 
@@ -158,25 +168,44 @@ static void blur_rgb(const std::vector<float>& src, std::vector<float>& tmp, std
 }
 
 void CameraView::build_background(unsigned mask) {
+  // A few backdrops are kept: rig-door's controller switches between two lights every frame.
+  ++use_clock_;
+  for (std::size_t b = 0; b < backdrops_.size(); ++b)
+    if (backdrops_[b].mask == mask) {
+      backdrops_[b].used = use_clock_;
+      current_ = int(b);
+      return;
+    }
   const std::size_t n = std::size_t(width_) * height_;
+  std::size_t slot = backdrops_.size();
+  if (backdrops_.size() >= kBackdrops) {
+    slot = 0;
+    for (std::size_t b = 1; b < backdrops_.size(); ++b)
+      if (backdrops_[b].used < backdrops_[slot].used) slot = b;
+  } else {
+    backdrops_.emplace_back();
+  }
+  Backdrop& bd = backdrops_[slot];
+  bd.mask = mask;
+  bd.used = use_clock_;
   // Irradiance is linear in the lights: the ambient map plus each lit light's map.
   std::vector<const float*> lit = {light_maps_.data()};
   for (int k = 0; k < kilobot::kLightCount; ++k)
     if (mask >> k & 1u) lit.push_back(light_maps_.data() + std::size_t(k + 1) * n);
-  radiance_bg_.resize(3 * n);
+  bd.irradiance.resize(n);
+  bd.radiance.resize(3 * n);
   for (std::size_t i = 0; i < n; ++i) {
     float e = 0;
     for (const float* m : lit) e += m[i];
-    for (int c = 0; c < 3; ++c) radiance_bg_[3 * i + c] = e * albedo_[3 * i + c];
+    bd.irradiance[i] = e;
+    for (int c = 0; c < 3; ++c) bd.radiance[3 * i + c] = e * albedo_[3 * i + c];
   }
   // The empty table is smooth but at its edge: only the tiles there need the blur.
-  background_ = radiance_bg_;
+  bd.blurred = bd.radiance;
   for (const auto& [xa, ya] : edge_tiles_)
-    blur_rgb(radiance_bg_, blur_tmp_, background_, width_, height_, look_.blur_px, xa, ya, std::min(width_, xa + kTile),
+    blur_rgb(bd.radiance, blur_tmp_, bd.blurred, width_, height_, look_.blur_px, xa, ya, std::min(width_, xa + kTile),
              std::min(height_, ya + kTile));
-  radiance_ = radiance_bg_;
-  drawn_.clear();
-  background_mask_ = int(mask);
+  current_ = int(slot);
 }
 
 float CameraView::table_cover(int x, int y) const {
@@ -191,10 +220,17 @@ float CameraView::table_cover(int x, int y) const {
 }
 
 Image CameraView::render(const CameraScene& s) {
-  if (int(s.light_mask) != background_mask_) build_background(s.light_mask);
-  frame_ = background_;
-  for (std::size_t i : drawn_)  // last frame's robots and object, undrawn
-    for (int ch = 0; ch < 3; ++ch) radiance_[3 * i + ch] = radiance_bg_[3 * i + ch];
+  const int before = current_;
+  if (current_ < 0 || backdrops_[std::size_t(current_)].mask != s.light_mask) build_background(s.light_mask);
+  const Backdrop& bd = backdrops_[std::size_t(current_)];
+  const std::vector<float>& radiance_bg = bd.radiance;
+  frame_ = bd.blurred;
+  if (current_ != before || radiance_.size() != radiance_bg.size()) {
+    radiance_ = radiance_bg;
+  } else {
+    for (std::size_t i : drawn_)  // last frame's robots and object, undrawn
+      for (int ch = 0; ch < 3; ++ch) radiance_[3 * i + ch] = radiance_bg[3 * i + ch];
+  }
   drawn_.clear();
   const float gain = 255.0f * look_.exposure;
   const double hr = camera_.robot_height_m, ho = camera_.object_height_m;
@@ -271,124 +307,148 @@ Image CameraView::render(const CameraScene& s) {
   const double glow = 1.0 / (2 * look_.led_glow_m * look_.led_glow_m);
   const float obj[3] = {camera_.object_rgb[0] / 255.0f, camera_.object_rgb[1] / 255.0f, camera_.object_rgb[2] / 255.0f};
   std::vector<char> touched(tiles.size(), 0);
-  for (int tj = 0; tj < ty; ++tj)
-    for (int ti = 0; ti < tx; ++ti) {
-      const auto& list = tiles[std::size_t(tj) * tx + ti];
-      if (list.empty()) continue;
-      touched[std::size_t(tj) * tx + ti] = 1;
-      const int xa = ti * kTile, xb = std::min(width_, xa + kTile);
-      const int ya = tj * kTile, yb = std::min(height_, ya + kTile);
-      for (int y = ya; y < yb; ++y)
-        for (int x = xa; x < xb; ++x) {
-          bool inside = false;
-          for (int k : list) {
-            const auto& p = prims[std::size_t(k)];
-            inside |= x >= p.x0 && x <= p.x1 && y >= p.y0 && y <= p.y1;
-          }
-          if (!inside) continue;
-          const std::size_t i = std::size_t(y) * width_ + x;
-          if (std::isnan(p0_[2 * i])) continue;
-          // Local linear footprint: derivatives of p0 and g across the pixel.
-          const std::size_t ix = x + 1 < width_ ? i + 1 : i, iy = y + 1 < height_ ? i + width_ : i;
-          const double sx = x + 1 < width_ ? 1.0 : 0.0, sy = y + 1 < height_ ? 1.0 : 0.0;
-          const double p0x = p0_[2 * i], p0y = p0_[2 * i + 1], gx = g_[2 * i], gy = g_[2 * i + 1];
-          const double dpxu = sx * (p0_[2 * ix] - p0x), dpyu = sx * (p0_[2 * ix + 1] - p0y);
-          const double dpxv = sy * (p0_[2 * iy] - p0x), dpyv = sy * (p0_[2 * iy + 1] - p0y);
-          const double dgxu = sx * (g_[2 * ix] - gx), dgyu = sx * (g_[2 * ix + 1] - gy);
-          const double dgxv = sy * (g_[2 * iy] - gx), dgyv = sy * (g_[2 * iy + 1] - gy);
-          float acc[3] = {0, 0, 0};
-          int misses = 0;
-          for (int b = 0; b < kSub; ++b)
-            for (int a = 0; a < kSub; ++a) {
-              const double du = (a + 0.5) / kSub - 0.5, dv = (b + 0.5) / kSub - 0.5;
-              const double qx = p0x + du * dpxu + dv * dpxv, qy = p0y + du * dpyu + dv * dpyv;
-              const double hx = gx + du * dgxu + dv * dgxv, hy = gy + du * dgyu + dv * dgyv;
-              double best_z = -1;
-              int best = -1;
-              bool top = false;
-              for (int k : list) {
-                const auto& p = prims[std::size_t(k)];
-                if (p.h <= best_z) continue;
-                if (p.kind == Prim::kBox) {
-                  // In the box's frame; the entry z of the ray's footprint into the rectangle.
-                  const double lx = (qx - p.cx) * p.ca + (qy - p.cy) * p.sa;
-                  const double ly = -(qx - p.cx) * p.sa + (qy - p.cy) * p.ca;
-                  const double gxl = hx * p.ca + hy * p.sa, gyl = -hx * p.sa + hy * p.ca;
-                  double zlo = 0, zhi = p.h;
-                  auto clip = [&](double l, double g, double half) {
-                    if (std::abs(g) < 1e-12) {
-                      if (std::abs(l) > half) zhi = -1;
-                      return;
-                    }
-                    double z1 = (-half - l) / g, z2 = (half - l) / g;
-                    if (z1 > z2) std::swap(z1, z2);
-                    zlo = std::max(zlo, z1);
-                    zhi = std::min(zhi, z2);
-                  };
-                  clip(lx, gxl, p.a);
-                  clip(ly, gyl, p.b);
-                  if (zhi >= zlo && zhi > best_z) {
-                    best_z = zhi;
-                    best = k;
-                    top = zhi >= p.h - 1e-12;
-                  }
-                } else {
-                  const double ax = qx - p.cx, ay = qy - p.cy;
-                  const double tx_ = ax + p.h * hx, ty_ = ay + p.h * hy;
-                  if (tx_ * tx_ + ty_ * ty_ <= p.r * p.r) {
-                    best_z = p.h;
-                    best = k;
-                    top = true;
-                    continue;
-                  }
-                  const double gg = hx * hx + hy * hy;
-                  if (gg < 1e-12) continue;
-                  const double ag = ax * hx + ay * hy, aa = ax * ax + ay * ay - p.r * p.r;
-                  const double disc = ag * ag - gg * aa;
-                  if (disc < 0) continue;
-                  const double zh = (-ag + std::sqrt(disc)) / gg;
-                  if (zh >= 0 && zh < p.h && zh > best_z) {
-                    best_z = zh;
-                    best = k;
-                    top = false;
-                  }
-                }
-              }
-              if (best < 0) {
-                ++misses;
-                continue;
-              }
-              const auto& p = prims[std::size_t(best)];
-              const double px = qx + best_z * hx, py = qy + best_z * hy;
-              float c[3];
-              if (p.kind == Prim::kRobot) {
-                if (top) {
-                  for (int ch = 0; ch < 3; ++ch) c[ch] = look_.robot[std::size_t(ch)] * p.e_top;
-                  if (p.led >= 0) {
-                    const double d2 = (px - p.cx) * (px - p.cx) + (py - p.cy) * (py - p.cy);
-                    const float em = float((d2 <= led_r2 ? 2.0 : 0.0) + 0.6 * std::exp(-d2 * glow));
-                    for (int ch = 0; ch < 3; ++ch) c[ch] += em * kLedColours[std::size_t(p.led)][std::size_t(ch)];
-                  }
-                } else {
-                  const float e = irradiance(px, py, 0, s.light_mask);
-                  for (int ch = 0; ch < 3; ++ch) c[ch] = look_.skirt[std::size_t(ch)] * e;
-                }
-              } else if (p.kind == Prim::kBox) {
-                const float e = irradiance(px, py, best_z, s.light_mask) * (top ? 1.0f : 0.55f);
-                for (int ch = 0; ch < 3; ++ch) c[ch] = obj[ch] * e;
+  // Two workers, each a half of the tile columns (their pixels and blur rows never overlap).
+  const int workers = look_.threads > 0 ? look_.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::vector<std::size_t>> drawn(static_cast<std::size_t>(workers), std::vector<std::size_t>{});
+  auto draw_tiles = [&](int worker) {
+    auto& my_drawn = drawn[std::size_t(worker)];
+    for (int tj = 0; tj < ty; ++tj)
+      for (int ti = worker * tx / workers; ti < (worker + 1) * tx / workers; ++ti) {
+        const auto& list = tiles[std::size_t(tj) * tx + ti];
+        if (list.empty()) continue;
+        const std::size_t drawn_before = my_drawn.size();
+        const int xa = ti * kTile, xb = std::min(width_, xa + kTile);
+        const int ya = tj * kTile, yb = std::min(height_, ya + kTile);
+        for (int y = ya; y < yb; ++y)
+          for (int x = xa; x < xb; ++x) {
+            const std::size_t i = std::size_t(y) * width_ + x;
+            if (std::isnan(p0_[2 * i])) continue;
+            // Local linear footprint: derivatives of p0 and g across the pixel.
+            const std::size_t ix = x + 1 < width_ ? i + 1 : i, iy = y + 1 < height_ ? i + width_ : i;
+            const double sx = x + 1 < width_ ? 1.0 : 0.0, sy = y + 1 < height_ ? 1.0 : 0.0;
+            const double p0x = p0_[2 * i], p0y = p0_[2 * i + 1], gx = g_[2 * i], gy = g_[2 * i + 1];
+            const double dpxu = sx * (p0_[2 * ix] - p0x), dpyu = sx * (p0_[2 * ix + 1] - p0y);
+            const double dpxv = sy * (p0_[2 * iy] - p0x), dpyv = sy * (p0_[2 * iy + 1] - p0y);
+            // The things this pixel's rays may meet: the ray's footprint between the table and the
+            // tallest top is a short segment; within its half length plus a pixel of a thing's
+            // outline, test it sample by sample.
+            const double reach = std::abs(dpxu) + std::abs(dpyu) + std::abs(dpxv) + std::abs(dpyv);
+            int cand[16];
+            int n_cand = 0;
+            for (int k : list) {
+              const auto& p = prims[std::size_t(k)];
+              if (x < p.x0 || x > p.x1 || y < p.y0 || y > p.y1) continue;
+              const double mx = p0x + 0.5 * p.h * gx - p.cx, my = p0y + 0.5 * p.h * gy - p.cy;
+              const double half = 0.5 * p.h * std::hypot(gx, gy) + reach;
+              double d;
+              if (p.kind == Prim::kBox) {
+                const double lx = std::abs(mx * p.ca + my * p.sa) - p.a, ly = std::abs(-mx * p.sa + my * p.ca) - p.b;
+                d = std::hypot(std::max(lx, 0.0), std::max(ly, 0.0)) + std::min(std::max(lx, ly), 0.0);
               } else {
-                const float e = p.e_top * (top ? 1.0f : 0.6f);
-                for (int ch = 0; ch < 3; ++ch) c[ch] = look_.pivot[std::size_t(ch)] * e;
+                d = std::hypot(mx, my) - p.r;
               }
-              for (int ch = 0; ch < 3; ++ch) acc[ch] += c[ch] * gain * vignette_[i];
+              if (d <= half && n_cand < 16) cand[n_cand++] = k;
             }
-          if (misses == kSub * kSub) continue;
-          // Misses see the table (its unblurred radiance at this pixel).
-          for (int ch = 0; ch < 3; ++ch)
-            radiance_[3 * i + ch] = (acc[ch] + float(misses) * radiance_bg_[3 * i + ch]) / (kSub * kSub);
-          drawn_.push_back(i);
-        }
-    }
+            if (n_cand == 0) continue;
+            const double dgxu = sx * (g_[2 * ix] - gx), dgyu = sx * (g_[2 * ix + 1] - gy);
+            const double dgxv = sy * (g_[2 * iy] - gx), dgyv = sy * (g_[2 * iy + 1] - gy);
+            float acc[3] = {0, 0, 0};
+            int misses = 0;
+            for (int b = 0; b < kSub; ++b)
+              for (int a = 0; a < kSub; ++a) {
+                const double du = (a + 0.5) / kSub - 0.5, dv = (b + 0.5) / kSub - 0.5;
+                const double qx = p0x + du * dpxu + dv * dpxv, qy = p0y + du * dpyu + dv * dpyv;
+                const double hx = gx + du * dgxu + dv * dgxv, hy = gy + du * dgyu + dv * dgyv;
+                double best_z = -1;
+                int best = -1;
+                bool top = false;
+                for (int ci = 0; ci < n_cand; ++ci) {
+                  const int k = cand[ci];
+                  const auto& p = prims[std::size_t(k)];
+                  if (p.h <= best_z) continue;
+                  if (p.kind == Prim::kBox) {
+                    // In the box's frame; the entry z of the ray's footprint into the rectangle.
+                    const double lx = (qx - p.cx) * p.ca + (qy - p.cy) * p.sa;
+                    const double ly = -(qx - p.cx) * p.sa + (qy - p.cy) * p.ca;
+                    const double gxl = hx * p.ca + hy * p.sa, gyl = -hx * p.sa + hy * p.ca;
+                    double zlo = 0, zhi = p.h;
+                    auto clip = [&](double l, double g, double half) {
+                      if (std::abs(g) < 1e-12) {
+                        if (std::abs(l) > half) zhi = -1;
+                        return;
+                      }
+                      double z1 = (-half - l) / g, z2 = (half - l) / g;
+                      if (z1 > z2) std::swap(z1, z2);
+                      zlo = std::max(zlo, z1);
+                      zhi = std::min(zhi, z2);
+                    };
+                    clip(lx, gxl, p.a);
+                    clip(ly, gyl, p.b);
+                    if (zhi >= zlo && zhi > best_z) {
+                      best_z = zhi;
+                      best = k;
+                      top = zhi >= p.h - 1e-12;
+                    }
+                  } else {
+                    const double ax = qx - p.cx, ay = qy - p.cy;
+                    const double tx_ = ax + p.h * hx, ty_ = ay + p.h * hy;
+                    if (tx_ * tx_ + ty_ * ty_ <= p.r * p.r) {
+                      best_z = p.h;
+                      best = k;
+                      top = true;
+                      continue;
+                    }
+                    const double gg = hx * hx + hy * hy;
+                    if (gg < 1e-12) continue;
+                    const double ag = ax * hx + ay * hy, aa = ax * ax + ay * ay - p.r * p.r;
+                    const double disc = ag * ag - gg * aa;
+                    if (disc < 0) continue;
+                    const double zh = (-ag + std::sqrt(disc)) / gg;
+                    if (zh >= 0 && zh < p.h && zh > best_z) {
+                      best_z = zh;
+                      best = k;
+                      top = false;
+                    }
+                  }
+                }
+                if (best < 0) {
+                  ++misses;
+                  continue;
+                }
+                const auto& p = prims[std::size_t(best)];
+                const double px = qx + best_z * hx, py = qy + best_z * hy;
+                float c[3];
+                if (p.kind == Prim::kRobot) {
+                  if (top) {
+                    for (int ch = 0; ch < 3; ++ch) c[ch] = look_.robot[std::size_t(ch)] * p.e_top;
+                    if (p.led >= 0) {
+                      const double d2 = (px - p.cx) * (px - p.cx) + (py - p.cy) * (py - p.cy);
+                      const float em = float((d2 <= led_r2 ? 2.0 : 0.0) + 0.6 * std::exp(-d2 * glow));
+                      for (int ch = 0; ch < 3; ++ch) c[ch] += em * kLedColours[std::size_t(p.led)][std::size_t(ch)];
+                    }
+                  } else {
+                    for (int ch = 0; ch < 3; ++ch) c[ch] = look_.skirt[std::size_t(ch)] * bd.irradiance[i];
+                  }
+                } else if (p.kind == Prim::kBox) {
+                  const float e = bd.irradiance[i] * (top ? 1.0f : 0.55f);
+                  for (int ch = 0; ch < 3; ++ch) c[ch] = obj[ch] * e;
+                } else {
+                  const float e = p.e_top * (top ? 1.0f : 0.6f);
+                  for (int ch = 0; ch < 3; ++ch) c[ch] = look_.pivot[std::size_t(ch)] * e;
+                }
+                for (int ch = 0; ch < 3; ++ch) acc[ch] += c[ch] * gain * vignette_[i];
+              }
+            if (misses == kSub * kSub) continue;
+            // Misses see the table (its unblurred radiance at this pixel).
+            for (int ch = 0; ch < 3; ++ch)
+              radiance_[3 * i + ch] = (acc[ch] + float(misses) * radiance_bg[3 * i + ch]) / (kSub * kSub);
+            my_drawn.push_back(i);
+          }
+        if (my_drawn.size() > drawn_before) touched[std::size_t(tj) * tx + ti] = 1;
+      }
+  };
+  parallel(workers, draw_tiles);
+  for (const auto& d : drawn) drawn_.insert(drawn_.end(), d.begin(), d.end());
   // Blur the tiles that were drawn on (and their neighbours, which the blur reaches) anew.
   if (!drawn_.empty()) {
     std::vector<char> near(tiles.size(), 0);
@@ -397,13 +457,15 @@ Image CameraView::render(const CameraScene& s) {
         if (touched[std::size_t(tj) * tx + ti])
           for (int j = std::max(0, tj - 1); j <= std::min(ty - 1, tj + 1); ++j)
             for (int i = std::max(0, ti - 1); i <= std::min(tx - 1, ti + 1); ++i) near[std::size_t(j) * tx + i] = 1;
-    for (int tj = 0; tj < ty; ++tj)
-      for (int ti = 0; ti < tx; ++ti)
-        if (near[std::size_t(tj) * tx + ti]) {
-          const int xa = ti * kTile, xb = std::min(width_, xa + kTile);
-          const int ya = tj * kTile, yb = std::min(height_, ya + kTile);
-          blur_rgb(radiance_, blur_tmp_, frame_, width_, height_, look_.blur_px, xa, ya, xb, yb);
-        }
+    parallel(workers, [&](int worker) {
+      for (int tj = 0; tj < ty; ++tj)
+        for (int ti = worker * tx / workers; ti < (worker + 1) * tx / workers; ++ti)
+          if (near[std::size_t(tj) * tx + ti]) {
+            const int xa = ti * kTile, xb = std::min(width_, xa + kTile);
+            const int ya = tj * kTile, yb = std::min(height_, ya + kTile);
+            blur_rgb(radiance_, blur_tmp_, frame_, width_, height_, look_.blur_px, xa, ya, xb, yb);
+          }
+    });
   }
   // Sensor noise and quantisation.
   Image img;
@@ -415,17 +477,19 @@ Image CameraView::render(const CameraScene& s) {
   float sd_of[260];
   for (int v = 0; v < 260; ++v)
     sd_of[v] = std::sqrt(look_.noise_floor * look_.noise_floor + look_.noise_shot * float(v));
-  for (int y = 0; y < height_; ++y) {
-    std::size_t off = splitmix(look_.seed ^ (std::uint64_t(s.frame_index) << 20) ^ std::uint64_t(y)) & mask;
-    const float* in = &frame_[3 * std::size_t(y) * width_];
-    std::uint8_t* out = img.row(y);
-    for (int k = 0; k < 3 * width_; ++k) {
-      const float v = in[k];
-      const float sd = sd_of[std::clamp(int(v), 0, 259)];
-      const float q = v + sd * noise_[(off + std::size_t(k)) & mask] + 0.5f;
-      out[k] = std::uint8_t(std::clamp(q, 0.0f, 255.0f));
+  parallel(workers, [&](int worker) {
+    for (int y = worker * height_ / workers; y < (worker + 1) * height_ / workers; ++y) {
+      std::size_t off = splitmix(look_.seed ^ (std::uint64_t(s.frame_index) << 20) ^ std::uint64_t(y)) & mask;
+      const float* in = &frame_[3 * std::size_t(y) * width_];
+      std::uint8_t* out = img.row(y);
+      for (int k = 0; k < 3 * width_; ++k) {
+        const float v = in[k];
+        const float sd = sd_of[std::clamp(int(v), 0, 259)];
+        const float q = v + sd * noise_[(off + std::size_t(k)) & mask] + 0.5f;
+        out[k] = std::uint8_t(std::clamp(q, 0.0f, 255.0f));
+      }
     }
-  }
+  });
   return img;
 }
 

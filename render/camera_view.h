@@ -43,6 +43,7 @@ struct CameraLook {
   float noise_floor = 1.2f;    ///< sensor noise sd in 8-bit levels: sqrt(floor^2 + shot * level)
   float noise_shot = 0.015f;
   std::uint64_t seed = 1;  ///< LED choice and noise
+  int threads = 0;         ///< drawing threads; 0 = one per core (the pixels do not depend on it)
 };
 
 /// One frame's state.
@@ -94,11 +95,19 @@ class CameraView {
   std::vector<float> albedo_;      // RGB per pixel: 255 * exposure * vignetting * table or floor reflectance
   std::vector<float> light_maps_;  // per pixel: irradiance of the room light, then of each floodlight
   std::vector<std::array<int, 2>> edge_tiles_;  // tiles the table's edge crosses
-  std::vector<float> radiance_bg_;              // RGB per pixel: the empty table under background_mask_
-  std::vector<float> background_;               // the same, blurred
-  int background_mask_ = -1;
+  struct Backdrop {
+    unsigned mask = 0;
+    std::vector<float> irradiance;  // per pixel, on the table's plane
+    std::vector<float> radiance;    // RGB per pixel: the empty table under `mask`
+    std::vector<float> blurred;     // the same, blurred
+    long used = 0;
+  };
+  static constexpr std::size_t kBackdrops = 3;
+  std::vector<Backdrop> backdrops_;
+  int current_ = -1;
+  long use_clock_ = 0;
   std::vector<float> radiance_;     // RGB per pixel: this frame before the blur
-  std::vector<std::size_t> drawn_;  // pixels of radiance_ that differ from radiance_bg_
+  std::vector<std::size_t> drawn_;  // pixels of radiance_ that differ from the backdrop's
   std::vector<float> frame_, blur_tmp_;
   std::vector<float> noise_;  // standard normal deviates, read at random offsets
 };
