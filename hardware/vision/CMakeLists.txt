@@ -33,6 +33,7 @@ if(GS_OPENCV_INCLUDE AND lemon_FOUND)
     camera_tracker.cpp
     video_source.cpp
     track_setup.cpp
+    camera_calibration.cpp
   )
   target_include_directories(gs_vision SYSTEM PUBLIC ${GS_OPENCV_INCLUDE})
   # LEMON 1.3.1's maps call std::allocator<T>::construct/destroy, which C++20 removed: the one
@@ -46,9 +47,24 @@ if(GS_OPENCV_INCLUDE AND lemon_FOUND)
   target_link_libraries(gs_vision PUBLIC gs_core gs_hardware ${GS_OPENCV_LIBS} ${LEMON_LIBRARIES})
 
   # `globalswarm track` and `globalswarm camera-calibrate`
-  add_library(gs_vision_cli OBJECT cli/track_command.cpp)
+  add_library(gs_vision_cli OBJECT cli/track_command.cpp cli/camera_calibrate_command.cpp)
   target_link_libraries(gs_vision_cli PRIVATE gs_vision gs_core)
   target_link_libraries(gs_vision_cli INTERFACE gs_vision)
+
+  # Synthetic footage with known truth (core run -> render camera view -> ffmpeg), for tests and
+  # the benchmark.
+  add_library(gs_vision_testing STATIC testing/footage.cpp)
+  target_link_libraries(gs_vision_testing PUBLIC gs_vision gs_render)
+
+  gs_add_test(vision_test
+    SOURCES table_camera_test.cpp robot_tracker_test.cpp
+    LIBS gs_vision gs_render
+    LABELS "cpu;vision")
+  # Renders 10 s of 1080p footage (about a minute on two cores).
+  gs_add_test(vision_accuracy_test
+    SOURCES tracking_accuracy_test.cpp
+    LIBS gs_vision_testing
+    LABELS "cpu;vision")
 
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scratch_eval.cpp)  # SCRATCH: removed before merging
     add_executable(vision_scratch scratch_eval.cpp)

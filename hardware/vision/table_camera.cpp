@@ -20,11 +20,11 @@ const cv::TermCriteria kUndistort(cv::TermCriteria::COUNT + cv::TermCriteria::EP
 
 TableCamera::TableCamera(const CameraRig& c, double w, double h) : rig_(c), w_(w), h_(h) {
   if (!c.present) throw Error("camera: the rig.toml has no [camera] table (the table's corners in the image)");
-  const std::vector<cv::Point2f> table = {{0, 0}, {float(w), 0}, {float(w), float(h)}, {0, float(h)}};
-  std::vector<cv::Point2f> corners;
-  for (const auto& p : c.table_corners_px) corners.push_back({float(p[0]), float(p[1])});
-  const cv::Mat ht = cv::getPerspectiveTransform(table, corners);
-  if (std::abs(cv::determinant(ht)) < 1e-12) throw Error("camera: the table corners give no homography");
+  const std::vector<cv::Point2d> table = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+  std::vector<cv::Point2d> corners;
+  for (const auto& p : c.table_corners_px) corners.push_back({p[0], p[1]});
+  const cv::Mat ht = cv::findHomography(table, corners, 0);  // 4 points: the exact homography
+  if (ht.empty() || std::abs(cv::determinant(ht)) < 1e-12) throw Error("camera: the table corners give no homography");
   h_table_to_img_ = cv::Matx33d(ht);
   h_img_to_table_ = h_table_to_img_.inv();
   pinhole_ = c.has_intrinsics;
@@ -34,11 +34,14 @@ TableCamera::TableCamera(const CameraRig& c, double w, double h) : rig_(c), w_(w
   std::vector<cv::Point3d> obj = {{0, 0, 0}, {w, 0, 0}, {w, h, 0}, {0, h, 0}};
   std::vector<cv::Point2d> img;
   for (const auto& p : c.table_corners_px) img.push_back({p[0], p[1]});
-  cv::Vec3d rvec, tvec;
-  if (!cv::solvePnP(obj, img, k_, dist_, rvec, tvec, false, cv::SOLVEPNP_IPPE))
+  // The planar pose: OpenCV's iterative solver starts from the plane's homography and refines by
+  // Levenberg-Marquardt. (IPPE, the planar method, returned a mirrored pose 993 px off for a
+  // camera straight above the table's centre in OpenCV 4.6.)
+  cv::Mat rvec, tvec;
+  if (!cv::solvePnP(obj, img, k_, dist_, rvec, tvec, false, cv::SOLVEPNP_ITERATIVE))
     throw Error("camera: no camera pose fits the table corners and the intrinsics");
   cv::Rodrigues(rvec, r_);
-  t_ = tvec;
+  t_ = cv::Vec3d(tvec);
   const cv::Vec3d centre = -(r_.t() * t_);
   centre_ = {centre[0], centre[1], centre[2]};
   if (!(centre_.z > 0))

@@ -6,7 +6,7 @@
 // every point is taken in the table's plane: a kilobot's top, 3 cm up, is then off its foot by
 // up to a centimetre near the edges for a camera 2 m up, and the tracker's summary says so.
 // With the intrinsics, pixels are undistorted (cv::undistortPoints), the camera's pose follows
-// from the corners (cv::solvePnP, IPPE for a plane), and a point seen at a pixel is placed where
+// from the corners (cv::solvePnP), and a point seen at a pixel is placed where
 // the ray meets the plane at its known height (robot_height_m, object_height_m): parallax
 // corrected. Detections are mapped point by point (cv::perspectiveTransform or the ray), never by
 // warping whole frames. Units: metres (table frame: origin SW corner, x east, y north, z up) and
