@@ -66,6 +66,15 @@ if(GS_OPENCV_INCLUDE AND lemon_FOUND)
     LIBS gs_vision_testing
     LABELS "cpu;vision")
 
+  # `track` and `camera-calibrate` as processes: the round trip render -> track -> fit, bad input,
+  # the calibration on rendered chessboards.
+  gs_add_test(vision_cli_test
+    SOURCES cli/track_command_test.cpp ../cli/test_process.cpp
+    LIBS gs_render gs_core
+    LABELS "cpu;vision")
+  target_compile_definitions(vision_cli_test PRIVATE GS_BINARY="$<TARGET_FILE:globalswarm>")
+  add_dependencies(vision_cli_test globalswarm)
+
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scratch_eval.cpp)  # SCRATCH: removed before merging
     add_executable(vision_scratch scratch_eval.cpp)
     target_link_libraries(vision_scratch PRIVATE gs_vision gs_render)

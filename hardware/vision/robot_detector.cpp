@@ -2,8 +2,6 @@
 #include "hardware/vision/robot_detector.h"
 
 #include <algorithm>
-#include <ctime>
-#include <cstdio>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -106,30 +104,6 @@ void RobotDetector::estimate_background() {
   cv::GaussianBlur(small, small, cv::Size(), k / 2.0);
   cv::resize(small, background_, gray_.size(), 0, 0, cv::INTER_LINEAR);
   cv::max(background_, 8, background_);  // a black frame must not divide by zero
-}
-
-void RobotDetector::decide_polarity() {
-  // Against the median brightness, count pixels much darker and much brighter (LED spots are
-  // small; robots are a few percent of the table).
-  cv::Mat small, med;
-  cv::resize(gray_, small, cv::Size(std::max(1, gray_.cols / 4), std::max(1, gray_.rows / 4)), 0, 0, cv::INTER_AREA);
-  cv::medianBlur(small, med, 5);
-  cv::Mat big;
-  cv::resize(med, big, small.size());
-  cv::Mat mask;
-  cv::resize(table_mask_, mask, small.size(), 0, 0, cv::INTER_NEAREST);
-  const int k = std::max(3, int(std::lround(8 * radius_px_ / 4)) | 1);
-  cv::Mat bg;
-  cv::medianBlur(small, bg, std::min(k, 255) | 1);
-  long dark = 0, light = 0;
-  for (int y = 0; y < small.rows; ++y)
-    for (int x = 0; x < small.cols; ++x) {
-      if (!mask.at<std::uint8_t>(y, x)) continue;
-      const double r = (small.at<std::uint8_t>(y, x) + 1.0) / (bg.at<std::uint8_t>(y, x) + 1.0);
-      dark += r < 0.5;
-      light += r > 1.8;
-    }
-  polarity_ = light > dark ? RobotPolarity::light : RobotPolarity::dark;
 }
 
 void RobotDetector::collect_votes(const cv::Mat& bgr) {
@@ -288,65 +262,58 @@ bool RobotDetector::refine(cv::Point2d start, RobotDetection& out) const {
   return true;
 }
 
-void RobotDetector::detect(const cv::Mat& bgr, std::vector<RobotDetection>& out) {
-  const auto& rig = camera_.rig();
-  if (bgr.type() != CV_8UC3 || bgr.cols != rig.image_width_px || bgr.rows != rig.image_height_px)
-    throw Error("detector: expected a " + std::to_string(rig.image_width_px) + "x" +
-                std::to_string(rig.image_height_px) + " colour frame");
-  auto T = [] {
-    timespec ts;
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-  };
-  double t0 = T();
-  cv::cvtColor(bgr(roi_), gray_, cv::COLOR_BGR2GRAY);
-  if (polarity_ == RobotPolarity::automatic) decide_polarity();
-  double t1 = T();
+void RobotDetector::first_pass(const cv::Mat& bgr) {
   estimate_background();
-  double t2 = T();
   collect_votes(bgr);
-  double t3 = T();
-  if (getenv("GS_PROF"))
-    fprintf(stderr, "gray %.2f bg %.2f votes %.2f (n %zu) ", t1 - t0, t2 - t1, t3 - t2, votes_.size());
-
   // Peaks: local maxima of the 3x3 sums over a 5x5 neighbourhood (10 px at full resolution).
-  cv::Mat dil, peaks;
+  cv::Mat dil, peaks, strong;
   cv::dilate(score_, dil, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5)));
   cv::compare(score_, dil, peaks, cv::CMP_GE);
-  cv::Mat strong;
-  cv::compare(score_, 0.7 * opt_.second_chance_score * full_votes_, strong, cv::CMP_GE);
+  cv::compare(score_, opt_.min_score * full_votes_, strong, cv::CMP_GE);
   cv::bitwise_and(peaks, strong, peaks);
   std::vector<cv::Point> cand;
   cv::findNonZero(peaks, cand);
   std::sort(cand.begin(), cand.end(),
             [&](const cv::Point& a, const cv::Point& b) { return score_.at<float>(a) > score_.at<float>(b); });
   accepted_.clear();
-  out.clear();
   for (const auto& c : cand) {
-    const double s = score_.at<float>(c) / full_votes_;
-    if (s < opt_.min_score) break;
     const cv::Point2d p(2 * c.x + 1.0, 2 * c.y + 1.0);  // the cell's centre in ROI pixels
     const double r = local_radius(p.x, p.y);
-    bool close = false;
-    for (const auto& a : accepted_)
-      if (std::hypot(a.px.x - roi_.x - p.x, a.px.y - roi_.y - p.y) < 1.5 * r) {
-        close = true;
-        break;
-      }
-    if (close) continue;
+    if (near_accepted({p.x + roi_.x, p.y + roi_.y}, 1.5 * r)) continue;
     RobotDetection d;
     if (!refine(p, d)) continue;
-    d.score = s;
-    bool dup = false;  // the refinement may have moved it onto an accepted one
-    for (const auto& a : accepted_)
-      if (std::hypot(a.px.x - d.px.x, a.px.y - d.px.y) < 1.5 * r) dup = true;
-    if (dup) continue;
+    if (near_accepted(d.px, 1.5 * r)) continue;  // the refinement moved it onto an accepted one
+    d.score = score_.at<float>(c) / full_votes_;
     accepted_.push_back(d);
   }
-  double t4 = T();
+}
+
+void RobotDetector::detect(const cv::Mat& bgr, std::vector<RobotDetection>& out) {
+  const auto& rig = camera_.rig();
+  if (bgr.type() != CV_8UC3 || bgr.cols != rig.image_width_px || bgr.rows != rig.image_height_px)
+    throw Error("detector: expected a " + std::to_string(rig.image_width_px) + "x" +
+                std::to_string(rig.image_height_px) + " colour frame");
+  cv::cvtColor(bgr(roi_), gray_, cv::COLOR_BGR2GRAY);
+  if (polarity_ == RobotPolarity::automatic) {
+    // Decided once, on the first frame: the polarity under which more robots show clearly
+    // (at least half an outline), dark on a tie.
+    auto clear = [&] {
+      return std::count_if(accepted_.begin(), accepted_.end(), [](const RobotDetection& d) { return d.score >= 0.5; });
+    };
+    polarity_ = RobotPolarity::light;
+    first_pass(bgr);
+    const auto n_light = clear();
+    polarity_ = RobotPolarity::dark;
+    first_pass(bgr);
+    if (n_light > clear()) {
+      polarity_ = RobotPolarity::light;
+      first_pass(bgr);
+    }
+  } else {
+    first_pass(bgr);
+  }
   complete_packs();
   out = accepted_;
-  if (getenv("GS_PROF")) fprintf(stderr, "peaks+refine %.2f complete %.2f\n", t4 - t3, T() - t4);
 }
 
 bool RobotDetector::near_accepted(cv::Point2d px, double dist) const {

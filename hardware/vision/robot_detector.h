@@ -18,7 +18,7 @@
 //     robots; min for light ones) filter over about three robot diameters at 1/8 resolution,
 //     blurred and scaled back up.
 //   * Polarity: robots darker or lighter than the table, set in rig.toml or decided on the first
-//     frame from which deviation from B is more common.
+//     frame: the one under which more robots show at least half their outline.
 //   * The object (its colour) is found by RobotDetector too, as a mask, for ObjectLocator.
 // Units: pixels (OpenCV's), the radius from the camera model at the robots' height.
 #pragma once
@@ -77,7 +77,7 @@ class RobotDetector {
     float w;       // weight
   };
   void estimate_background();
-  void decide_polarity();
+  void first_pass(const cv::Mat& bgr);  // background, votes, peaks, refinement
   void collect_votes(const cv::Mat& bgr);
   bool refine(cv::Point2d start, RobotDetection& out) const;
   void complete_packs();
