@@ -75,6 +75,9 @@ if(GS_OPENCV_INCLUDE AND lemon_FOUND)
   target_compile_definitions(vision_cli_test PRIVATE GS_BINARY="$<TARGET_FILE:globalswarm>")
   add_dependencies(vision_cli_test globalswarm)
 
+  set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/vision_bench.cpp)
+  set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_vision_testing)
+
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scratch_eval.cpp)  # SCRATCH: removed before merging
     add_executable(vision_scratch scratch_eval.cpp)
     target_link_libraries(vision_scratch PRIVATE gs_vision gs_render)

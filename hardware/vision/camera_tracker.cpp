@@ -75,7 +75,7 @@ CameraFrame CameraTracker::process(const cv::Mat& bgr, double t_s, long index) {
   f.detections = kept;
   tracker_.update(t_s, pts, f.robots);
   if (object_) {
-    f.has_object = object_->locate(bgr, detector_.roi(), detector_.gray(), detector_.background(), f.object);
+    f.has_object = object_->locate(bgr, detector_, f.object);
     summary_.object_frames += f.has_object;
   }
   ++summary_.frames;

@@ -36,15 +36,34 @@ ObjectLocator::ObjectLocator(const TableCamera& camera, const ObjectModel& model
   const auto& rgb = camera.rig().object_rgb;
   const double sum = std::max(1, rgb[0] + rgb[1] + rgb[2]);
   chroma_ = {rgb[2] / sum, rgb[1] / sum, rgb[0] / sum};
+  for (int c = 0; c < 3; ++c) chroma_f_[std::size_t(c)] = float(chroma_[std::size_t(c)]);
   const double s =
       camera.px_per_m({camera.table_width_m() / 2, camera.table_height_m() / 2}, camera.rig().object_height_m) / 2;
   min_pixels_ = std::max(10.0, 0.15 * model.length_m * model.width_m * s * s);
 }
 
-bool ObjectLocator::locate(const cv::Mat& bgr, const cv::Rect& roi, const cv::Mat& gray, const cv::Mat& background,
-                           ObjectPose& out) {
+bool ObjectLocator::locate(const cv::Mat& bgr, const RobotDetector& det, ObjectPose& out) {
+  const cv::Rect& roi = det.roi();
+  // Near where it was last (the object moves slowly), else anywhere on the table.
+  if (have_box_) {
+    const int m = 48;
+    cv::Rect win(last_box_.x - m, last_box_.y - m, last_box_.width + 2 * m, last_box_.height + 2 * m);
+    win &= roi;
+    win.x = roi.x + ((win.x - roi.x) & ~1);  // even offsets from the detector's region
+    win.y = roi.y + ((win.y - roi.y) & ~1);
+    win.width &= ~1;
+    win.height &= ~1;
+    if (win.width >= 8 && win.height >= 8 && locate_in(bgr, win, det, out)) return true;
+  }
+  have_box_ = false;
+  return locate_in(bgr, roi, det, out);
+}
+
+bool ObjectLocator::locate_in(const cv::Mat& bgr, const cv::Rect& win, const RobotDetector& det, ObjectPose& out) {
+  const cv::Rect& roi = det.roi();
+  const cv::Mat& gray = det.gray();
   cv::Mat half;
-  cv::resize(bgr(roi), half, cv::Size(roi.width / 2, roi.height / 2), 0, 0, cv::INTER_AREA);
+  cv::resize(bgr(win), half, cv::Size(win.width / 2, win.height / 2), 0, 0, cv::INTER_AREA);
   cv::Mat mask(half.size(), CV_8U);
   for (int y = 0; y < half.rows; ++y) {
     const auto* p = half.ptr<cv::Vec3b>(y);
@@ -52,7 +71,8 @@ bool ObjectLocator::locate(const cv::Mat& bgr, const cv::Rect& roi, const cv::Ma
     for (int x = 0; x < half.cols; ++x) {
       const int s = p[x][0] + p[x][1] + p[x][2];
       bool in = s >= kMinSum;
-      for (int c = 0; c < 3 && in; ++c) in = std::abs(p[x][c] / double(s) - chroma_[std::size_t(c)]) < kChromaTol;
+      const float tol = float(kChromaTol) * float(s);
+      for (int c = 0; c < 3 && in; ++c) in = std::abs(float(p[x][c]) - chroma_f_[std::size_t(c)] * float(s)) < tol;
       m[x] = in ? 255 : 0;
     }
   }
@@ -64,14 +84,18 @@ bool ObjectLocator::locate(const cv::Mat& bgr, const cv::Rect& roi, const cv::Ma
     if (stats.at<int>(i, cv::CC_STAT_AREA) > best_area) best_area = stats.at<int>(i, cv::CC_STAT_AREA), best = i;
   if (best == 0 || best_area < min_pixels_) return false;
   cv::Mat blob = labels == best;
+  last_box_ =
+      cv::Rect(win.x + 2 * stats.at<int>(best, cv::CC_STAT_LEFT), win.y + 2 * stats.at<int>(best, cv::CC_STAT_TOP),
+               2 * stats.at<int>(best, cv::CC_STAT_WIDTH), 2 * stats.at<int>(best, cv::CC_STAT_HEIGHT));
+  have_box_ = true;
 
   // All the blob's pixels at mid-height (full-resolution pixel centres), for the first pose.
   std::vector<cv::Point2d> px;
-  const int step = best_area > 20000 ? 2 : 1;
+  const int step = best_area > 8000 ? 3 : best_area > 2000 ? 2 : 1;
   for (int y = 0; y < blob.rows; y += step) {
     const auto* b = blob.ptr<std::uint8_t>(y);
     for (int x = 0; x < blob.cols; x += step)
-      if (b[x]) px.push_back({roi.x + 2 * x + 0.5, roi.y + 2 * y + 0.5});
+      if (b[x]) px.push_back({win.x + 2 * x + 0.5, win.y + 2 * y + 0.5});
   }
   const double h = camera_.rig().object_height_m;
   const auto mid = camera_.to_table(px, h / 2);
@@ -105,7 +129,7 @@ bool ObjectLocator::locate(const cv::Mat& bgr, const cv::Rect& roi, const cv::Ma
   cv::findContours(blob, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   std::vector<cv::Point2d> edge;
   for (const auto& ct : contours)
-    for (const auto& p : ct) edge.push_back({roi.x + 2 * p.x + 0.5, roi.y + 2 * p.y + 0.5});
+    for (const auto& p : ct) edge.push_back({win.x + 2 * p.x + 0.5, win.y + 2 * p.y + 0.5});
   const auto e_mid = camera_.to_table(edge, h / 2);
   const auto e_top = camera_.to_table(edge, h);
   const auto e_foot = camera_.to_table(edge, 0);
@@ -132,7 +156,7 @@ bool ObjectLocator::locate(const cv::Mat& bgr, const cv::Rect& roi, const cv::Ma
           const auto o = camera_.to_image({e_foot[i] + nrm * (s * 0.006)}, 0)[0];
           const int ox = int(std::lround(o.x)) - roi.x, oy = int(std::lround(o.y)) - roi.y;
           if (ox < 0 || oy < 0 || ox >= gray.cols || oy >= gray.rows) continue;
-          if (gray.at<std::uint8_t>(oy, ox) < 0.5 * background.at<std::uint8_t>(oy, ox)) continue;
+          if (gray.at<std::uint8_t>(oy, ox) < 0.5 * det.background_at(ox, oy)) continue;
         }
       }
       axis_pts.push_back(p - nrm * (s * (model_.width_m / 2 - inset)));

@@ -21,6 +21,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/scenario.h"
+#include "hardware/vision/robot_detector.h"
 #include "hardware/vision/table_camera.h"
 
 namespace gs::hardware::vision {
@@ -41,16 +42,21 @@ class ObjectLocator {
  public:
   /// Throws gs::Error for a model without a size.
   ObjectLocator(const TableCamera& camera, const ObjectModel& model);
-  /// The object's pose in a BGR frame; `gray` and `background` are the detector's (ROI `roi`),
-  /// used to see robots beside the object. False when too little of it is visible.
-  bool locate(const cv::Mat& bgr, const cv::Rect& roi, const cv::Mat& gray, const cv::Mat& background, ObjectPose& out);
+  /// The object's pose in a BGR frame, after `detector` looked at it (its gray image and
+  /// background tell robots beside the object). False when too little of it is visible.
+  bool locate(const cv::Mat& bgr, const RobotDetector& detector, ObjectPose& out);
   /// The object's outline in the image at a pose (its top), for previews.
   std::vector<cv::Point> outline_px(const ObjectPose& pose) const;
 
  private:
+  bool locate_in(const cv::Mat& bgr, const cv::Rect& window, const RobotDetector& detector, ObjectPose& out);
+
   const TableCamera& camera_;
   ObjectModel model_;
   std::array<double, 3> chroma_{};  // the object's colour over its brightness (b, g, r)
+  std::array<float, 3> chroma_f_{};
+  cv::Rect last_box_;  // the object's pixels in the last frame
+  bool have_box_ = false;
   double min_pixels_ = 10;
   double prev_theta_ = 0;
   bool have_prev_ = false;

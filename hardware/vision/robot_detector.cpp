@@ -101,9 +101,13 @@ void RobotDetector::estimate_background() {
   const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k));
   if (polarity_ == RobotPolarity::light) cv::erode(small, small, kernel);
   else cv::dilate(small, small, kernel);
-  cv::GaussianBlur(small, small, cv::Size(), k / 2.0);
-  cv::resize(small, background_, gray_.size(), 0, 0, cv::INTER_LINEAR);
-  cv::max(background_, 8, background_);  // a black frame must not divide by zero
+  cv::GaussianBlur(small, bg_small_, cv::Size(), k / 2.0);
+  cv::max(bg_small_, 8, bg_small_);  // a black frame must not divide by zero
+}
+
+std::uint8_t RobotDetector::background_at(int x, int y) const {
+  return bg_small_.at<std::uint8_t>(std::clamp(y / kBgScale, 0, bg_small_.rows - 1),
+                                    std::clamp(x / kBgScale, 0, bg_small_.cols - 1));
 }
 
 void RobotDetector::collect_votes(const cv::Mat& bgr) {
@@ -116,10 +120,14 @@ void RobotDetector::collect_votes(const cv::Mat& bgr) {
   int thr_of[256];
   for (int b = 0; b < 256; ++b) thr_of[b] = int(std::lround(4 * opt_.edge_contrast * b));
   static const int kDx[8] = {1, 1, 0, -1, -1, -1, 0, 1}, kDy[8] = {0, 1, 1, 1, 0, -1, -1, -1};
+  // B is smooth: the 1/8-resolution estimate, nearest, expanded along each row.
+  std::vector<std::uint8_t> b_full(static_cast<std::size_t>(w), 0);
   for (int y = 1; y < h - 1; ++y) {
     const auto* gx_row = dx_.ptr<std::int16_t>(y);
     const auto* gy_row = dy_.ptr<std::int16_t>(y);
-    const auto* b_row = background_.ptr<std::uint8_t>(y);
+    const auto* b_small = bg_small_.ptr<std::uint8_t>(std::min(y / kBgScale, bg_small_.rows - 1));
+    for (int x = 0; x < w; ++x) b_full[std::size_t(x)] = b_small[std::min(x / kBgScale, bg_small_.cols - 1)];
+    const auto* b_row = b_full.data();
     const auto* m_row = table_mask_.ptr<std::uint8_t>(y);
     for (int x = 1; x < w - 1; ++x) {
       const int gxi = gx_row[x], gyi = gy_row[x];
@@ -346,7 +354,7 @@ void RobotDetector::complete_packs() {
   // accepted at the lower second-chance score. Half resolution.
   cv::Mat gray_h, bg_h, dark;
   cv::resize(gray_, gray_h, cv::Size(gray_.cols / 2, gray_.rows / 2), 0, 0, cv::INTER_AREA);
-  cv::resize(background_, bg_h, gray_h.size(), 0, 0, cv::INTER_NEAREST);
+  cv::resize(bg_small_, bg_h, gray_h.size(), 0, 0, cv::INTER_LINEAR);
   cv::Mat thr;
   bg_h.convertTo(thr, CV_8U, opt_.dark_ratio);
   cv::compare(gray_h, thr, dark, cv::CMP_LT);

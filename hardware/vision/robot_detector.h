@@ -64,9 +64,10 @@ class RobotDetector {
   RobotPolarity polarity() const { return polarity_; }
   /// The robot radius in pixels at the table's centre.
   double radius_px() const { return radius_px_; }
-  /// The frame's gray image and background estimate (full size; valid after detect()).
+  /// The frame's gray image (the ROI of it; valid after detect()).
   const cv::Mat& gray() const { return gray_; }
-  const cv::Mat& background() const { return background_; }
+  /// The empty table's brightness at ROI pixel (x, y) (valid after detect()).
+  std::uint8_t background_at(int x, int y) const;
   const cv::Rect& roi() const { return roi_; }
 
  private:
@@ -92,13 +93,14 @@ class RobotDetector {
   RobotPolarity polarity_;
   double radius_px_ = 10;
   cv::Rect roi_;
-  cv::Mat table_mask_;         // ROI-sized, 255 inside the table (dilated a little)
-  cv::Mat table_mask_h_;       // the same at half resolution
-  cv::Mat radius_grid_;        // CV_32F, radius in px per 32x32 cell of the ROI
-  cv::Mat parallax_grid_;      // CV_32FC2, a robot's foot minus its top in px, per cell
-  cv::Mat gray_, background_;  // the ROI of the frame
-  cv::Mat dx_, dy_;            // its Sobel gradients
-  cv::Mat acc_, score_;        // vote accumulator and its 3x3 sums, half the ROI's resolution
+  cv::Mat table_mask_;     // ROI-sized, 255 inside the table (dilated a little)
+  cv::Mat table_mask_h_;   // the same at half resolution
+  cv::Mat radius_grid_;    // CV_32F, radius in px per 32x32 cell of the ROI
+  cv::Mat parallax_grid_;  // CV_32FC2, a robot's foot minus its top in px, per cell
+  cv::Mat gray_;           // the ROI of the frame
+  cv::Mat bg_small_;       // the empty table's brightness at 1/8 of the ROI's resolution
+  cv::Mat dx_, dy_;        // its Sobel gradients
+  cv::Mat acc_, score_;    // vote accumulator and its 3x3 sums, half the ROI's resolution
   std::vector<Vote> votes_;
   std::vector<std::vector<int>> vote_grid_;  // vote indices per cell of cell_px_
   int grid_w_ = 0, grid_h_ = 0;
