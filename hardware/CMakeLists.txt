@@ -9,12 +9,14 @@ add_library(gs_hardware STATIC
   fake_firmware.cpp
   signal_guard.cpp
   tracker.cpp
+  tracker_input.cpp
   tracker_server.cpp
   tracker_fifo.cpp
   virtual_table.cpp
+  camera_stream.cpp
   validate.cpp)
 target_include_directories(gs_hardware PUBLIC ${GS_SOURCE_DIR})
-target_link_libraries(gs_hardware PUBLIC gs_core gs_hardware_protocol Threads::Threads PRIVATE util)
+target_link_libraries(gs_hardware PUBLIC gs_core gs_hardware_protocol Threads::Threads PRIVATE gs_render util)
 
 # `globalswarm lights`
 add_library(gs_hardware_cli OBJECT cli/lights_command.cpp cli/validate_command.cpp cli/virtual_rig_command.cpp)

@@ -37,6 +37,7 @@ struct TrackedObject {
 struct TrackerFrame {
   double t_s = 0;         // the tracker's timestamp
   double received_s = 0;  // options.clock_s() when the frame was complete
+  long frame_index = -1;  // the video's frame number (camera input), -1 for tracker lines
   std::vector<TrackedRobot> robots;
   std::vector<TrackedObject> objects;
 };

@@ -18,6 +18,7 @@
 #include "hardware/light_rig.h"
 #include "hardware/signal_guard.h"
 #include "hardware/tracker.h"
+#include "hardware/tracker_input.h"
 
 namespace gs::hardware {
 
@@ -82,7 +83,8 @@ ValidateResult run_validate(const Scenario& sc, const ValidateOptions& o, const 
   topt.frame_flush_s = o.frame_flush_s;
   topt.clock_s = clock_s;
   topt.expected_period_s = o.camera_hz > 0 ? 1.0 / o.camera_hz : 0;
-  TrackerSource tracker(o.tracker, topt);
+  const auto tracker_input = open_tracker_input(o.tracker, topt, o.rig, sc);
+  TrackerInput& tracker = *tracker_input;
 
   LightRigOptions ropt;
   ropt.ready_wait_s = o.ready_wait_s;
@@ -105,6 +107,11 @@ ValidateResult run_validate(const Scenario& sc, const ValidateOptions& o, const 
   rec.rig.rig = sc.rig;
   rec.rig.robot_radius_m = sc.robots.radius_m;
   rec.rig.camera_hz = o.camera_hz;
+  if (const RecordingRig* cam = tracker.camera_rig()) {  // camera:SOURCE: its camera, frame indices
+    rec.rig.camera = cam->camera;
+    rec.rig.camera_hz = cam->camera_hz;
+    rec.has_frame = true;
+  }
   std::vector<LoopRow> rows;
   ValidateResult res;
   ControllerState state;
@@ -159,7 +166,9 @@ ValidateResult run_validate(const Scenario& sc, const ValidateOptions& o, const 
         }
         vel.push_back(v);
         now[r.id] = p;
-        rec.robots.push_back({f.t_s, int(r.id), r.x_m, r.y_m});
+        Detection d{f.t_s, int(r.id), r.x_m, r.y_m};
+        d.frame = f.frame_index;
+        rec.robots.push_back(d);
       }
       prev = std::move(now);
       prev_t = f.t_s;
@@ -173,7 +182,7 @@ ValidateResult run_validate(const Scenario& sc, const ValidateOptions& o, const 
         m.has_object = true;
         m.object = {ob.x_m, ob.y_m, ob.theta_rad};
         m.pivot_m = {sc.object.pivot_x_m, sc.object.pivot_y_m};
-        rec.object.push_back({f.t_s, ob.x_m, ob.y_m, ob.theta_rad});
+        rec.object.push_back({f.t_s, ob.x_m, ob.y_m, ob.theta_rad, f.frame_index});
         if (!res.has_object) res.first_theta_rad = ob.theta_rad;
         res.has_object = true;
         res.last_theta_rad = ob.theta_rad;
@@ -214,6 +223,7 @@ ValidateResult run_validate(const Scenario& sc, const ValidateOptions& o, const 
   res.malformed = ts.malformed;
   res.late = ts.late;
   res.latency_mean_s = lat_n ? lat_sum / double(lat_n) : 0;
+  res.input_summary = tracker.summary();
 
   write_recording(o.out, rec);
   std::string rl = "t_s,kind,text\n";

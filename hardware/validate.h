@@ -30,7 +30,8 @@ class SignalGuard;
 
 struct ValidateOptions {
   std::string port;                // serial device of the light firmware
-  std::string tracker;             // file, FIFO or tcp://127.0.0.1:PORT
+  std::string tracker;             // file, FIFO, tcp://127.0.0.1:PORT or camera:SOURCE
+  std::string rig;                 // camera:SOURCE: the rig.toml with the [camera] table
   std::string out;                 // recording folder (created)
   double duration_s = -1;          // tracker seconds from the first frame; < 0 = scenario's run.duration_s
   double tracker_timeout_s = 2.0;  // silence that stops the run
@@ -55,7 +56,8 @@ struct ValidateResult {
   bool has_object = false;
   double latency_mean_s = 0, latency_max_s = 0;  // frame complete -> L acknowledged
   double wall_s = 0;
-  std::string error;  // kRigError: the driver's message
+  std::string error;          // kRigError: the driver's message
+  std::string input_summary;  // camera:SOURCE: how the camera input went
 };
 
 /// Runs the loop; `guard` must have been constructed before any other thread. Throws gs::Error

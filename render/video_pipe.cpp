@@ -23,7 +23,7 @@ namespace gs::render {
 namespace {
 
 // write() that reports a vanished reader as EPIPE without a SIGPIPE reaching the process: the
-// signal is blocked in this thread for the call and a pending one it raised is consumed.
+// signal is blocked in this thread for the call and one it raised is consumed.
 ssize_t write_no_sigpipe(int fd, const void* data, std::size_t n) {
   sigset_t pipe_set, old, pending;
   sigemptyset(&pipe_set);
@@ -33,7 +33,11 @@ ssize_t write_no_sigpipe(int fd, const void* data, std::size_t n) {
   pthread_sigmask(SIG_BLOCK, &pipe_set, &old);
   const ssize_t w = ::write(fd, data, n);
   const int err = errno;
-  if (w < 0 && err == EPIPE && !already_pending) {
+  // A reader that goes away during a large write raises SIGPIPE even when part of it was
+  // written (the call then returns that part): consume whatever this call raised.
+  sigset_t after;
+  sigpending(&after);
+  if (!already_pending && sigismember(&after, SIGPIPE) == 1) {
     const timespec zero{0, 0};
     while (sigtimedwait(&pipe_set, nullptr, &zero) < 0 && errno == EINTR) {
     }
@@ -134,6 +138,10 @@ VideoPipe::~VideoPipe() {
     pid_ = -1;
   }
   cleanup();
+}
+
+void VideoPipe::abort() {
+  if (pid_ > 0) ::kill(pid_, SIGTERM);
 }
 
 void VideoPipe::cleanup() {

@@ -41,6 +41,9 @@ class VideoPipe {
   /// Ends the input, waits for ffmpeg and, for a file, renames it into place. Throws gs::Error
   /// when ffmpeg failed.
   void finish();
+  /// Stops ffmpeg from another thread (a write() blocked on it then fails); the destructor or
+  /// finish() still reaps it.
+  void abort();
   long frames() const { return frames_; }
   bool is_stream() const { return stream_; }
 

@@ -37,6 +37,7 @@ void run(const Args& a) {
     fmt::print("object theta_rad first={:.5f} last={:.5f} change_deg={:.2f}\n", r.first_theta_rad, r.last_theta_rad,
                (r.last_theta_rad - r.first_theta_rad) * 180.0 / 3.14159265358979323846);
   fmt::print("latency frame->ack mean_ms={:.3f} max_ms={:.3f}\n", 1e3 * r.latency_mean_s, 1e3 * r.latency_max_s);
+  if (!r.input_summary.empty()) fmt::print("{}\n", r.input_summary);
   fmt::print("lights off; recording {}\n", a.opt.out);
   std::fflush(stdout);
   using R = gs::hardware::StopReason;
@@ -62,7 +63,11 @@ void setup(CLI::App& app) {
   auto* cmd = app.add_subcommand("validate", "Closed loop on the rig: tracker -> controller -> lights, recorded");
   cmd->add_option("scenario", args->scenario, "A built-in scenario name or a TOML path, e.g. rig-door")->required();
   cmd->add_option("--port", o.port, "Serial port of the light firmware (or the virtual rig's pty)")->required();
-  cmd->add_option("--tracker", o.tracker, "Tracker lines: a file, a FIFO or tcp://127.0.0.1:PORT")->required();
+  cmd->add_option("--tracker", o.tracker,
+                  "Tracker lines (a file, a FIFO or tcp://127.0.0.1:PORT), or camera:SOURCE (a video, /dev/videoN, "
+                  "a URL) tracked here with --rig's camera")
+      ->required();
+  cmd->add_option("--rig", o.rig, "With --tracker camera:SOURCE: the rig.toml holding the [camera] table");
   cmd->add_option("--out", o.out, "Recording folder to write (created)")->required();
   cmd->add_option("--duration", o.duration_s, "Tracker seconds to run (default: the scenario's run.duration_s)");
   cmd->add_option("--tracker-timeout", o.tracker_timeout_s,

@@ -8,7 +8,9 @@
 // first two stdout lines, flushed, are
 //     serial /dev/pts/N
 //     tracker tcp://127.0.0.1:PORT        (or: tracker PATH)
-// so that `globalswarm validate --port ... --tracker ...` can run end to end. The simulation
+// so that `globalswarm validate --port ... --tracker ...` can run end to end; with --camera-url a
+// third, `camera tcp://127.0.0.1:PORT rig RIG.toml`, for `validate --tracker camera:URL --rig
+// RIG.toml` (hardware/camera_stream.h). The simulation
 // starts when the first tracker reader connects (or after --wait s) and steps at the wall-clock
 // rate times --speed (0 = as fast as it can). At the end it closes the tracker stream, waits
 // (at most --linger s) for the host to switch the lights off and go quiet, and prints `done t_s=.. door_theta_rad=..`.
@@ -26,6 +28,7 @@
 #include "core/cli/registry.h"
 #include "core/error.h"
 #include "core/scenario.h"
+#include "hardware/camera_stream.h"
 #include "hardware/fake_firmware.h"
 #include "hardware/signal_guard.h"
 #include "hardware/tracker_fifo.h"
@@ -46,6 +49,7 @@ struct Args {
   std::string fifo;
   std::string link;
   long seed = -1;
+  std::string camera_url, camera_rig, camera_size = "1280x720";  // the filmed table (hardware/camera_stream.h)
 };
 
 using Clock = std::chrono::steady_clock;
@@ -75,11 +79,27 @@ void run(const Args& a) {
   fo.on_mask = [&lit](double, std::uint8_t m) { lit.store(m); };
   gs::hardware::FakeFirmware firmware(fo);
 
+  std::unique_ptr<gs::hardware::CameraStream> camera;
+  if (!a.camera_url.empty()) {
+    gs::hardware::CameraStreamOptions co;
+    co.url = a.camera_url;
+    co.rig_toml = a.camera_rig;
+    co.camera_hz = a.camera_hz;
+    const auto x = a.camera_size.find('x');
+    if (x == std::string::npos || !(co.width_px = std::atoi(a.camera_size.c_str())) ||
+        !(co.height_px = std::atoi(a.camera_size.c_str() + x + 1)))
+      throw gs::Error("virtual-rig: --camera-size must be WxH, e.g. 1280x720");
+    camera = std::make_unique<gs::hardware::CameraStream>(sc, co);
+    camera->submit(table);  // the first frame waits in ffmpeg for the reader
+  }
   fmt::print("serial {}\ntracker {}\n", firmware.path(), server.spec());
+  if (camera) fmt::print("camera {} rig {}\n", camera->url(), camera->rig_toml());
   std::fflush(stdout);
 
+  // Start when the reader is there: the tracker lines' or, with a camera, the video's.
   const auto wait_until = Clock::now() + std::chrono::duration<double>(a.wait_s);
-  while (server.readers() == 0 && Clock::now() < wait_until && !guard.stop_requested()) {
+  while ((camera ? !camera->connected() : server.readers() == 0) && Clock::now() < wait_until &&
+         !guard.stop_requested()) {
     server.poll_accept();
     guard.wait_for(std::chrono::milliseconds(10));
   }
@@ -100,8 +120,12 @@ void run(const Args& a) {
     const std::uint8_t m = lit.load();
     if (m != 0) ++lit_steps;
     table.step(m);
-    if (k % frame_every == 0) server.publish(table.frame());
+    if (k % frame_every == 0) {
+      server.publish(table.frame());
+      if (camera) camera->submit(table);
+    }
   }
+  const long camera_frames = camera ? camera->finish() : 0;
   // End of the stream: close the tracker, so a host sees its end, then give the host a bounded
   // time to switch the lights off and let go of the port (the firmware keeps answering).
   const long dropped = server.frames_dropped();
@@ -120,10 +144,11 @@ void run(const Args& a) {
     }
   }
   const double theta = table.has_object() ? table.object_pose().theta_rad : std::nan("");
-  fmt::print("done t_s={:.3f} door_theta_rad={:.5f} lit_fraction={:.3f} frames_dropped={} commands={} timeouts={}\n",
+  fmt::print("done t_s={:.3f} door_theta_rad={:.5f} lit_fraction={:.3f} frames_dropped={} commands={} timeouts={}{}\n",
              table.time_s(), theta,
              steps > 0 ? double(lit_steps) / double(table.step_index() ? table.step_index() : 1) : 0.0, dropped,
-             firmware.valid_commands(), firmware.timeouts());
+             firmware.valid_commands(), firmware.timeouts(),
+             camera ? fmt::format(" camera_frames={}", camera_frames) : std::string());
   std::fflush(stdout);
   if (guard.stop_requested()) gs::cli::set_exit_code(128 + guard.signal_number());
 }
@@ -145,6 +170,12 @@ void setup(CLI::App& app) {
                   "Write the tracker lines into this FIFO instead of TCP (made if absent, removed at the end)");
   cmd->add_option("--link", args->link, "Also reach the pty through this symlink (like /dev/serial/by-id/...)");
   cmd->add_option("--seed", args->seed, "Random seed (overrides run.seed)");
+  cmd->add_option("--camera-url", args->camera_url,
+                  "Also stream the overhead camera's view as H.264 (MPEG-TS) at tcp://127.0.0.1:PORT, for validate "
+                  "--tracker camera:URL; the run starts when its reader connects");
+  cmd->add_option("--camera-rig", args->camera_rig,
+                  "The camera's rig.toml ([camera]): read if it exists, else the default camera is written there");
+  cmd->add_option("--camera-size", args->camera_size, "The camera's image size WxH (default 1280x720)");
   cmd->add_option("--set", args->sets, "Override a scenario field: KEY=VALUE (repeatable)");
   cmd->callback([args] { run(*args); });
 }

@@ -34,6 +34,7 @@ if(GS_OPENCV_INCLUDE AND lemon_FOUND)
     video_source.cpp
     track_setup.cpp
     camera_calibration.cpp
+    camera_input.cpp
   )
   target_include_directories(gs_vision SYSTEM PUBLIC ${GS_OPENCV_INCLUDE})
   # LEMON 1.3.1's maps call std::allocator<T>::construct/destroy, which C++20 removed: the one
@@ -47,7 +48,8 @@ if(GS_OPENCV_INCLUDE AND lemon_FOUND)
   target_link_libraries(gs_vision PUBLIC gs_core gs_hardware ${GS_OPENCV_LIBS} ${LEMON_LIBRARIES})
 
   # `globalswarm track` and `globalswarm camera-calibrate`
-  add_library(gs_vision_cli OBJECT cli/track_command.cpp cli/camera_calibrate_command.cpp)
+  add_library(gs_vision_cli OBJECT cli/track_command.cpp cli/camera_calibrate_command.cpp
+                                   cli/camera_input_register.cpp)
   target_link_libraries(gs_vision_cli PRIVATE gs_vision gs_core)
   target_link_libraries(gs_vision_cli INTERFACE gs_vision)
 
@@ -69,7 +71,7 @@ if(GS_OPENCV_INCLUDE AND lemon_FOUND)
   # `track` and `camera-calibrate` as processes: the round trip render -> track -> fit, bad input,
   # the calibration on rendered chessboards.
   gs_add_test(vision_cli_test
-    SOURCES cli/track_command_test.cpp ../cli/test_process.cpp
+    SOURCES cli/track_command_test.cpp cli/camera_loop_test.cpp ../cli/test_process.cpp
     LIBS gs_render gs_core
     LABELS "cpu;vision")
   target_compile_definitions(vision_cli_test PRIVATE GS_BINARY="$<TARGET_FILE:globalswarm>")

@@ -128,6 +128,7 @@ bool VideoSource::grab(VideoFrame& f, std::string& why, bool& early) {
   f.bgr = m;
   f.t_s = t;
   f.index = next_index_++;
+  f.decoded = std::chrono::steady_clock::now();
   return true;
 }
 

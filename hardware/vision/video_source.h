@@ -18,6 +18,7 @@
 // ones the tracker had no time for (a camera in the loop), and counts them.
 #pragma once
 
+#include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <mutex>
@@ -40,6 +41,7 @@ struct VideoFrame {
   cv::Mat bgr;
   double t_s = 0;
   long index = 0;
+  std::chrono::steady_clock::time_point decoded;  ///< when it came out of the decoder
 };
 
 class VideoSource {
