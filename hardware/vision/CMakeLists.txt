@@ -5,28 +5,38 @@
 # headers and libraries but no CMake config: OpenCVConfig.cmake is in libopencv-dev, which also
 # pulls contrib, dnn and viz (VTK). So the config is used when present, else the components are
 # found directly. The assignment between frames uses LEMON's weighted matching (liblemon-dev).
-set(GS_VISION_MODULES core imgproc imgcodecs videoio calib3d)
+set(GS_VISION_MODULES core imgproc calib3d imgcodecs videoio)
 find_package(OpenCV 4 QUIET COMPONENTS ${GS_VISION_MODULES})
 if(OpenCV_FOUND)
-  set(GS_OPENCV_LIBS ${OpenCV_LIBS})
+  set(GS_OPENCV_LIBS opencv_core opencv_imgproc opencv_calib3d)
+  set(GS_OPENCV_CAPTURE_LIBS opencv_core opencv_imgcodecs opencv_videoio)
   set(GS_OPENCV_INCLUDE ${OpenCV_INCLUDE_DIRS})
 else()
   find_path(GS_OPENCV_INCLUDE opencv2/core.hpp PATH_SUFFIXES opencv4)
-  set(GS_OPENCV_LIBS)
   foreach(m ${GS_VISION_MODULES})
     find_library(GS_OPENCV_${m} opencv_${m})
-    if(GS_OPENCV_${m})
-      list(APPEND GS_OPENCV_LIBS ${GS_OPENCV_${m}})
-    else()
+    if(NOT GS_OPENCV_${m})
       set(GS_OPENCV_INCLUDE GS_OPENCV_INCLUDE-NOTFOUND)
     endif()
   endforeach()
+  set(GS_OPENCV_LIBS ${GS_OPENCV_core} ${GS_OPENCV_imgproc} ${GS_OPENCV_calib3d})
+  set(GS_OPENCV_CAPTURE_LIBS ${GS_OPENCV_core} ${GS_OPENCV_imgcodecs} ${GS_OPENCV_videoio})
 endif()
 find_package(lemon CONFIG QUIET)
 
 if(GS_OPENCV_INCLUDE AND lemon_FOUND)
   set(GS_HAVE_VISION ON PARENT_SCOPE)
+  # videoio and imgcodecs (244 shared libraries in Debian 12) are loaded on demand, through the
+  # capture module (capture/capture_module.h), so that the other commands start fast.
+  add_library(gs_vision_capture MODULE capture/capture_module.cpp)
+  target_include_directories(gs_vision_capture PRIVATE ${GS_SOURCE_DIR})
+  target_include_directories(gs_vision_capture SYSTEM PRIVATE ${GS_OPENCV_INCLUDE})
+  target_link_libraries(gs_vision_capture PRIVATE ${GS_OPENCV_CAPTURE_LIBS})
+  set_target_properties(gs_vision_capture PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+  install(TARGETS gs_vision_capture LIBRARY DESTINATION lib/globalswarm)
+
   add_library(gs_vision STATIC
+    capture/capture.cpp
     table_camera.cpp
     robot_detector.cpp
     object_locator.cpp
@@ -45,7 +55,9 @@ if(GS_OPENCV_INCLUDE AND lemon_FOUND)
   target_include_directories(gs_vision_assignment SYSTEM PRIVATE ${GS_OPENCV_INCLUDE} ${LEMON_INCLUDE_DIRS})
   target_compile_options(gs_vision_assignment PRIVATE -Wno-deprecated-declarations)
   target_sources(gs_vision PRIVATE $<TARGET_OBJECTS:gs_vision_assignment>)
-  target_link_libraries(gs_vision PUBLIC gs_core gs_hardware ${GS_OPENCV_LIBS} ${LEMON_LIBRARIES})
+  target_link_libraries(gs_vision PUBLIC gs_core gs_hardware ${GS_OPENCV_LIBS} ${LEMON_LIBRARIES} ${CMAKE_DL_LIBS})
+  target_compile_definitions(gs_vision PRIVATE GS_CAPTURE_MODULE_PATH="$<TARGET_FILE:gs_vision_capture>")
+  add_dependencies(gs_vision gs_vision_capture)
 
   # `globalswarm track` and `globalswarm camera-calibrate`
   add_library(gs_vision_cli OBJECT cli/track_command.cpp cli/camera_calibrate_command.cpp
@@ -80,10 +92,6 @@ if(GS_OPENCV_INCLUDE AND lemon_FOUND)
   set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/vision_bench.cpp)
   set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_vision_testing)
 
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scratch_eval.cpp)  # SCRATCH: removed before merging
-    add_executable(vision_scratch scratch_eval.cpp)
-    target_link_libraries(vision_scratch PRIVATE gs_vision gs_render)
-  endif()
 else()
   message(STATUS "hardware/vision: OpenCV (libopencv-{core,imgproc,imgcodecs,videoio,calib3d}-dev) or LEMON "
                  "(liblemon-dev) not found: `track` and `camera-calibrate` are not built, their tests skip")

@@ -7,11 +7,12 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/calib3d.hpp>
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgcodecs.hpp>  // IMREAD_GRAYSCALE (the library is loaded by Capture)
 #include <opencv2/imgproc.hpp>
 
 #include "core/csv.h"
 #include "core/error.h"
+#include "hardware/vision/capture/capture.h"
 
 namespace gs::hardware::vision {
 
@@ -50,8 +51,8 @@ CalibrationResult calibrate_camera(const std::vector<std::string>& images, const
   std::vector<std::vector<cv::Point2f>> img;
   cv::Size size;
   for (const auto& path : images) {
-    const cv::Mat im = cv::imread(path, cv::IMREAD_GRAYSCALE);
-    if (im.empty()) throw Error(path + ": not an image OpenCV can read");
+    cv::Mat im;
+    if (!Capture::read_image(path, cv::IMREAD_GRAYSCALE, im)) throw Error(path + ": not an image OpenCV can read");
     if (size.area() == 0) size = im.size();
     if (im.size() != size)
       throw Error(fmt::format("{}: {}x{}, but {} is {}x{}: calibrate one camera setting at a time", path, im.cols,

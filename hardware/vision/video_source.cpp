@@ -39,28 +39,26 @@ VideoSource::VideoSource(const std::string& spec, const VideoSourceOptions& o) :
     kind_ = "stream";
     const std::vector<int> params = {cv::CAP_PROP_OPEN_TIMEOUT_MSEC, int(o.open_timeout_s * 1000),
                                      cv::CAP_PROP_READ_TIMEOUT_MSEC, int(o.read_timeout_s * 1000)};
-    cap_.open(spec, cv::CAP_FFMPEG, params);
-    if (!cap_.isOpened())
+    if (!cap_.open(spec, cv::CAP_FFMPEG, params))
       throw Error(fmt::format("{}: cannot open the stream (no answer within {} s, or not a video stream)", spec,
                               o.open_timeout_s));
   } else if (spec.rfind("/dev/video", 0) == 0) {
     kind_ = "camera";
     if (!exists(spec)) throw Error(spec + ": no such camera (V4L2 device)");
-    cap_.open(spec, cv::CAP_V4L2);
-    if (!cap_.isOpened()) throw Error(spec + ": cannot open the camera (V4L2): busy, or not a capture device");
+    if (!cap_.open(spec, cv::CAP_V4L2))
+      throw Error(spec + ": cannot open the camera (V4L2): busy, or not a capture device");
   } else if (spec.find('%') != std::string::npos) {
     kind_ = "images";
     if (!sequence_exists(spec))
       throw Error(spec + ": no image of the sequence found (the pattern's first numbers 0..4 are missing)");
-    cap_.open(spec, cv::CAP_IMAGES);
-    if (!cap_.isOpened()) throw Error(spec + ": cannot read the image sequence");
+    if (!cap_.open(spec, cv::CAP_IMAGES)) throw Error(spec + ": cannot read the image sequence");
   } else {
     kind_ = "file";
     if (!exists(spec)) throw Error(spec + ": no such file");
     if (std::filesystem::is_directory(spec))
       throw Error(spec + ": a folder, not a video (for images give a pattern such as DIR/frame_%06d.png)");
-    cap_.open(spec, cv::CAP_FFMPEG);
-    if (!cap_.isOpened()) throw Error(spec + ": not a video that FFmpeg can read (corrupt or not a video file)");
+    if (!cap_.open(spec, cv::CAP_FFMPEG))
+      throw Error(spec + ": not a video that FFmpeg can read (corrupt or not a video file)");
   }
   fps_ = cap_.get(cv::CAP_PROP_FPS);
   if (kind_ == "images" || !(fps_ > 0 && fps_ < 1000)) fps_ = o.fps_fallback;

@@ -23,9 +23,11 @@
 #include <deque>
 #include <mutex>
 #include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
+#include <opencv2/videoio.hpp>  // the CAP_* constants (the library is loaded by Capture)
 #include <string>
 #include <thread>
+
+#include "hardware/vision/capture/capture.h"
 
 namespace gs::hardware::vision {
 
@@ -78,7 +80,7 @@ class VideoSource {
   bool grab(VideoFrame& f, std::string& why, bool& early);
 
   std::string spec_, kind_;
-  cv::VideoCapture cap_;
+  Capture cap_;
   VideoSourceOptions opt_;
   int width_ = 0, height_ = 0;
   double fps_ = 0;

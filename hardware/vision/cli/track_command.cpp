@@ -21,7 +21,6 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/atomic_file.h"
@@ -33,6 +32,7 @@
 #include "core/scenario.h"
 #include "hardware/signal_guard.h"
 #include "hardware/vision/camera_tracker.h"
+#include "hardware/vision/capture/capture.h"
 #include "hardware/vision/track_setup.h"
 #include "hardware/vision/video_source.h"
 
@@ -139,7 +139,8 @@ void run(const Args& a) {
     if (!a.preview.empty() && frames % a.preview_every == 0) {
       cv::Mat img = vf.bgr.clone();
       draw_preview(img, f, tracker);
-      cv::imwrite(fmt::format("{}/preview_{:06d}.png", a.preview, f.index), img);
+      const std::string path = fmt::format("{}/preview_{:06d}.png", a.preview, f.index);
+      if (!Capture::write_image(path, img)) throw Error("track: cannot write the preview " + path);
     }
     ++frames;
     progress.update(frames);
