@@ -26,6 +26,8 @@ add_library(gs_core STATIC
   equalized_position_solver.cpp
   stats.cpp
   controllers/line.cpp
+  controllers/pose.cpp
+  controllers/tasks.cpp
   controllers/task.cpp
   world.cpp
   outcome.cpp
@@ -49,6 +51,7 @@ add_subdirectory(sweep)
 
 gs_add_test(core_test
   SOURCES csv_test.cpp html_test.cpp scenario_test.cpp stats_test.cpp world_test.cpp equalized_position_solver_test.cpp controllers/controllers_test.cpp
+          controllers/pose_test.cpp random_test.cpp
           equalized_position_solver_cache_test.cpp
   LIBS gs_core box2d::box2d)
 gs_add_test(core_run_test

@@ -2,7 +2,9 @@
 // Small value types of the world frame (x right, y up, SI units, angles counter-clockwise).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace gs {
 
@@ -27,20 +29,16 @@ struct Pose {
   Vec2 position() const { return {x_m, y_m}; }
 };
 
-inline constexpr double kPi = 3.14159265358979323846;
-inline double deg(double rad) { return rad * 180.0 / kPi; }
-inline double rad(double deg) { return deg * kPi / 180.0; }
-/// Wraps an angle to (-pi, pi].
-inline double wrap_pi(double a) {
-  a = std::fmod(a + kPi, 2 * kPi);
-  if (a <= 0) a += 2 * kPi;
-  return a - kPi;
-}
+inline double deg(double rad) { return rad * 180.0 / std::numbers::pi; }
+inline double rad(double deg) { return deg * std::numbers::pi / 180.0; }
+/// Distance in the infinity norm, max(|a_x - b_x|, |a_y - b_y|): the original's per-axis box.
+inline double inf_distance(Vec2 a, Vec2 b) { return std::max(std::abs(a.x - b.x), std::abs(a.y - b.y)); }
 /// Wraps an axis-angle difference to (-pi/2, pi/2]: a major axis has no direction.
 inline double wrap_half_pi(double a) {
-  a = std::fmod(a + kPi / 2, kPi);
-  if (a <= 0) a += kPi;
-  return a - kPi / 2;
+  constexpr double pi = std::numbers::pi;
+  a = std::fmod(a + pi / 2, pi);
+  if (a <= 0) a += pi;
+  return a - pi / 2;
 }
 
 }  // namespace gs

@@ -2,6 +2,7 @@
 #include "core/kilobot.h"
 
 #include <cmath>
+#include <numbers>
 
 namespace gs::kilobot {
 
@@ -10,7 +11,7 @@ const char* light_name(int bit) {
   return bit >= 0 && bit < kLightCount ? names[bit] : "?";
 }
 
-double light_angle_rad(int bit) { return kPi / 2 - bit * (kPi / 4); }
+double light_angle_rad(int bit) { return std::numbers::pi / 2 - bit * (std::numbers::pi / 4); }
 
 Lights light_positions(const RigDef& rig) {
   Lights l;
@@ -50,7 +51,7 @@ Vec2 light_direction(const Lights& lights, Vec2 p, unsigned mask) {
 unsigned choose_lights(const KilobotDef& kb, Vec2 u, double t_s) {
   if (u.x == 0 && u.y == 0) return 0;
   // s in [0, 8): light position of u's direction, 0 = N, increasing clockwise.
-  double s = std::fmod((kPi / 2 - std::atan2(u.y, u.x)) / (kPi / 4), 8.0);
+  double s = std::fmod((std::numbers::pi / 2 - std::atan2(u.y, u.x)) / (std::numbers::pi / 4), 8.0);
   if (s < 0) s += 8.0;
   if (kb.light_choice == LightChoice::nearest) return 1u << (int(std::lround(s)) % kLightCount);
   const int k0 = int(std::floor(s)) % kLightCount;

@@ -205,8 +205,6 @@ Pose Physics::object_pose() const {
   auto c = impl_->object->GetWorldCenter();
   return {c.x, c.y, impl_->object->GetAngle()};
 }
-Vec2 Physics::object_velocity() const { return impl_->object ? from_b2(impl_->object->GetLinearVelocity()) : Vec2{}; }
-double Physics::object_mass_kg() const { return impl_->object ? impl_->object->GetMass() : 0.0; }
 
 void Physics::touching(std::vector<std::pair<int, int>>& pairs, std::vector<int>& on_object) const {
   pairs.clear();

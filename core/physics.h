@@ -41,8 +41,6 @@ class Physics {
   bool has_object() const;
   /// Object centre of mass and major-axis angle (rad, unwrapped: Box2D's angle is continuous).
   Pose object_pose() const;
-  Vec2 object_velocity() const;
-  double object_mass_kg() const;
 
   /// Touching contacts of the last step: robot-robot pairs (i < j) and robots touching the object.
   void touching(std::vector<std::pair<int, int>>& robot_pairs, std::vector<int>& robots_on_object) const;

@@ -15,6 +15,7 @@
 #include "core/toml_parse.h"
 #include "core/input_limits.h"
 #include "core/kilobot.h"
+#include "core/random.h"
 
 namespace gs {
 namespace {
@@ -43,12 +44,6 @@ std::vector<double> toml_list(const toml::node& n, const std::string& file, cons
   if (out.size() != 8)
     input_error(file, long(n.source().begin.line), key, fmt::format("expected 8 values (N..NW), found {}", out.size()));
   return out;
-}
-
-double uniform01(std::mt19937_64& g) { return double(g() >> 11) * 0x1.0p-53; }
-double normal01(std::mt19937_64& g) {
-  const double u1 = 1.0 - uniform01(g), u2 = uniform01(g);
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * kPi * u2);
 }
 
 }  // namespace

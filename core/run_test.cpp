@@ -19,7 +19,7 @@ std::string tmp_dir(const std::string& name) {
 }
 
 double door_rotation_deg(double C, double duration_s) {
-  Scenario s = load_scenario("door", {"controller.C=" + std::to_string(C)});
+  Scenario s = load_scenario("door", {"controller.torque.C=" + std::to_string(C)});
   s.run.duration_s = duration_s;
   RunOptions o;
   o.quiet = true;

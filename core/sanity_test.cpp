@@ -95,7 +95,7 @@ TEST(Sanity, WorldStartStateIsSane) {
 // through it: the run stops with the watch's error and no output file gets a final name.
 TEST(Sanity, RunThatBlowsUpCommitsNothing) {
   Scenario s =
-      load_scenario("door", {"controller.type=mean", "controller.goal_x_m=-1000", "controller.goal_y_m=10",
+      load_scenario("door", {"controller.type=mean", "controller.mean.goal_x_m=-1000", "controller.mean.goal_y_m=10",
                              "controller.kp_N_per_m=1000000", "controller.kd_N_s_per_m=0",
                              "controller.hysteresis.enabled=false", "physics.continuous=false", "run.duration_s=5"});
   const std::string dir = (fs::path(testing::TempDir()) / ("gs_blowup_" + std::to_string(::getpid()))).string();

@@ -4,18 +4,22 @@
 // A Scenario says what is simulated: the workspace, the robots and their start layout, the
 // object, the physics options, the controller and its parameters, the duration, the seed and the
 // noise. It never changes while a World steps. Every field has a default (the settings of the
-// original simulations, reference §3) and states its unit in its name or comment.
+// original simulations unless a field says otherwise) and states its unit in its name or comment.
 //
 // World frame (everywhere in globalswarm): x right, y up, angles counter-clockwise from +x, SI
-// units. The original simulations used a y-down screen frame; reference §1.3 maps it. An object's
+// units. The original simulations drew in a y-down screen frame at 30 px per m; their positions
+// map to ours as (x, H - y) and their angles change sign. An object's
 // angle is the angle of its MAJOR axis from the world x-axis (the paper's O_theta).
 //
 // Scenarios are TOML files (see load_scenario_file). Built-in ones, one per task of the paper,
 // are listed by builtin_scenarios().
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "core/geometry.h"
 
 namespace gs {
 
@@ -91,18 +95,19 @@ struct PhysicsDef {
   /// damped: velocities carry over, with robot_damping_per_s as Box2D linear damping.
   RobotDynamics robot_dynamics = RobotDynamics::overdamped;
   /// Box2D 2.4 linear/angular damping of the robots, 1/s. The original's c = 1 under Box2D 2.1's
-  /// formula v*(1 - h c) equals c' = c / (1 - h c) = 1.016949 under 2.4's v/(1 + h c) (reference §2.1).
+  /// formula v*(1 - h c), which the original simulations ran under, equals c' = c / (1 - h c) = 1.016949
+  /// under 2.4's v/(1 + h c).
   double robot_damping_per_s = 1.0169491525423728;
   /// quasistatic: object velocity removed before each step (the original door, damping 120);
   /// damped: Box2D damping object_damping_per_s; coulomb: a friction joint to the ground.
   ObjectContact object_contact = ObjectContact::quasistatic;
-  double object_damping_per_s = 9.230769230769232;  ///< original c = 8 converted (reference §2.1)
+  double object_damping_per_s = 9.230769230769232;  ///< the original's c = 8, converted as above
   double object_ground_friction = 0.3;              ///< Coulomb coefficient mu (coulomb mode): max force mu m g
   double gravity_mps2 = 9.81;                       ///< only for the normal force of ground friction
   RobotInput input = RobotInput::force;
 };
 
-/// The kilobot rig (reference §5.2): a table with its origin at the south-west corner (x east,
+/// The kilobot rig of the paper's §V: a table with its origin at the south-west corner (x east,
 /// y north, metres; in lights mode the world frame is the table frame) and eight lights, bit 0 = N,
 /// 1 = NE, 2 = E, 3 = SE, 4 = S, 5 = SW, 6 = W, 7 = NW. By default the lights stand at the vertices
 /// of a light_square_m square centred on the table (edge midpoints N/E/S/W, corners for the
@@ -143,10 +148,12 @@ struct RunDef {
   int robots_every = 10;  ///< robots.csv stride, steps
 };
 
-enum class ControllerType { mean, torque, orientation, translation, line, pose_naive, pose, pose_prev };
+/// The task laws. Each reads its own table, [controller.<name>] (see docs/scenarios.md).
+enum class ControllerType { mean, torque, orientation, translation, line, pose_naive, pose };
 /// Where variance control regathers: a fixed corner; one of two by the target angle (the
 /// original pages); or `behind`, the workspace corner farthest behind the current push, so
-/// that the regathered swarm meets the object from the side it must push from (Alg. 2).
+/// that the regathered swarm meets the object from the side it must push from (Alg. 2, the only
+/// task that states a push direction; the others regather at the fixed corner).
 enum class CornerRule { fixed, by_target, behind };
 
 struct HysteresisDef {
@@ -154,59 +161,118 @@ struct HysteresisDef {
   double var_max_m2 = 9.0;  ///< enter regather when either variance exceeds this
   double var_min_m2 = 2.0;  ///< leave when both are below this
   /// Extra enter trigger: swarm mean within this distance (per axis) of its goal, m; 0 = off.
-  /// The door task uses 0.5 m: the swarm has flowed past the door (reference §3.7).
+  /// The door task uses 0.5 m, as the original door page did: the swarm has flowed past the door.
   double reach_trigger_m = 0.5;
   CornerRule corner_rule = CornerRule::fixed;
   double corner_x_m = 0.0, corner_y_m = 21.0;         ///< fixed corner, or the one for targets below 90 deg
   double corner_alt_x_m = 0.0, corner_alt_y_m = 0.0;  ///< by_target: corner for targets at or above 90 deg
 };
 
+/// [controller.mean]: steer the swarm mean to a fixed goal.
+struct MeanDef {
+  double goal_x_m = 0.0, goal_y_m = 0.0;
+};
+
+/// Eq. (5) as printed, measured from the pivot, or the original simulation's variant.
+enum class TorqueLaw { paper, original };
+/// [controller.torque]: pure torque on a hinged door, eq. (5) (controllers/torque.h).
+struct TorqueDef {
+  double C = 0.625;  ///< push point as a fraction of the door length L, measured from the pivot
+  /// paper: g = pivot + C L (cos O_theta, sin O_theta) (eq. 5, measured from the pivot);
+  /// original: g = COM + (C L - L/2) (cos(O_theta - a), sin(O_theta - a)), a = atan2(0.5, L/2)
+  TorqueLaw law = TorqueLaw::paper;
+};
+
+/// Eq. (6), or the bang-bang law that produced the data of Fig. 3 (controllers/orientation.h).
+enum class OrientationLaw { eq6, fixed_point };
+/// [controller.orientation]: orientation control of a free object to a schedule of targets.
+struct OrientationDef {
+  OrientationLaw law = OrientationLaw::eq6;
+  double k_orient_m_per_rad = 10.0;  ///< K_orient of eq. (6)
+  double orient_clamp_m = 4.0;       ///< |offset| clamp of eq. (6), m; 0 = none
+  /// fixed_point law: the goal's offsets along and across the axis (6 m and 4 m in the original
+  /// Fig. 3 page: the half-length of the 12 m object and two thirds of it)
+  double fixed_point_along_m = 6.0;
+  double fixed_point_across_m = 4.0;
+  std::vector<double> targets_rad = {1.0471975511965976};  ///< major-axis targets, cycled
+  int target_every_steps = 0;                     ///< switch to the next target every N steps; 0 = keep the first
+  bool park_when_reached = false;                 ///< latch "reached" and park the swarm until the next target
+  double reached_tol_rad = 0.008726646259971648;  ///< 0.5 deg; read only with park_when_reached
+  double park_x_m = 2.0, park_y_m = 19.0;
+  double park_alt_x_m = 2.0, park_alt_y_m = 2.0;  ///< park point for targets at or above 90 deg
+};
+
+/// [controller.translation]: straight translation while regulating the orientation, eq. (7).
+struct TranslationDef {
+  double k_tau_m_per_rad = 7.0;  ///< K_tau of eq. (7)
+  double k_tau_clamp_m = 0.0;    ///< |offset| clamp of eq. (7), m; 0 = none
+  double goal_theta_rad = 1.5707963267948966;
+  double push_dir_rad = 0.0;  ///< direction the object is pushed, from +x
+};
+
+/// Eq. (9) as printed, or the law the original simulation used for Fig. 5 (controllers/line.h).
+enum class LineLaw { paper, original };
+/// [controller.line]: line following with perpendicular orientation, eqs. (8)-(9).
+struct LineDef {
+  double a = 0.5, b = 0.8660254037844386, c = -39.55255888325765;  ///< the line a x + b y + c = 0 (c in m)
+  LineLaw law = LineLaw::paper;
+  double k_line = 0.3;            ///< K_p of eq. (9), m per m
+  double k_tau_m_per_rad = 10.0;  ///< K_tau of eq. (9)
+  /// original law only: its clamp (2/3 of the half-length of the 20 m object), the target angle
+  /// of its first phase (120 deg) and the distance (infinity norm) at which it switches to the line.
+  double clamp_m = 6.666666666666667;
+  double approach_theta_rad = 2.0943951023931957;
+  double approach_tol_m = 2.5;
+};
+
+/// [controller.pose]: Alg. 2, pose control by line following (controllers/pose.h).
+struct PoseDef {
+  double x_m = 40.0, y_m = 22.0, theta_rad = 1.0471975511965976;  ///< the goal pose (major-axis angle)
+  double C_m = 0.9;  ///< switch from the auxiliary line to the final line when d = |P - O| < C (C < 1)
+  /// Turn the object in place (eq. 6) while its axis error exceeds enter, until below exit.
+  double orient_enter_rad = 0.2617993877991494;  ///< 15 deg
+  double orient_exit_rad = 0.08726646259971647;  ///< 5 deg
+  double k_orient_m_per_rad = 10.0;              ///< eq. (6), turning in place
+  double orient_clamp_m = 4.0;                   ///< m; 0 = none
+  double k_tau_m_per_rad = 7.0;                  ///< eq. (7), the pushes
+  double k_tau_clamp_m = 0.0;                    ///< m; 0 = none
+  /// Done (force off) with the COM within stop_radius_m (per axis) of the goal and the axis
+  /// within T_theta_rad of the goal angle; 0 = never.
+  double stop_radius_m = 0.0;
+  double T_theta_rad = 0.08726646259971647;  ///< 5 deg
+};
+
+/// [controller.pose-naive]: Alg. 1, naive pose control by pushes along the goal's axes.
+struct PoseNaiveDef {
+  double x_m = 40.0, y_m = 22.0, theta_rad = 1.0471975511965976;  ///< the goal pose (major-axis angle)
+  double T_x_m = 1.0, T_y_m = 1.0, T_theta_rad = 0.08726646259971647;  ///< Alg. 1's thresholds (5 deg)
+  double k_orient_m_per_rad = 10.0;  ///< eq. (6), the orient stage
+  double orient_clamp_m = 4.0;       ///< m; 0 = none
+  double k_tau_m_per_rad = 7.0;      ///< eq. (7), the translate stages
+  double k_tau_clamp_m = 0.0;        ///< m; 0 = none
+  double stop_radius_m = 0.0;        ///< force off with the COM within this (per axis) of the goal; 0 = never
+};
+
+/// The controller: the task law of `type`, which reads only its own settings, then PD control of
+/// the swarm mean (eq. 4) and variance control, which every task shares. Every task's settings
+/// are present (and checked) whatever the type, so that the type can change on the command line;
+/// to_toml writes only the active one (docs/scenarios.md).
 struct ControllerDef {
   ControllerType type = ControllerType::torque;
   double kp_N_per_m = 12.0;   ///< PD proportional gain, eq. (4)
   double kd_N_s_per_m = 0.5;  ///< PD derivative gain, eq. (4)
   HysteresisDef hysteresis;
-  // mean: fixed goal
-  double goal_x_m = 0.0, goal_y_m = 0.0;
-  // torque, eq. (5): C as a fraction of the door length L, measured from the pivot
-  double C = 0.625;
-  /// "paper": g = pivot + C L (cos O_theta, sin O_theta) (eq. 5, measured from the pivot);
-  /// "original": g = COM + (C L - L/2) * (cos(O_theta - a), sin(O_theta - a)), a = atan2(0.5, L/2)
-  std::string torque_law = "paper";
-  // orientation, eq. (6)
-  std::string orientation_law = "eq6";  ///< "eq6" or "fixed-point" (the bang-bang law of Fig. 3's data)
-  double k_orient_m_per_rad = 10.0;
-  double orient_clamp_m = 4.0;       ///< |offset| clamp of eq. (6), m; 0 = none
-  double fixed_point_along_m = 6.0;  ///< fixed-point law: offsets along / across (reference §4.2)
-  double fixed_point_across_m = 4.0;
-  std::vector<double> targets_rad = {1.0471975511965976};  ///< major-axis targets, cycled
-  int target_every_steps = 0;                     ///< switch to the next target every N steps; 0 = keep the first
-  double reached_tol_rad = 0.008726646259971648;  ///< 0.5 deg
-  bool park_when_reached = false;                 ///< latch "reached" and park the swarm until the next target
-  double park_x_m = 2.0, park_y_m = 19.0;
-  double park_alt_x_m = 2.0, park_alt_y_m = 2.0;  ///< park point for targets at or above 90 deg
-  // translation, eq. (7)
-  double k_tau_m_per_rad = 7.0;
-  double k_tau_clamp_m = 0.0;  ///< |offset| clamp of eq. (7), m; 0 = none
-  double goal_theta_rad = 1.5707963267948966;
-  double push_dir_rad = 0.0;  ///< direction the object is pushed, from +x
-  // line following, eqs. (8)-(9): line a x + b y + c = 0
-  double line_a = 0.5, line_b = 0.8660254037844386, line_c = -39.55255888325765;
-  std::string line_law = "paper";                  ///< "paper" (eq. 9) or "original" (reference §4.4)
-  double k_line = 0.3;                             ///< K_p of eq. (9), m per m
-  double k_line_tau_m_per_rad = 10.0;              ///< K_tau of eq. (9)
-  double line_clamp_m = 6.666666666666667;         ///< original law's clamp (2/3 of the half-length)
-  double approach_theta_rad = 2.0943951023931957;  ///< original: target during the approach (120 deg)
-  double approach_tol_m = 2.5;                     ///< original: switch when |O - P|_inf below this
-  // pose, Alg. 1 and Alg. 2
-  double pose_x_m = 40.0, pose_y_m = 22.0, pose_theta_rad = 1.0471975511965976;
-  double alg2_C_m = 0.9;  ///< Alg. 2: switch to the final line when d < C (C < 1)
-  /// Alg. 2: turn the object in place (eq. 6) while its axis error exceeds enter, until below exit.
-  double alg2_orient_enter_rad = 0.2617993877991494;                   ///< 15 deg
-  double alg2_orient_exit_rad = 0.08726646259971647;                   ///< 5 deg
-  double T_x_m = 1.0, T_y_m = 1.0, T_theta_rad = 0.08726646259971647;  ///< Alg. 1 thresholds (5 deg)
-  double stop_radius_m = 0.0;  ///< force off while the object is within this of the goal; 0 = never
+  MeanDef mean;
+  TorqueDef torque;
+  OrientationDef orientation;
+  TranslationDef translation;
+  LineDef line;
+  PoseDef pose;             ///< Alg. 2
+  PoseNaiveDef pose_naive;  ///< Alg. 1
 };
+
+/// The goal pose of a pose controller (Alg. 1 or Alg. 2); nullopt for every other type.
+std::optional<Pose> goal_pose(const ControllerDef& c);
 
 struct Scenario {
   std::string name = "custom";
@@ -223,18 +289,51 @@ struct Scenario {
   std::string calibration_file;  ///< set by --calibration; recorded for provenance
 };
 
+/// A setting that was read but is written in an older form, or that this scenario does not read
+/// (see docs/scenarios.md, "Warnings"). Loading goes on; the CLI prints each one as a line
+/// "globalswarm: warning: FILE:LINE: field 'KEY': MESSAGE" on stderr.
+///
+/// Why it exists: files written before the controller settings had a table per type (every run
+/// folder's scenario.toml, old figure overrides and sweep files) must keep loading, with a word on
+/// the new names; and a setting that has no effect (a [controller.line] table in a torque
+/// scenario, noise.brownian_force_N in lights mode) must not be dropped in silence. A library
+/// caller (a Python binding, a GUI) gets them as values rather than as text on stderr.
+struct ScenarioWarning {
+  std::string source;   ///< the file, "builtin:NAME" or "--set KEY=VALUE"
+  long line = 0;        ///< 1-based line in source; 0 for a remark on the whole source
+  std::string field;    ///< the key as written, e.g. "controller.C"; empty for a summary
+  std::string message;  ///< e.g. "an old key: now controller.torque.C"
+  /// "SOURCE:LINE: field 'FIELD': MESSAGE", as gs::input_error formats errors.
+  std::string text() const;
+};
+/// Where warnings go: appended to `*warnings` when it is given; else each is printed to stderr
+/// as "globalswarm: warning: <text>" (so that no caller drops them by omission).
+using ScenarioWarnings = std::vector<ScenarioWarning>;
+
 /// Loads a scenario from a TOML file. Unknown keys, wrong types and out-of-range values throw
 /// gs::Error naming the file, line and key. `overrides` are "key=value" strings (for example
-/// "controller.C=1.0", "robots.count=400"), applied on top of the file with the same checks.
-Scenario load_scenario_file(const std::string& path, const std::vector<std::string>& overrides = {});
-/// Same, from TOML text; `source_name` is used in error messages.
+/// "controller.torque.C=1.0", "robots.count=400"), applied on top of the file with the same
+/// checks. Old flat [controller] keys (docs/scenarios.md has the table) are still read, into every
+/// controller table that has the setting, with a warning naming the new key.
+Scenario load_scenario_file(const std::string& path, const std::vector<std::string>& overrides = {},
+                            ScenarioWarnings* warnings = nullptr);
+/// Same, from TOML text; `source_name` is used in messages.
 Scenario load_scenario_text(const std::string& toml_text, const std::string& source_name,
-                            const std::vector<std::string>& overrides = {});
+                            const std::vector<std::string>& overrides = {}, ScenarioWarnings* warnings = nullptr);
 /// Resolves SCENARIO: a built-in name or a TOML path.
-Scenario load_scenario(const std::string& name_or_path, const std::vector<std::string>& overrides = {});
+Scenario load_scenario(const std::string& name_or_path, const std::vector<std::string>& overrides = {},
+                       ScenarioWarnings* warnings = nullptr);
 
-/// The fully resolved scenario as TOML; load_scenario_text(to_toml(s)) == s, bit for bit.
-std::string to_toml(const Scenario& s);
+/// What to_toml writes.
+enum class TomlKeys {
+  read,  ///< only what this scenario reads: the active controller's table, no settings its mode ignores
+  all,   ///< every key of every table (a base for overrides that may change the type or the mode)
+};
+/// The fully resolved scenario as TOML, in the current key names. With TomlKeys::read (run
+/// folders, `scenarios --show`), load_scenario_text(to_toml(s)) gives back, bit for bit, every
+/// value the run reads (the others take their defaults) and no warning; with TomlKeys::all,
+/// every value.
+std::string to_toml(const Scenario& s, TomlKeys keys = TomlKeys::read);
 
 struct BuiltinScenario {
   const char* name;

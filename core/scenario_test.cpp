@@ -44,11 +44,16 @@ TEST(Scenario, ErrorsNameFileLineAndKey) {
 }
 
 TEST(Scenario, SetOverridesAreCheckedLikeTheFile) {
-  Scenario s = load_scenario("door", {"controller.C=1.0", "robots.count=120", "controller.torque_law=original"});
-  EXPECT_DOUBLE_EQ(s.controller.C, 1.0);
+  Scenario s =
+      load_scenario("door", {"controller.torque.C=1.0", "robots.count=120", "controller.torque.law=original"});
+  EXPECT_DOUBLE_EQ(s.controller.torque.C, 1.0);
   EXPECT_EQ(s.robots.count, 120);
-  EXPECT_EQ(s.controller.torque_law, "original");
-  expect_error("", {"--set controller.Cx=1", "controller.Cx", "unknown key"}, {"controller.Cx=1"});
+  EXPECT_EQ(s.controller.torque.law, TorqueLaw::original);
+  expect_error("", {"--set controller.torque.Cx=1", "controller.torque.Cx", "unknown key"},
+               {"controller.torque.Cx=1"});
+  expect_error("", {"--set controller.torque.law=sideways", "controller.torque.law", "unknown value \"sideways\"",
+                    "\"paper\", \"original\""},
+               {"controller.torque.law=sideways"});
   expect_error("", {"--set robots.count=x"}, {"robots.count=x"});
   expect_error("", {"expected KEY=VALUE"}, {"robots.count"});
 }

@@ -20,7 +20,7 @@ TEST(TomlFieldAt, KeysHeadersAndContinuations) {
       "  \"radius m\" = 0.2\n"     // 5
       "grid . x0_m = 2\n"          // 6
       "\n"                         // 7
-      "[controller]  # the law\n"  // 8
+      "[controller.orientation]  # eq. (6)\n"  // 8
       "targets_rad = [\n"          // 9
       "  1.0, # ]\n"               // 10
       "  \"]\", 2.0,\n"            // 11
@@ -38,16 +38,16 @@ TEST(TomlFieldAt, KeysHeadersAndContinuations) {
   EXPECT_EQ(toml_field_at(t, 5), "robots.radius m");
   EXPECT_EQ(toml_field_at(t, 6), "robots.grid.x0_m");
   EXPECT_EQ(toml_field_at(t, 7), "robots");
-  EXPECT_EQ(toml_field_at(t, 8), "controller");
-  EXPECT_EQ(toml_field_at(t, 9), "controller.targets_rad");
-  EXPECT_EQ(toml_field_at(t, 10), "controller.targets_rad");
-  EXPECT_EQ(toml_field_at(t, 11), "controller.targets_rad");  // the "]" in a string does not close it
-  EXPECT_EQ(toml_field_at(t, 12), "controller.targets_rad");
-  EXPECT_EQ(toml_field_at(t, 14), "controller.after");
-  EXPECT_EQ(toml_field_at(t, 16), "controller.text");  // inside a multi-line string, not a header
-  EXPECT_EQ(toml_field_at(t, 17), "controller.text");
-  EXPECT_EQ(toml_field_at(t, 18), "controller");
-  EXPECT_EQ(toml_field_at(t, 99), "controller");  // past the end: the last line
+  EXPECT_EQ(toml_field_at(t, 8), "controller.orientation");
+  EXPECT_EQ(toml_field_at(t, 9), "controller.orientation.targets_rad");
+  EXPECT_EQ(toml_field_at(t, 10), "controller.orientation.targets_rad");
+  EXPECT_EQ(toml_field_at(t, 11), "controller.orientation.targets_rad");  // the "]" in a string does not close it
+  EXPECT_EQ(toml_field_at(t, 12), "controller.orientation.targets_rad");
+  EXPECT_EQ(toml_field_at(t, 14), "controller.orientation.after");
+  EXPECT_EQ(toml_field_at(t, 16), "controller.orientation.text");  // inside a multi-line string, not a header
+  EXPECT_EQ(toml_field_at(t, 17), "controller.orientation.text");
+  EXPECT_EQ(toml_field_at(t, 18), "controller.orientation");
+  EXPECT_EQ(toml_field_at(t, 99), "controller.orientation");  // past the end: the last line
   EXPECT_EQ(toml_field_at(t, 0), "");
 }
 

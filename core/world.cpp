@@ -5,28 +5,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "core/error.h"
 #include "core/kilobot.h"
+#include "core/random.h"
 #include "core/sanity.h"
 #include "core/stats.h"
 
 namespace gs {
 namespace {
 
-// A double in [0, 1) from the top 53 bits: std::uniform_real_distribution is implementation-
-// defined, std::mt19937_64's sequence is not.
-double uniform01(std::mt19937_64& g) { return double(g() >> 11) * 0x1.0p-53; }
-
 constexpr std::uint64_t kLayoutStream = 0x6c61796f7574ULL;  // "layout"
 constexpr std::uint64_t kNoiseStream = 0x6e6f697365ULL;     // "noise"
 constexpr std::uint64_t kHeadingStream = 0x68656164ULL;     // "head"
-
-// A standard normal deviate (Box-Muller) from uniform01: portable across standard libraries.
-double normal01(std::mt19937_64& g) {
-  const double u1 = 1.0 - uniform01(g), u2 = uniform01(g);
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * kPi * u2);
-}
 
 }  // namespace
 
@@ -136,7 +128,7 @@ void World::control_and_apply() {
     if (overdamped) phys_.set_robot_velocity(i, {0.0, 0.0});
     Vec2 f = cmd_.u_N;
     if (noise > 0) {
-      const double a = 2 * kPi * uniform01(rng_), m = noise * uniform01(rng_);
+      const double a = 2 * std::numbers::pi * uniform01(rng_), m = noise * uniform01(rng_);
       f = f + m * dir(a);
     }
     phys_.apply_robot_force(i, f);

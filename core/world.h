@@ -58,7 +58,6 @@ class World {
   int n_contact() const { return n_contact_; }
   const Measurement& measurement() const { return meas_; }
   const Command& command() const { return cmd_; }
-  const ControllerState& controller_state() const { return ctrl_; }
   /// Eq. (2) with the input u now applied, about the pivot (door) or the COM (free object), N m.
   double torque_input_Nm() const { return torque_input_; }
   /// Torque the robots' contact impulses delivered to the object in the last step, same point.

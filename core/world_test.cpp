@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "core/error.h"
 
 namespace gs {
@@ -72,6 +74,7 @@ grid_pitch_m = 2.0
 kind = "none"
 [controller]
 type = "mean"
+[controller.mean]
 goal_x_m = 15.0
 goal_y_m = 7.0
 [controller.hysteresis]
@@ -84,7 +87,7 @@ enabled = false
   EXPECT_NEAR(w.command().u_N.y, 0.0, 1e-9);
   w.step();
   // A free robot starting at rest under u moves h^2 u / (m (1 + h c)) in one step (reference §2.2).
-  const double h = 1.0 / 60, m = 0.2 * 0.2 * kPi, c = s.physics.robot_damping_per_s;
+  const double h = 1.0 / 60, m = 0.2 * 0.2 * std::numbers::pi, c = s.physics.robot_damping_per_s;
   const double dx = h * h * 120.0 / (m * (1 + h * c));
   for (int i = 0; i < 3; ++i) {
     EXPECT_NEAR(w.robot_positions()[std::size_t(i)].x, 5.0 + dx, 1e-4) << i;
@@ -119,6 +122,7 @@ object_contact = "coulomb"
 [controller]
 type = "mean"
 kp_N_per_m = 0.5
+[controller.mean]
 goal_x_m = 18.0
 goal_y_m = 4.6
 [controller.hysteresis]
@@ -154,6 +158,7 @@ robot_dynamics = "damped"
 type = "mean"
 kp_N_per_m = 0.001
 kd_N_s_per_m = 0.0
+[controller.mean]
 goal_x_m = 1000.0
 goal_y_m = 5.0
 [controller.hysteresis]
@@ -161,7 +166,7 @@ enabled = false
 )",
                                   "damped.toml");
   World w(s);
-  const double h = s.physics.dt_s, c = s.physics.robot_damping_per_s, m = 0.2 * 0.2 * kPi;
+  const double h = s.physics.dt_s, c = s.physics.robot_damping_per_s, m = 0.2 * 0.2 * std::numbers::pi;
   double v = 0.0;
   for (int k = 0; k < 120; ++k) {
     const double u = w.command().u_N.x;

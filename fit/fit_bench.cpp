@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <numbers>
 
 #include "core/run.h"
 #include "fit/fit.h"
@@ -81,7 +82,7 @@ gs::Scenario push_scenario() {
   s.object.width_m = 0.04;
   s.object.x_m = 0.55;
   s.object.y_m = 0.6;
-  s.object.theta_rad = gs::kPi / 2;
+  s.object.theta_rad = std::numbers::pi / 2;
   s.object.density_kg_m2 = 0.05;
   s.physics.object_contact = gs::ObjectContact::coulomb;
   s.physics.object_ground_friction = 0.3;

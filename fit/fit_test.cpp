@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <numbers>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -79,7 +80,7 @@ Scenario pushing(const PushCase& c) {
   s.object.width_m = c.width_m;
   s.object.x_m = c.x_m;
   s.object.y_m = 0.6;
-  s.object.theta_rad = kPi / 2;
+  s.object.theta_rad = std::numbers::pi / 2;
   s.object.density_kg_m2 = c.density_kg_m2;
   s.physics.object_contact = ObjectContact::coulomb;
   s.physics.object_ground_friction = c.mu;

@@ -32,10 +32,7 @@ SceneGeometry scene_geometry(const gs::Scenario& s) {
     g.pivot_m = {s.object.pivot_x_m, s.object.pivot_y_m};
     g.pivot_radius_m = s.object.pivot_radius_m;
   }
-  const auto t = s.controller.type;
-  if (t == gs::ControllerType::pose || t == gs::ControllerType::pose_naive || t == gs::ControllerType::pose_prev) {
-    g.target_position_m = Vec2{s.controller.pose_x_m, s.controller.pose_y_m};
-  }
+  if (const auto goal = gs::goal_pose(s.controller)) g.target_position_m = Vec2{goal->x_m, goal->y_m};
   g.trail_every_steps = std::lcm(static_cast<long>(std::max(1, s.run.log_every)), 10L);
   return g;
 }

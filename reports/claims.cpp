@@ -195,13 +195,13 @@ std::vector<ClaimRun> claim_runs(const ClaimOptions& o) {
   for (const CValue& c : kDoorC)
     for (int s = 1; s <= noisy_seed_count(o); ++s)
       runs.push_back(make_run(door_noise_name(c, s), "door",
-                              {fmt::format("controller.C={}", c.c), fmt::format("run.duration_s={}", kRateTo_s),
+                              {fmt::format("controller.torque.C={}", c.c), fmt::format("run.duration_s={}", kRateTo_s),
                                fmt::format("noise.brownian_force_N={}", kBrownian_N), fmt::format("run.seed={}", s),
                                "run.robots_every=600"},
                               fmt::format("door, C = {}, Brownian noise {} N, seed {}", c.label, kBrownian_N, s)));
   // Door without noise, as the reference re-ran the original (§7.2): angles at 5 s and 10 s.
   for (const CValue& c : kDoorC)
-    runs.push_back(make_run(door_name(c), "door", {fmt::format("controller.C={}", c.c), "run.duration_s=10"},
+    runs.push_back(make_run(door_name(c), "door", {fmt::format("controller.torque.C={}", c.c), "run.duration_s=10"},
                             fmt::format("door, C = {}, no noise", c.label), c.c == 0.625));
   // Translation from the five start angles of Fig. 4 (reference §7.3 compares x at 20 s).
   for (const StartAngle& a : kStarts) {
@@ -215,7 +215,7 @@ std::vector<ClaimRun> claim_runs(const ClaimOptions& o) {
   for (const RigC& c : kRigC)
     for (int s = 1; s <= rig_seed_count(o); ++s) {
       const bool video = c.c == 0.5 && s == 1;
-      std::vector<std::string> ov = {fmt::format("controller.C={}", c.c),
+      std::vector<std::string> ov = {fmt::format("controller.torque.C={}", c.c),
                                      fmt::format("run.duration_s={}", kRigDuration_s), fmt::format("run.seed={}", s)};
       if (!video) ov.push_back("run.robots_every=1500");
       runs.push_back(make_run(rig_name(c, s), "rig-door", std::move(ov),

@@ -172,7 +172,7 @@ name = "s"
 [[sweep]]
 id = "c"
 scenario = "door"
-parameter = "controller.C"
+parameter = "controller.torque.C"
 values = [0.5, 1]
 seed_count = 2
 [[panel]]

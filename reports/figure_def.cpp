@@ -365,7 +365,7 @@ FigureSpec parse_figure_spec(const std::string& text, const std::string& source)
     base.scenario = r.str(t, "scenario", p, {}, true);
     w.parameter = r.str(t, "parameter", p, {}, true);
     if (w.parameter.empty() || w.parameter.find('=') != std::string::npos)
-      r.fail(t.get("parameter"), p + "parameter", "must be a scenario key such as controller.C");
+      r.fail(t.get("parameter"), p + "parameter", "must be a scenario key such as controller.torque.C");
     const toml::node* vn = t.get("values");
     const toml::array* va = vn ? vn->as_array() : nullptr;
     if (!va || va->empty()) r.fail(vn ? vn : &t, p + "values", "must be a non-empty array of numbers");

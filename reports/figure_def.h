@@ -25,7 +25,7 @@
 //   [[run]]
 //   id = "c58"                    # referenced by series and spans
 //   scenario = "door"             # built-in scenario name or TOML path
-//   overrides = ["controller.C=0.625", "run.duration_s=30"]
+//   overrides = ["controller.torque.C=0.625", "run.duration_s=30"]
 //   seeds = [1, 2, 3]             # or seed_count = 10 (seeds 1..10); default: the scenario's
 //
 //   [[panel]]
@@ -45,7 +45,7 @@
 //
 // Parameter sweeps: one run per value of a scenario field, plotted as one point per value.
 //   [[sweep]]
-//   id = "c"   scenario = "door"   parameter = "controller.C"   values = [0.3, 0.5, 1.0]
+//   id = "c"   scenario = "door"   parameter = "controller.torque.C"   values = [0.3, 0.5, 1.0]
 //   overrides = [...]   seeds / seed_count as for [[run]]
 //     [[panel.series]]
 //     sweep = "c"   y = "tilt_deg"   stat = "slope"   # x = the parameter value (x_scale, x_offset)

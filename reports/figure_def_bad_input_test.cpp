@@ -81,7 +81,7 @@ TEST(FigureBadInput, Catalogue) {
        {"@:3:", "field 'figure.width_pt'", "finite"}},
       {"hline_inf", kFig + kRun + kPanel + "  [[panel.hline]]\n  value = inf\n", {"@:15:", "value", "finite"}},
       {"sweep_value_nan",
-       kFig + "[[sweep]]\nid = \"s\"\nscenario = \"door\"\nparameter = \"controller.C\"\nvalues = [0.5, nan]\n" +
+       kFig + "[[sweep]]\nid = \"s\"\nscenario = \"door\"\nparameter = \"controller.torque.C\"\nvalues = [0.5, nan]\n" +
            "[[panel]]\n  [[panel.series]]\n  sweep = \"s\"\n  y = \"tilt_deg\"\n",
        {"@:8:", "field 'sweep[1].values'", "finite numbers"}},
       // negative sizes
@@ -104,7 +104,7 @@ TEST(FigureBadInput, Catalogue) {
        {"@:7:", "field 'run[1].seed_count'", "[1, 10000]"}},
       {"sweep_values_times_seeds",
        kFig +
-           "[[sweep]]\nid = \"s\"\nscenario = \"door\"\nparameter = \"controller.C\"\nseed_count = 10000\nvalues = " +
+           "[[sweep]]\nid = \"s\"\nscenario = \"door\"\nparameter = \"controller.torque.C\"\nseed_count = 10000\nvalues = " +
            values(20) + "\n[[panel]]\n  [[panel.series]]\n  sweep = \"s\"\n  y = \"tilt_deg\"\n",
        {"@:9:", "field 'sweep[1].values'", "20 values x 10000 seeds", "100000 simulations"}},
       {"runs_times_seeds",
@@ -121,7 +121,7 @@ TEST(FigureBadInput, Catalogue) {
        kFig + kRun + "[[panel]]\nx_min = 30\nx_max = 0\n  [[panel.series]]\n  run = \"a\"\n  y = \"tilt_deg\"\n",
        {"@:10:", "field 'panel[1].x_max'", "must be greater than x_min"}},
       {"window_backwards",
-       kFig + "[[sweep]]\nid = \"s\"\nscenario = \"door\"\nparameter = \"controller.C\"\nvalues = [0.5]\n" +
+       kFig + "[[sweep]]\nid = \"s\"\nscenario = \"door\"\nparameter = \"controller.torque.C\"\nvalues = [0.5]\n" +
            "[[panel]]\n  [[panel.series]]\n  sweep = \"s\"\n  y = \"tilt_deg\"\n  from_s = 8\n  to_s = 2\n",
        {"@:14:", "field 'panel[1].series[1].to_s'", "must be greater than from_s"}},
       // duplicate ids
@@ -240,7 +240,7 @@ TEST(FigureBadInput, Catalogue) {
        kSheetFig + kSheetRun + kSheet + kRow + kPanel,
        {"@:11: field 'panel': a contact sheet (kind = \"sheet\") has no [[panel]]s"}},
       {"sheet_with_sweep",
-       kSheetFig + "[[sweep]]\nid = \"s\"\nscenario = \"door\"\nparameter = \"controller.C\"\nvalues = [0.5]\n" +
+       kSheetFig + "[[sweep]]\nid = \"s\"\nscenario = \"door\"\nparameter = \"controller.torque.C\"\nvalues = [0.5]\n" +
            kSheet + kRow,
        {"@:4: field 'sweep': a contact sheet (kind = \"sheet\") has no [[sweep]]s"}},
       {"sheet_with_width_pt",

@@ -16,7 +16,7 @@ title = "Door"
 [[run]]
 id = "a"
 scenario = "door"
-overrides = ["controller.C=0.5"]
+overrides = ["controller.torque.C=0.5"]
 seed_count = 3
 
 [[run]]
@@ -67,7 +67,7 @@ TEST(FigureSpec, ParsesAllFields) {
   FigureSpec f = parse_figure_spec(kGood, "fig.toml");
   EXPECT_EQ(f.name, "door");
   ASSERT_EQ(f.runs.size(), 2u);
-  EXPECT_EQ(f.runs[0].overrides, std::vector<std::string>{"controller.C=0.5"});
+  EXPECT_EQ(f.runs[0].overrides, std::vector<std::string>{"controller.torque.C=0.5"});
   EXPECT_EQ(f.runs[0].seeds, (std::vector<unsigned long long>{1, 2, 3}));
   EXPECT_EQ(f.runs[1].seeds, (std::vector<unsigned long long>{7, 9}));
   ASSERT_EQ(f.panels.size(), 1u);
@@ -114,8 +114,8 @@ TEST(FigureSpec, ErrorsNameFileLineAndKey) {
             "fig.toml:30: field 'panel[1].series[1].width': must be a number");
   EXPECT_EQ(error_of(replaced(kGood, "legend = \"upper-left\"", "legend = \"top\"")).substr(0, 41),
             "fig.toml:22: field 'panel[1].legend': leg");
-  EXPECT_EQ(error_of(replaced(kGood, "overrides = [\"controller.C=0.5\"]", "overrides = [\"controller.C\"]")),
-            "fig.toml:9: field 'run[1].overrides': 'controller.C' is not key=value");
+  EXPECT_EQ(error_of(replaced(kGood, "overrides = [\"controller.torque.C=0.5\"]", "overrides = [\"controller.torque.C\"]")),
+            "fig.toml:9: field 'run[1].overrides': 'controller.torque.C' is not key=value");
   EXPECT_EQ(error_of(replaced(kGood, "name = \"door\"", "name = \"a/b\"")),
             "fig.toml:3: field 'figure.name': must be a non-empty file name without '/', '\\' or spaces");
 }
@@ -190,7 +190,7 @@ name = "s"
 [[sweep]]
 id = "c"
 scenario = "door"
-parameter = "controller.C"
+parameter = "controller.torque.C"
 values = [0.5, 1]
 overrides = ["run.duration_s=7"]
 [[panel]]
@@ -208,8 +208,8 @@ TEST(FigureSpec, SweepsExpandIntoRuns) {
   EXPECT_EQ(f.sweeps[0].run_ids, (std::vector<std::string>{"c[0]", "c[1]"}));
   ASSERT_EQ(f.runs.size(), 2u);
   EXPECT_EQ(f.runs[1].id, "c[1]");
-  EXPECT_EQ(f.runs[1].overrides, (std::vector<std::string>{"run.duration_s=7", "controller.C=1"}));
-  EXPECT_EQ(f.runs[0].overrides.back(), "controller.C=0.5");
+  EXPECT_EQ(f.runs[1].overrides, (std::vector<std::string>{"run.duration_s=7", "controller.torque.C=1"}));
+  EXPECT_EQ(f.runs[0].overrides.back(), "controller.torque.C=0.5");
   const SeriesSpec& s = f.panels[0].series[0];
   EXPECT_EQ(s.sweep, "c");
   EXPECT_TRUE(s.run.empty());

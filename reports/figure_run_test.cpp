@@ -47,7 +47,7 @@ quick_seeds = 2
 [[run]]
 id = "a"
 scenario = "door"
-overrides = ["controller.C=1.0", "run.duration_s=3"]
+overrides = ["controller.torque.C=1.0", "run.duration_s=3"]
 seed_count = 5
 [[panel]]
   [[panel.series]]
@@ -58,7 +58,7 @@ seed_count = 5
   auto full = figure_jobs(spec, false);
   ASSERT_EQ(full.size(), 5u);
   EXPECT_EQ(full[0].scenario.run.duration_s, 3);
-  EXPECT_EQ(full[0].scenario.controller.C, 1.0);
+  EXPECT_EQ(full[0].scenario.controller.torque.C, 1.0);
   EXPECT_EQ(full[4].scenario.run.seed, 5u);
   auto quick = figure_jobs(spec, true);
   ASSERT_EQ(quick.size(), 2u);
@@ -120,7 +120,7 @@ overrides = ["CVAL"]
   const std::string dir =
       (std::filesystem::temp_directory_path() / ("gs_figures_" + std::to_string(::getpid()))).string();
   FigureRunOptions opt{true, 2, true};
-  std::vector<FigureSpec> specs = {spec("one", "controller.C=0.5"), spec("two", "object.theta_rad=1.4")};
+  std::vector<FigureSpec> specs = {spec("one", "controller.torque.C=0.5"), spec("two", "object.theta_rad=1.4")};
   std::vector<std::string> files = render_figures(specs, dir, opt);
   EXPECT_EQ(files.size(), 8u);
   // Each figure got its own run (same id "a"), identical to rendering it alone.

@@ -35,13 +35,13 @@ sweep::SweepResults results_of(const sweep::SweepDef& d, std::size_t fail_index 
 
 TEST(SweepPlots, OneLineAndBandPerGroupOfTheOtherParameter) {
   auto d = def_of(
-      "[[parameter]]\nkey = 'controller.C'\nvalues = [0.5, 0.75, 1.0]\n"
+      "[[parameter]]\nkey = 'controller.torque.C'\nvalues = [0.5, 0.75, 1.0]\n"
       "[[parameter]]\nkey = 'robots.count'\nvalues = [60, 144]\n");
   auto r = results_of(d, 0);  // run 0 (C 0.5, count 60, slot 0) failed
   plot::Figure f = sweep_figure(r, 0, 0);
   ASSERT_EQ(f.panels.size(), 1u);
   const auto& p = f.panels[0];
-  EXPECT_EQ(p.x.label, "controller.C");
+  EXPECT_EQ(p.x.label, "controller.torque.C");
   EXPECT_EQ(p.y.label, "outcome.rotation_deg");
   ASSERT_EQ(p.lines.size(), 2u);
   EXPECT_EQ(p.lines[0].label, "robots.count = 60");
@@ -59,7 +59,7 @@ TEST(SweepPlots, OneLineAndBandPerGroupOfTheOtherParameter) {
 
 TEST(SweepPlots, ManyGroupsGiveTheMarginalMean) {
   auto d = def_of(
-      "[[parameter]]\nkey = 'controller.C'\nvalues = [0.5, 1.0]\n"
+      "[[parameter]]\nkey = 'controller.torque.C'\nvalues = [0.5, 1.0]\n"
       "[[parameter]]\nkey = 'robots.count'\nstart = 10\nstop = 80\nstep = 10\n");
   auto r = results_of(d);
   plot::Figure f = sweep_figure(r, 0, 0);  // 8 values of robots.count > kMaxSweepGroups
@@ -71,8 +71,8 @@ TEST(SweepPlots, ManyGroupsGiveTheMarginalMean) {
 
 TEST(SweepPlots, NothingToDrawForStringsAndSingleValues) {
   auto d = def_of(
-      "[[parameter]]\nkey = 'controller.C'\nvalues = [0.5]\n"
-      "[[parameter]]\nkey = 'controller.torque_law'\nvalues = ['paper', 'original']\n");
+      "[[parameter]]\nkey = 'controller.torque.C'\nvalues = [0.5]\n"
+      "[[parameter]]\nkey = 'controller.torque.law'\nvalues = ['paper', 'original']\n");
   auto r = results_of(d);
   EXPECT_TRUE(sweep_figure(r, 0, 0).panels.empty());
   EXPECT_TRUE(sweep_figure(r, 0, 1).panels.empty());

@@ -126,7 +126,7 @@ TEST_F(DoorTolerance, ParameterChangesFail) {
   kp.controller.kp_N_per_m *= 1.001;  // 0.1 %
   EXPECT_FALSE(passes(kp, "kp", &why)) << "a 0.1 % gain change passed:\n" << why;
   Scenario c = load_scenario("door");
-  c.controller.C = 0.626;
+  c.controller.torque.C = 0.626;
   EXPECT_FALSE(passes(c, "C", &why)) << "C = 0.626 instead of 0.625 passed:\n" << why;
 }
 

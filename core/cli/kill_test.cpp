@@ -270,7 +270,7 @@ TEST(KillTest, SweepNeverLeavesAHalfWrittenFileAndResumes) {
   write_file_atomic(
       file,
       "[sweep]\nname = \"door_kill\"\nscenario = \"door\"\noverrides = [\"run.duration_s=10\"]\n"
-      "seed = 3\nseeds = 12\n[[parameter]]\nkey = \"controller.C\"\nvalues = [0.4, 0.6, 0.8, 1.0, 1.2, 1.4]\n"
+      "seed = 3\nseeds = 12\n[[parameter]]\nkey = \"controller.torque.C\"\nvalues = [0.4, 0.6, 0.8, 1.0, 1.2, 1.4]\n"
       "[outputs]\nsummary = [\"outcome.rotation_deg\"]\ntrajectory = true\n");
   auto args = [&] {
     std::vector<std::string> a = {kBinary, "sweep", file, "--out", dir, "--jobs", "2", "--quiet"};

@@ -41,7 +41,7 @@ void setup_run(CLI::App& app) {
   cmd->add_option("--out", args->out, "Output directory (created)")->required();
   cmd->add_option("--seed", args->seed, "Random seed (overrides run.seed)");
   cmd->add_option("--duration", args->duration_s, "Simulated seconds (overrides run.duration_s)");
-  cmd->add_option("--set", args->sets, "Override a field: KEY=VALUE, e.g. controller.C=1.0 (repeatable)");
+  cmd->add_option("--set", args->sets, "Override a field: KEY=VALUE, e.g. controller.torque.C=1.0 (repeatable)");
   cmd->add_option("--every", args->every, "Write a trajectory row every N steps (overrides run.log_every)");
   cmd->add_option("--robots-every", args->robots_every, "Write robot positions every N steps (run.robots_every)");
   cmd->add_flag("--quiet", args->quiet, "No progress line");

@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "core/geometry.h"
 
@@ -44,7 +45,7 @@ inline Vec2 orientation_goal_sided(Pose object, double goal_theta_rad, Vec2 swar
 
 /// The original's fixed-point (bang-bang) law behind Fig. 3's data.
 inline Vec2 orientation_goal_fixed_point(Pose object, double goal_theta_rad, double along_m, double across_m) {
-  const double s = goal_theta_rad > kPi / 2 ? 1.0 : (goal_theta_rad < kPi / 2 ? -1.0 : 0.0);
+  const double s = goal_theta_rad > std::numbers::pi / 2 ? 1.0 : (goal_theta_rad < std::numbers::pi / 2 ? -1.0 : 0.0);
   return object.position() + s * Vec2{-along_m * std::cos(object.theta_rad), -across_m * std::sin(object.theta_rad)};
 }
 

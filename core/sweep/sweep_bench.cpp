@@ -33,7 +33,7 @@ scenario = "door"
 overrides = ["run.duration_s=2"]
 seeds = 10
 [[parameter]]
-key = "controller.C"
+key = "controller.torque.C"
 values = [0.5, 0.75]
 [outputs]
 summary = ["outcome.rotation_deg"]

@@ -69,7 +69,7 @@ TEST(SweepCli, SameRunsCsvWithOneAndTwoJobs) {
   EXPECT_EQ(csv, gs::read_file((b / "runs.csv").string()));
   EXPECT_EQ(gs::read_file((a / "aggregate.csv").string()), gs::read_file((b / "aggregate.csv").string()));
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "run,controller.C,seed,status,error,outcome.rotation_deg,final_object.theta_rad,outcome.max_rotation_deg");
+            "run,controller.torque.C,seed,status,error,outcome.rotation_deg,final_object.theta_rad,outcome.max_rotation_deg");
   EXPECT_EQ(count_lines(csv), 7);
   // Real outcomes: the door turned (clockwise, positive rotation_deg) in every run, by different
   // amounts for different seeds (Brownian noise).
@@ -86,7 +86,7 @@ TEST(SweepCli, SameRunsCsvWithOneAndTwoJobs) {
   }
   EXPECT_EQ(rotations.size(), 6u);
   const std::string agg = gs::read_file((a / "aggregate.csv").string());
-  EXPECT_NE(agg.find("point,controller.C,runs,failed,outcome.rotation_deg.n,outcome.rotation_deg.mean,"
+  EXPECT_NE(agg.find("point,controller.torque.C,runs,failed,outcome.rotation_deg.n,outcome.rotation_deg.mean,"
                      "outcome.rotation_deg.sd,outcome.rotation_deg.q10,outcome.rotation_deg.q50,"
                      "outcome.rotation_deg.q90,"),
             std::string::npos)
@@ -95,7 +95,7 @@ TEST(SweepCli, SameRunsCsvWithOneAndTwoJobs) {
   EXPECT_NE(agg.find("\n1,0.75,3,0,3,"), std::string::npos) << agg;
   // The plots (reports is linked into the binary).
   for (const char* ext : {".png", ".svg"})
-    EXPECT_GT(fs::file_size(a / ("plots/outcome_rotation_deg_vs_controller_C" + std::string(ext))), 1000u);
+    EXPECT_GT(fs::file_size(a / ("plots/outcome_rotation_deg_vs_controller_torque_C" + std::string(ext))), 1000u);
 }
 
 TEST(SweepCli, KilledSweepResumesWithoutRedoingRuns) {
@@ -107,7 +107,7 @@ overrides = ["run.duration_s=1", "robots.count=64"]
 seed = 11
 seeds = 10
 [[parameter]]
-key = "controller.C"
+key = "controller.torque.C"
 values = [0.5, 0.625, 0.75, 1.0]
 [outputs]
 summary = ["outcome.rotation_deg", "final_object.x_m"]
@@ -223,7 +223,7 @@ TEST(SweepCli, MalformedSweepFilesGiveTheirMessages) {
     const char* text;
     const char* message;
   } cases[] = {
-      {"[sweep]\nscenario = 'door'\n[[parameter]]\nkey = 'controller.C'\nstart = 0.5\nstop = 1.0\n[outputs]\n"
+      {"[sweep]\nscenario = 'door'\n[[parameter]]\nkey = 'controller.torque.C'\nstart = 0.5\nstop = 1.0\n[outputs]\n"
        "summary = ['outcome.rotation_deg']\n",
        "bad1.toml:3: field 'parameter[0].step': missing"},
       {"[sweep]\nscenario = 'door'\n[outputs]\nsummary = ['outcome.rotation_dge']\n",
@@ -232,7 +232,7 @@ TEST(SweepCli, MalformedSweepFilesGiveTheirMessages) {
        "bad3.toml:2: field 'sweep.scenario': 'dor': unknown scenario"},
       {"[sweep]\nscenario = 'door'\noverrides = ['physics.dt_s=abc']\n[outputs]\nsummary = ['steps']\n",
        "bad4.toml:2: field 'sweep.scenario': 'door': "},
-      {"[sweep]\nscenario = 'door'\n[[parameter]]\nkey = 'controller.C'\nvalues = []\n[outputs]\nsummary = ['steps']\n",
+      {"[sweep]\nscenario = 'door'\n[[parameter]]\nkey = 'controller.torque.C'\nvalues = []\n[outputs]\nsummary = ['steps']\n",
        "bad5.toml:5: field 'parameter[0].values': is empty"},
       {"[sweep]\nscenario = 'door'\n[outputs]\nsummary = ['steps']\n[aggregate]\nquantiles = [0.5, 1.5]\n",
        "bad6.toml:6: field 'aggregate.quantiles[1]': 1.5 is not a probability"},

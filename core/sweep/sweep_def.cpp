@@ -172,10 +172,10 @@ ParameterDef parse_parameter(const Ctx& c, const toml::table& t, std::size_t k, 
   ParameterDef p;
   p.line = line;
   const toml::node* key = t.get("key");
-  if (!key) c.fail(line, pre + "key", "missing: the scenario key to vary, e.g. \"controller.C\"");
+  if (!key) c.fail(line, pre + "key", "missing: the scenario key to vary, e.g. \"controller.torque.C\"");
   p.key = c.str(*key, pre + "key");
   if (p.key.empty() || p.key.find_first_of(" =\t") != std::string::npos || p.key.front() == '.' || p.key.back() == '.')
-    c.fail(*key, pre + "key", fmt::format("'{}' is not a scenario key like \"controller.C\"", p.key));
+    c.fail(*key, pre + "key", fmt::format("'{}' is not a scenario key like \"controller.torque.C\"", p.key));
   if (p.key == "run.seed")
     c.fail(*key, pre + "key", "the seed is set by [sweep] seed/seeds/seed_list, not a parameter");
   const toml::node* values = t.get("values");

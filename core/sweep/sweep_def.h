@@ -20,7 +20,7 @@
 namespace gs::sweep {
 
 /// One value a parameter takes: an integer, a float, a boolean or a string, as written in TOML
-/// (robots.count needs an integer, controller.torque_law a string).
+/// (robots.count needs an integer, controller.torque.law a string).
 struct Value {
   enum class Kind { integer, real, boolean, text };
   Kind kind = Kind::real;
@@ -39,7 +39,7 @@ struct Value {
 };
 
 struct ParameterDef {
-  std::string key;            ///< a scenario key, e.g. "controller.C"
+  std::string key;            ///< a scenario key, e.g. "controller.torque.C"
   std::vector<Value> values;  ///< in sweep order
   long line = 0;              ///< where it was defined (messages)
 };

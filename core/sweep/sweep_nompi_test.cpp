@@ -52,7 +52,7 @@ overrides = ["run.duration_s=1.5", "robots.count=64", "noise.brownian_force_N=20
 seed = 5
 seeds = 2
 [[parameter]]
-key = "controller.C"
+key = "controller.torque.C"
 values = [0.5, 1.0]
 [outputs]
 summary = ["steps", "outcome.rotation_deg"]
@@ -119,7 +119,7 @@ TEST_F(SweepNoMpi, LocalSweepRunsOnThreadsAndUnderAOneRankLaunch) {
   std::istringstream in(csv);
   std::string line;
   std::getline(in, line);
-  EXPECT_EQ(line, "run,controller.C,seed,status,error,steps,outcome.rotation_deg");
+  EXPECT_EQ(line, "run,controller.torque.C,seed,status,error,steps,outcome.rotation_deg");
   // Each row: its index, C, the seed derived from the sweep seed and the index, ok, and the
   // outcome: 1.5 s at the scenario's time step, and a door pushed open (clockwise: positive) by
   // a different angle in each run (other C, other seed of the Brownian noise).

@@ -23,7 +23,7 @@ scenario = "door"
 seed = 3
 seeds = 2
 [[parameter]]
-key = "controller.C"
+key = "controller.torque.C"
 values = [0.5, 1]
 [[parameter]]
 key = "robots.count"
@@ -56,7 +56,7 @@ TEST(SweepDef, ProductExpansionOrderAndTypes) {
   // First parameter slowest; two seeds per point.
   RunSpec r = run_spec(d, 7);  // point 3 = (C index 1, count index 0)
   EXPECT_EQ(r.point, 3u);
-  EXPECT_EQ(r.overrides, (std::vector<std::string>{"controller.C=1.0", "robots.count=100"}));
+  EXPECT_EQ(r.overrides, (std::vector<std::string>{"controller.torque.C=1.0", "robots.count=100"}));
   EXPECT_EQ(run_spec(d, 5).overrides[1], "robots.count=200");
 }
 
@@ -64,7 +64,7 @@ TEST(SweepDef, FloatRangeIsInclusiveWithTolerance) {
   std::string t = R"([sweep]
 scenario = "door"
 [[parameter]]
-key = "controller.C"
+key = "controller.torque.C"
 start = 0.3
 stop = 1.0
 step = 0.01
@@ -85,17 +85,17 @@ TEST(SweepDef, ZipPairsValues) {
 scenario = "door"
 combine = "zip"
 [[parameter]]
-key = "controller.C"
+key = "controller.torque.C"
 values = [0.5, 0.75]
 [[parameter]]
-key = "controller.torque_law"
+key = "controller.torque.law"
 values = ["paper", "original"]
 [outputs]
 summary = ["outcome.rotation_deg"]
 )";
   SweepDef d = parse_sweep(t, "z.toml");
   EXPECT_EQ(d.points(), 2u);
-  EXPECT_EQ(run_spec(d, 1).overrides[1], "controller.torque_law=\"original\"");
+  EXPECT_EQ(run_spec(d, 1).overrides[1], "controller.torque.law=\"original\"");
 }
 
 TEST(SweepDef, SeedsDeriveFromSweepSeedAndIndexOnly) {
@@ -128,15 +128,15 @@ TEST(SweepDef, MalformedFilesNameFileLineAndKey) {
             "s.toml:3: field 'sweep.speed': unknown key (expected one of: name, scenario, overrides, combine, seed, "
             "seeds, seed_list)");
   std::string e = error_of(
-      "[sweep]\nscenario = 'door'\n[[parameter]]\nkey = 'controller.C'\nstart = 1\nstop = 0\nstep = "
+      "[sweep]\nscenario = 'door'\n[[parameter]]\nkey = 'controller.torque.C'\nstart = 1\nstop = 0\nstep = "
       "0.1\n[outputs]\nsummary=['a']\n");
   EXPECT_NE(e.find("s.toml:7: field 'parameter[0].step': goes away from stop"), std::string::npos) << e;
   e = error_of(
-      "[sweep]\nscenario = 'door'\n[[parameter]]\nkey = 'controller.C'\nstart = 0\nstop = 1\nstep = "
+      "[sweep]\nscenario = 'door'\n[[parameter]]\nkey = 'controller.torque.C'\nstart = 0\nstop = 1\nstep = "
       "0\n[outputs]\nsummary=['a']\n");
   EXPECT_NE(e.find("s.toml:7: field 'parameter[0].step': must not be 0"), std::string::npos) << e;
   e = error_of(
-      "[sweep]\nscenario = 'door'\n[[parameter]]\nkey = 'controller.C'\nvalues = [0.5, "
+      "[sweep]\nscenario = 'door'\n[[parameter]]\nkey = 'controller.torque.C'\nvalues = [0.5, "
       "'x']\n[outputs]\nsummary=['a']\n");
   EXPECT_NE(e.find("s.toml:5: field 'parameter[0].values[1]': all values of a parameter must have one type"),
             std::string::npos)
@@ -148,7 +148,7 @@ TEST(SweepDef, MalformedFilesNameFileLineAndKey) {
   e = error_of("[sweep\nscenario = 'door'\n");
   EXPECT_EQ(e.rfind("s.toml:1:", 0), 0u) << e;
   e = error_of(
-      "[sweep]\nscenario = 'door'\ncombine = 'zip'\n[[parameter]]\nkey='controller.C'\nvalues=[1.0,2.0]\n"
+      "[sweep]\nscenario = 'door'\ncombine = 'zip'\n[[parameter]]\nkey='controller.torque.C'\nvalues=[1.0,2.0]\n"
       "[[parameter]]\nkey='robots.count'\nvalues=[1]\n[outputs]\nsummary=['a']\n");
   EXPECT_NE(e.find("needs equal lengths"), std::string::npos) << e;
   e = error_of("[sweep]\nscenario = 'door'\n[outputs]\nsummary=['a..b']\n");

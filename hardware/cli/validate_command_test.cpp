@@ -78,7 +78,7 @@ TEST(Validate, FullRunOfRigDoorAgainstTheVirtualRigRotatesTheDoor) {
   TempDir d;
   const std::string rec_dir = d.path + "/rec";
   Proc rig(
-      {"virtual-rig", "rig-door", "--duration", "90", "--speed", "30", "--set", "controller.C=0.5", "--wait", "10"});
+      {"virtual-rig", "rig-door", "--duration", "90", "--speed", "30", "--set", "controller.torque.C=0.5", "--wait", "10"});
   ASSERT_TRUE(rig.wait_lines(2, 10)) << rig.output();
   const std::string port = after(rig.line(0), "serial ");
   const std::string tracker = after(rig.line(1), "tracker ");
@@ -86,7 +86,7 @@ TEST(Validate, FullRunOfRigDoorAgainstTheVirtualRigRotatesTheDoor) {
   ASSERT_EQ(tracker.rfind("tcp://127.0.0.1:", 0), 0u) << rig.output();
 
   Proc v({"validate", "rig-door", "--port", port, "--tracker", tracker, "--out", rec_dir, "--duration", "90", "--set",
-          "controller.C=0.5"});
+          "controller.torque.C=0.5"});
   ASSERT_EQ(v.wait(30), 0) << v.output();
   EXPECT_EQ(rig.wait(10), 0) << rig.output();
   EXPECT_NE(v.output().find("stopped "), std::string::npos) << v.output();
@@ -115,7 +115,7 @@ TEST(Validate, RunsAgainstTheVirtualRigThroughAFifo) {
   TempDir d;
   const std::string fifo = d.path + "/camera.fifo";
   const std::string rec_dir = d.path + "/rec";
-  Proc rig({"virtual-rig", "rig-door", "--duration", "20", "--speed", "20", "--set", "controller.C=0.5", "--wait", "10",
+  Proc rig({"virtual-rig", "rig-door", "--duration", "20", "--speed", "20", "--set", "controller.torque.C=0.5", "--wait", "10",
             "--tracker-fifo", fifo});
   ASSERT_TRUE(rig.wait_lines(2, 10)) << rig.output();
   const std::string port = after(rig.line(0), "serial ");
@@ -123,7 +123,7 @@ TEST(Validate, RunsAgainstTheVirtualRigThroughAFifo) {
   ASSERT_EQ(rig.line(1), "tracker " + fifo) << rig.output();
   EXPECT_TRUE(std::filesystem::is_fifo(fifo));
 
-  Proc v({"validate", "rig-door", "--port", port, "--tracker", fifo, "--out", rec_dir, "--set", "controller.C=0.5"});
+  Proc v({"validate", "rig-door", "--port", port, "--tracker", fifo, "--out", rec_dir, "--set", "controller.torque.C=0.5"});
   ASSERT_EQ(v.wait(30), 0) << v.output();
   EXPECT_EQ(rig.wait(10), 0) << rig.output();
   // The rig closed its end after 20 simulated seconds: the validate run ended with the stream.

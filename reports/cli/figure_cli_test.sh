@@ -41,7 +41,7 @@ name = "broken"
 [[run]]
 id = "a"
 scenario = "door"
-overrides = ["controller.C=banana"]
+overrides = ["controller.torque.C=banana"]
 [[panel]]
   [[panel.series]]
   run = "a"
