@@ -51,7 +51,7 @@ add_subdirectory(sweep)
 
 gs_add_test(core_test
   SOURCES csv_test.cpp html_test.cpp scenario_test.cpp stats_test.cpp world_test.cpp equalized_position_solver_test.cpp controllers/controllers_test.cpp
-          controllers/pose_test.cpp random_test.cpp
+          controllers/pose_test.cpp random_test.cpp scenario_compat_test.cpp
           equalized_position_solver_cache_test.cpp
   LIBS gs_core box2d::box2d)
 gs_add_test(core_run_test
@@ -64,7 +64,7 @@ gs_add_test(core_kilobot_test
   SOURCES kilobot_test.cpp recording_test.cpp
   LIBS gs_core)
 
-# The bad-input catalogue (issue 9): one table-driven test per input kind, beside its parser,
+# The bad-input catalogue: one table-driven test per input kind, beside its parser,
 # and the simulation's watch on itself. gs_test_support is the catalogues' shared harness
 # (core/testing/bad_input.h), linked by every *_bad_input_test.
 add_library(gs_test_support STATIC testing/bad_input.cpp)
@@ -74,7 +74,15 @@ gs_add_test(core_bad_input_test
           toml_parse_test.cpp
   LIBS gs_core gs_test_support)
 
-# Interrupted work (issue 9): run and report killed with SIGKILL leave no half-written file.
+# `run` and `scenarios` as processes: warnings on stderr, files in the current keys.
+gs_add_test(core_scenario_cli_test
+  SOURCES cli/scenario_cli_test.cpp
+  LIBS gs_core)
+target_compile_definitions(core_scenario_cli_test PRIVATE GS_GLOBALSWARM="$<TARGET_FILE:globalswarm>"
+                                                          GS_CLI_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/scenario_cli_test")
+add_dependencies(core_scenario_cli_test globalswarm)
+
+# Interrupted work: run and report killed with SIGKILL leave no half-written file.
 gs_add_test(core_kill_test
   SOURCES cli/kill_test.cpp
   LIBS gs_core gs_image)

@@ -478,7 +478,6 @@ struct Origin {
 struct OldKeyUse {
   std::string source;
   long line = 0;
-  long order = 0;
   std::string old_key;  // "controller.C"
   std::vector<std::string> now;
 };
@@ -499,7 +498,7 @@ struct Origins {
         u.now.push_back(now);
         return;
       }
-    old_keys.push_back({source, line, ++next, old_key, {now}});
+    old_keys.push_back({source, line, old_key, {now}});
   }
 };
 
@@ -817,64 +816,73 @@ std::vector<ScenarioWarning> warnings_of(const Scenario& s, const Origins& origi
                                          const std::vector<std::string>& sources) {
   Usage u;
   visit_fields(u, const_cast<Scenario&>(s));
-  struct Unread {
-    long line;
-    std::string key;
+  struct Input {
+    std::vector<ScenarioWarning> lines;                   // one per key
+    std::vector<std::pair<long, std::string>> unread;     // (line, key as written)
+    bool old_keys = false;
   };
-  std::map<std::string, std::vector<Unread>> unread;  // by source
-  std::map<std::string, bool> has_old;
-  std::vector<std::pair<long, ScenarioWarning>> out;  // (order, warning)
+  std::map<std::string, Input> by_source;
   for (const auto& use : origins.old_keys) {
+    Input& in = by_source[use.source];
+    in.old_keys = true;
     const std::string* now = nullptr;
     for (const auto& k : use.now)
       if (!now && u.reads(k)) now = &k;
-    has_old[use.source] = true;
     if (!now) {
-      unread[use.source].push_back({use.line, use.old_key});
+      in.unread.push_back({use.line, use.old_key});
       continue;
     }
     std::string also;
     for (const auto& k : use.now)
       if (&k != now) also += (also.empty() ? "" : ", ") + k;
-    out.push_back({use.order,
-                   {use.source, use.line, use.old_key,
-                    fmt::format("an old key, read as {}{}", *now, also.empty() ? "" : " (and into " + also + ")")}});
+    in.lines.push_back({use.source, use.line, use.old_key,
+                        fmt::format("an old key, read as {}{}", *now, also.empty() ? "" : " (and into " + also + ")")});
   }
   for (const auto& [key, o] : origins.of)
-    if (!o.old_key && !u.reads(key)) unread[o.source].push_back({o.line, key});
+    if (!o.old_key && !u.reads(key)) by_source[o.source].unread.push_back({o.line, key});
   const auto& h = s.controller.hysteresis;
   if (h.enabled && h.corner_rule == CornerRule::behind && s.controller.type != ControllerType::pose)
     if (const Origin* o = origins.find("controller.hysteresis.corner_rule"))
-      out.push_back({o->order,
-                     {o->source, o->line, o->label,
-                      fmt::format("\"behind\" needs the push direction that only the pose controller (Alg. 2) "
-                                  "states; a \"{}\" controller regathers at corner_x_m, corner_y_m, as with \"fixed\"",
-                                  to_string(s.controller.type))}});
-  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<ScenarioWarning> w;
-  for (auto& [order, x] : out) w.push_back(std::move(x));
-  // One line per input, in the order the inputs were applied.
+      by_source[o->source].lines.push_back(
+          {o->source, o->line, o->label,
+           fmt::format("\"behind\" needs the push direction that only the pose controller (Alg. 2) states; a \"{}\" "
+                       "controller regathers at corner_x_m, corner_y_m, as with \"fixed\"",
+                       to_string(s.controller.type))});
+
+  // Per input, in the order they were applied: its lines in file order, then one line for what
+  // it set that the scenario does not read.
   const std::string context =
       fmt::format("controller.type = \"{}\", physics.input = \"{}\"", to_string(s.controller.type),
                   s.physics.input == RobotInput::lights ? "lights" : "force");
+  std::vector<ScenarioWarning> w;
   for (const auto& src : sources) {
-    auto it = unread.find(src);
-    if (it == unread.end()) continue;
-    auto& keys = it->second;
-    std::sort(keys.begin(), keys.end(), [](const Unread& a, const Unread& b) { return a.line < b.line; });
+    auto it = by_source.find(src);
+    if (it == by_source.end()) continue;
+    Input& in = it->second;
+    const bool is_set = src.rfind("--set ", 0) == 0;  // an override is one line: no line numbers
+    std::stable_sort(in.lines.begin(), in.lines.end(), [](const auto& a, const auto& b) { return a.line < b.line; });
+    for (auto& x : in.lines) {
+      if (is_set) x.line = 0;
+      w.push_back(std::move(x));
+    }
+    auto& keys = in.unread;
+    if (keys.empty()) continue;
+    std::sort(keys.begin(), keys.end());
+    std::string hint;
+    if (in.old_keys && !is_set && src.rfind("builtin:", 0) != 0)
+      hint = fmt::format("; `globalswarm scenarios --show {}` prints it with the current keys", src);
+    if (keys.size() == 1) {
+      w.push_back({src, is_set ? 0 : keys[0].first, keys[0].second,
+                   fmt::format("not read by this scenario ({}), ignored{}", context, hint)});
+      continue;
+    }
     constexpr std::size_t kListed = 6;
     std::string list;
-    for (std::size_t i = 0; i < keys.size() && i < kListed; ++i) list += (i ? ", " : "") + keys[i].key;
+    for (std::size_t i = 0; i < keys.size() && i < kListed; ++i) list += (i ? ", " : "") + keys[i].second;
     if (keys.size() > kListed) list += fmt::format(" and {} more", keys.size() - kListed);
-    std::string hint;
-    if (has_old[src] && src.rfind("--set ", 0) != 0 && src.rfind("builtin:", 0) != 0)
-      hint = fmt::format("; `globalswarm scenarios --show {}` prints it with the current keys", src);
-    if (keys.size() == 1)
-      w.push_back({src, keys[0].line, keys[0].key, fmt::format("not read by this scenario ({}), ignored{}", context, hint)});
-    else
-      w.push_back({src, 0, "",
-                   fmt::format("{} settings not read by this scenario ({}), ignored: {}{}", keys.size(), context, list,
-                               hint)});
+    w.push_back({src, 0, "",
+                 fmt::format("{} settings not read by this scenario ({}), ignored: {}{}", keys.size(), context, list,
+                             hint)});
   }
   return w;
 }

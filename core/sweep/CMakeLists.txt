@@ -61,5 +61,5 @@ endif()
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sweep_bench.cpp)
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_sweep)
 
-# The bad-input catalogue of sweep files (issue 9).
+# The bad-input catalogue of sweep files.
 gs_add_test(sweep_bad_input_test SOURCES sweep_bad_input_test.cpp LIBS gs_sweep gs_test_support)

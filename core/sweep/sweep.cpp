@@ -72,11 +72,21 @@ SweepReport execute_sweep(const SweepDef& def, const std::string& sweep_text, co
                             opt.out_dir, journal_path));
   if (exists) {
     auto j = parse_journal(read_file(journal_path), journal_path);
-    if (j.fingerprint != fp || j.runs != rep.runs)
+    // A directory begun before the scenario keys changed stores its base in the older keys, and
+    // its fingerprint over that text: the same runs if that base reads as this one.
+    const std::string stored_base = opt.out_dir + "/base_scenario.toml";
+    const bool older_keys = j.fingerprint != fp && j.runs == rep.runs && std::filesystem::exists(stored_base) &&
+                            same_sweep_in_older_keys(def, base_toml, read_file(stored_base), j.fingerprint);
+    if ((j.fingerprint != fp && !older_keys) || j.runs != rep.runs)
       throw Error(
           fmt::format("{}: made by a different sweep (fingerprint {}, {} runs; this sweep: {}, {} runs); "
                       "--resume needs the same sweep file and base scenario",
                       journal_path, j.fingerprint, j.runs, fp, rep.runs));
+    if (older_keys && !opt.quiet)
+      fmt::print(stderr,
+                 "sweep: {} was begun with the older scenario keys (its base_scenario.toml); its base reads as "
+                 "this sweep's, so it continues\n",
+                 opt.out_dir);
     rows = std::move(j.rows);
     valid_bytes = j.valid_bytes;
     if (j.rejected && !opt.quiet)
@@ -150,6 +160,7 @@ SweepReport run_sweep_file(const std::string& path, const SweepOptions& opt) {
     text = read_file(path);
     SweepDef def = parse_sweep(text, path);
     base = resolve_base_scenario(def, std::filesystem::path(path).parent_path().string());
+    for (const auto& w : parameter_warnings(def, base)) fmt::print(stderr, "globalswarm: warning: {}\n", w.text());
     return def;
   };
   if (!mpi::built() && mpi::launched() && mpi::launcher_size() > 1)

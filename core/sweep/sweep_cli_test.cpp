@@ -98,6 +98,35 @@ TEST(SweepCli, SameRunsCsvWithOneAndTwoJobs) {
     EXPECT_GT(fs::file_size(a / ("plots/outcome_rotation_deg_vs_controller_torque_C" + std::string(ext))), 1000u);
 }
 
+TEST(SweepCli, ResumesADirectoryBegunWithTheOlderScenarioKeys) {
+  // testdata/flat_keys_sweep: a sweep file with the flat key controller.C, and the directory
+  // globalswarm 0.1.0 left after its first run of two: a base_scenario.toml in the flat keys and
+  // a journal whose fingerprint is over that text.
+  const fs::path src = fs::path(GS_SOURCE_ROOT) / "core/sweep/testdata/flat_keys_sweep";
+  auto dir = fresh("older_keys");
+  fs::copy(src / "dir", dir, fs::copy_options::recursive);
+  Result r = run("sweep " + (src / "door_two.toml").string() + " --out " + dir.string() + " --resume --jobs 1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("2 runs (1 done before, 1 run now on 1 thread, 0 failed)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("globalswarm: warning: " + (src / "door_two.toml").string() +
+                       ":9: field 'controller.C': an old key, read as controller.torque.C\n"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 4) << r.out;  // warning, note, summary, coordinator
+  EXPECT_NE(r.out.find("was begun with the older scenario keys"), std::string::npos) << r.out;
+  // The run redone now is the run the older binary made.
+  EXPECT_EQ(gs::read_file((dir / "runs.csv").string()), gs::read_file((src / "expected_runs.csv").string()));
+  // A different base is still refused.
+  auto other = fresh("older_keys_other");
+  fs::copy(src / "dir", other, fs::copy_options::recursive);
+  std::string text = gs::read_file((src / "door_two.toml").string());
+  text.replace(text.find("run.duration_s=0.2"), 18, "run.duration_s=0.3");
+  const std::string changed = write(kWork / "door_two_changed.toml", text);
+  Result bad = run("sweep " + changed + " --out " + other.string() + " --resume --quiet");
+  EXPECT_EQ(bad.code, 2) << bad.out;
+  EXPECT_NE(bad.out.find("made by a different sweep"), std::string::npos) << bad.out;
+}
+
 TEST(SweepCli, KilledSweepResumesWithoutRedoingRuns) {
   // 40 runs of about 20-40 ms each on one thread: long enough to be killed part-way.
   auto ref = fresh("resume_ref"), dir = fresh("resume");

@@ -386,7 +386,7 @@ RunSpec run_spec(const SweepDef& d, std::size_t index) {
   return r;
 }
 
-std::string resolve_base_scenario(const SweepDef& d, const std::string& sweep_dir) {
+std::string resolve_base_scenario(const SweepDef& d, const std::string& sweep_dir, ScenarioWarnings* warnings) {
   std::string name = d.scenario;
   bool builtin = false;
   for (const auto& b : builtin_scenarios()) builtin = builtin || name == b.name;
@@ -395,16 +395,46 @@ std::string resolve_base_scenario(const SweepDef& d, const std::string& sweep_di
     if (std::filesystem::exists(p)) name = p.string();
   }
   try {
-    return to_toml(load_scenario(name, d.overrides));
+    return to_toml(load_scenario(name, d.overrides, warnings), TomlKeys::all);
   } catch (const Error& e) {
     input_error(d.source, d.scenario_line, "sweep.scenario", fmt::format("'{}': {}", d.scenario, e.what()));
   }
 }
 
+ScenarioWarnings parameter_warnings(const SweepDef& d, const std::string& base_toml) {
+  ScenarioWarnings out;
+  for (const auto& p : d.parameters) {
+    if (p.values.empty()) continue;
+    const std::string set = p.key + "=" + p.values.front().toml();
+    ScenarioWarnings w;
+    try {
+      load_scenario_text(base_toml, "sweep base scenario", {set}, &w);
+    } catch (const Error&) {
+      continue;  // a value that fails makes its run fail, with the message, when it runs
+    }
+    for (auto& x : w)
+      if (x.source == "--set " + set) out.push_back({d.source, p.line, x.field, std::move(x.message)});
+  }
+  return out;
+}
+
 Scenario run_scenario_of(const std::string& base_toml, const RunSpec& spec) {
-  Scenario s = load_scenario_text(base_toml, "sweep base scenario", spec.overrides);
+  ScenarioWarnings dropped;
+  Scenario s = load_scenario_text(base_toml, "sweep base scenario", spec.overrides, &dropped);
   s.run.seed = spec.seed;
   return s;
+}
+
+bool same_sweep_in_older_keys(const SweepDef& d, const std::string& base_toml, const std::string& stored_base_toml,
+                              const std::string& stored_fingerprint) {
+  if (fingerprint(d, stored_base_toml) != stored_fingerprint) return false;
+  try {
+    ScenarioWarnings dropped;
+    return to_toml(load_scenario_text(stored_base_toml, "base_scenario.toml", {}, &dropped), TomlKeys::all) ==
+           base_toml;
+  } catch (const Error&) {
+    return false;
+  }
 }
 
 std::string fingerprint(const SweepDef& d, const std::string& base_toml) {

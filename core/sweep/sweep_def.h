@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// A sweep: many runs of one base scenario over parameter values and seeds (issue 8).
+// A sweep: many runs of one base scenario over parameter values and seeds.
 //
 // Why it exists: mapping a controller over its parameters (C from 0.3 L to 1.0 L, x 100 noisy
 // seeds, x several swarm sizes) is thousands of independent runs. A SweepDef says which runs,
@@ -100,14 +100,31 @@ RunSpec run_spec(const SweepDef& def, std::size_t index);
 /// The parameter values of one point.
 std::vector<Value> point_values(const SweepDef& def, std::size_t point);
 
-/// The base scenario with the fixed overrides, as resolved TOML text. `sweep_dir` resolves a
-/// relative scenario path (tried before the working directory). Errors name the sweep file,
-/// the line and 'sweep.scenario' / 'sweep.overrides'.
-std::string resolve_base_scenario(const SweepDef& def, const std::string& sweep_dir);
+/// The base scenario with the fixed overrides, as resolved TOML text with every key
+/// (TomlKeys::all): a parameter may change the controller type or a mode, and must then find the
+/// base's settings for it. `sweep_dir` resolves a relative scenario path (tried before the
+/// working directory). Errors name the sweep file, the line and 'sweep.scenario' /
+/// 'sweep.overrides'. Warnings of the scenario and the fixed overrides (an old key, a setting the
+/// scenario does not read) go to `warnings`, or to stderr when it is null.
+std::string resolve_base_scenario(const SweepDef& def, const std::string& sweep_dir,
+                                  ScenarioWarnings* warnings = nullptr);
+
+/// The warnings the parameters' keys give on the base (an old key, a key the base scenario does
+/// not read), once per parameter rather than once per run, named by the sweep file's line of the
+/// parameter. Each parameter is tried with its first value.
+ScenarioWarnings parameter_warnings(const SweepDef& def, const std::string& base_toml);
 
 /// The scenario of one run: base TOML + parameter overrides + seed. Throws gs::Error when a
 /// parameter value fails the scenario's validation (the run is then recorded as failed).
+/// Warnings are dropped here (parameter_warnings gives them once).
 Scenario run_scenario_of(const std::string& base_toml, const RunSpec& spec);
+
+/// Whether a sweep directory written by an older globalswarm, whose base_scenario.toml
+/// (`stored_base_toml`) is in older scenario keys, holds the runs of this sweep: the journal's
+/// `stored_fingerprint` is this sweep's fingerprint over the stored base, and the stored base
+/// reads as `base_toml`. Lets --resume continue such a directory.
+bool same_sweep_in_older_keys(const SweepDef& def, const std::string& base_toml, const std::string& stored_base_toml,
+                              const std::string& stored_fingerprint);
 
 /// A fingerprint of everything that determines the runs and the columns of runs.csv (FNV-1a
 /// 64 of a canonical text, hex): --resume refuses a DIR made by a different sweep.

@@ -124,7 +124,8 @@ TEST_F(SweepNoMpi, LocalSweepRunsOnThreadsAndUnderAOneRankLaunch) {
   // outcome: 1.5 s at the scenario's time step, and a door pushed open (clockwise: positive) by
   // a different angle in each run (other C, other seed of the Brownian noise).
   SweepDef def = parse_sweep(read_file(sweep_), sweep_);
-  const Scenario base = load_scenario_text(resolve_base_scenario(def, work_.string()), "door");
+  ScenarioWarnings unread;  // the base holds every controller's table
+  const Scenario base = load_scenario_text(resolve_base_scenario(def, work_.string()), "door", {}, &unread);
   const long steps = std::lround(1.5 / base.physics.dt_s);
   std::set<double> rotations;
   for (int i = 0; i < 4; ++i) {
