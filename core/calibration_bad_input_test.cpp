@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The bad-input catalogue for calibration.toml (issue 9): every malformed file is refused by
+// The bad-input catalogue for calibration.toml: every malformed file is refused by
 // read_calibration() with gs::Error naming the file, the line, the key and the reason.
 #include <gtest/gtest.h>
 

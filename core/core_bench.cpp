@@ -8,7 +8,7 @@
 // second of CPU time (Google Benchmark divides rates by CPU time; on a busy machine the wall time,
 // the "Time" column, is longer).
 //
-// BM_PackedPushBox2D checks the premise of the core issue's speed target ("Box2D alone steps a
+// BM_PackedPushBox2D checks the premise of the simulator's speed target ("Box2D alone steps a
 // packed 144-disc push on a hinged door, at 10/10 iterations, in about 0.15 ms") in plain Box2D
 // 2.4.1, with the push force as its argument:
 //   build/globalswarm-bench --benchmark_filter=PackedPush

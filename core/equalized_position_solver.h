@@ -3,14 +3,14 @@
 // Box2D 2.4.1 world. Part of the Box2D adapter: only physics.cpp includes this header.
 //
 // Why it exists. Both engines end a step by pushing overlapping bodies apart (Baumgarte
-// position correction, reference §2.1). Box2D 2.4.1 shares each correction by inverse mass, so a
+// position correction, the same constants in both). Box2D 2.4.1 shares each correction by inverse mass, so a
 // 4,000 kg object hardly moves when a 0.13 kg robot overlaps it. Box2dWeb 2.1a shares it with
 // "equalized" masses: every dynamic body counts as mass 1 (m * invMass) and inertia I / m
 // (m * invI), so the object moves as far as the robot. In the original's overdamped pushing every
 // robot re-enters the object by h^2 u / m (about 3 cm at u = 14 N) each step, so most of the
 // object's motion in the original comes from this correction and does not depend on its mass.
 // With 2.4.1's rule the objects move about 30 times more slowly at the original's density; with
-// this one they move as in the reference's re-runs of the original (§7), at that density.
+// this one they move as the original pages do when re-run under Box2dWeb 2.1a, at that density.
 //
 // How. Physics steps Box2D with no position iterations of its own, then calls
 // EqualizedPositionSolver::solve(): up to `iterations` Gauss-Seidel sweeps over the touching

@@ -81,10 +81,10 @@ TEST(PositionCorrection, EqualizedIsBitReproducible) {
   EXPECT_EQ(a.robot_shift.x, b.robot_shift.x);
 }
 
-// The door preset at the original's density of 100 kg/m^2 for 4 s (240 steps). Reference §7.2,
-// C = 5/8 L: 31.91 deg at 4 s in the original. Box2D's own correction leaves the 4,800 kg door
-// almost still at that density; the equalized one turns it about as far as the original did, and
-// the hinge holds.
+// The door preset at the original's density of 100 kg/m^2 for 4 s (240 steps). The original door
+// page re-run under its own engine turns the door 31.91 deg in 4 s at C = 5/8 L. Box2D's own correction leaves the
+// 4,800 kg door almost still at that density; the equalized one turns it about as far as the original did, and the
+// hinge holds.
 double door_angle_after_4s_deg(PositionCorrection mode, double* hinge_error_m) {
   Scenario s = load_scenario("door");
   s.object.density_kg_m2 = 100.0;

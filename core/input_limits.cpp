@@ -27,10 +27,8 @@ std::string read_text_file(const std::string& path, std::size_t max_bytes) {
   }
   if (in.bad()) throw Error(path + ": read failed");
   if (text.size() > max_bytes)
-    throw Error(
-        fmt::format("{}: larger than the {} byte limit for this kind of file (see the README, \"Input "
-                    "limits\"); refused before reading it",
-                    path, max_bytes));
+    throw Error(fmt::format("{}: larger than the {} byte limit for this kind of file; refused before reading it", path,
+                            max_bytes));
   const auto nul = text.find('\0');
   if (nul != std::string::npos) {
     const long line = 1 + long(std::count(text.begin(), text.begin() + long(nul), '\n'));

@@ -31,8 +31,9 @@ void OutcomeTracker::observe(const TrajectoryRow& r) {
     g["final_error_deg"] = deg(err);
   } else if (type == ControllerType::translation) {
     if (r.object.x_m - first_.object.x_m >= 10.0)
-      max_abs_dtheta_after_advance_ = std::max(
-          max_abs_dtheta_after_advance_, std::abs(wrap_half_pi(r.object.theta_rad - sc_.controller.translation.goal_theta_rad)));
+      max_abs_dtheta_after_advance_ =
+          std::max(max_abs_dtheta_after_advance_,
+                   std::abs(wrap_half_pi(r.object.theta_rad - sc_.controller.translation.goal_theta_rad)));
   }
   if (type == ControllerType::line && r.has_line) {
     const auto& c = sc_.controller.line;

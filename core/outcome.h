@@ -13,7 +13,7 @@
 
 namespace gs {
 
-/// Tolerances for "reached" in summaries and tests (documented in the README).
+/// Tolerances for "reached" in summaries and tests.
 struct OutcomeTolerances {
   double pose_position_m = 1.5;     ///< pose: COM within this of the goal point
   double pose_angle_rad = 0.1745;   ///< pose: major axis within 10 deg of the goal angle

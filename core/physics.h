@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: MIT
-// gs::Physics: the thin adapter around Box2D 2.4.1. Nothing else in globalswarm includes
-// <box2d/box2d.h>, so a move to Box2D v3 (ids instead of pointers, sub-stepping) touches this
-// file, physics.cpp and equalized_position_solver.cpp (the original's position correction) only.
+// gs::Physics: the thin adapter around Box2D 2.4.1. Of the simulator, only physics.cpp and
+// equalized_position_solver.cpp (the original's position correction) include <box2d/box2d.h>, so
+// a move to Box2D v3 (ids instead of pointers, sub-stepping) touches those two files only. Two
+// programs beside them include it too, on purpose: core_bench.cpp, which measures Box2D alone as
+// the floor of the simulator's speed, and equalized_position_solver_cache_test.cpp, which drives
+// the solver on a plain Box2D world; neither is part of the library.
 //
 // It builds the bodies of a Scenario in the original's creation order (walls, object, pivot,
-// robots: reference §2.1; creation order is part of Box2D's determinism), steps them, and
-// answers what the statistics need: positions, velocities, which bodies touch, and the impulses
-// the robots' contacts delivered to the object in the last step.
+// robots, as the original pages' source order has it; creation order is part of Box2D's
+// determinism), steps them, and answers what the statistics need: positions, velocities, which
+// bodies touch, and the impulses the robots' contacts delivered to the object in the last step.
 #pragma once
 
 #include <memory>

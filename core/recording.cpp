@@ -112,8 +112,7 @@ Recording read_recording(const std::string& dir) {
                     fmt::format("duplicate id {} in the frame at t_s = {}", id, num(d.t_s)));
       if (frame_ids.size() > std::size_t(kMaxRobots))
         input_error(csv.path(), csv.line(), "id",
-                    fmt::format("more than {} robots in the frame at t_s = {} (the limit of robots in a scenario; "
-                                "README, \"Input limits\")",
+                    fmt::format("more than {} robots in the frame at t_s = {} (the limit of robots in a scenario)",
                                 kMaxRobots, num(d.t_s)));
       d.id = int(id);
       last_t = d.t_s;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The bad-input catalogue for recordings (issue 9): robots.csv, lights.csv, object.csv and
+// The bad-input catalogue for recordings: robots.csv, lights.csv, object.csv and
 // rig.toml, each malformed in every way of the catalogue, must be refused with gs::Error whose
 // message holds the file, the line, the field (column or key) and the reason.
 #include <fcntl.h>

@@ -82,8 +82,9 @@ TEST(Claims, DoorTurnsAtLeastTwiceAsFarAtFiveEighthsAndHalfAsAtTheTip) {
   const double half = door_rotation_deg(0.5, 10.0);
   EXPECT_GE(five_eighths, 2 * tip) << "C=5/8 L " << five_eighths << " deg, C=L " << tip << " deg";
   EXPECT_GE(half, 2 * tip) << "C=L/2 " << half << " deg, C=L " << tip << " deg";
-  // The reference's re-run of the original (§7.2, 9-run bands at 10 s): C = L 17.6-21.5 deg,
-  // C = 5/8 L 75.8-79.2 deg, C = L/2 89.8-90.7 deg. Ours must be of the same size.
+  // The original door page re-run under its own engine, 9 runs with C perturbed by 1e-12 m, gives
+  // at 10 s: C = L 17.6-21.5 deg, C = 5/8 L 75.8-79.2 deg, C = L/2 89.8-90.7 deg. Ours must be of
+  // the same size.
   EXPECT_GT(tip, 5.0);
   EXPECT_LT(tip, 40.0);
   EXPECT_GT(five_eighths, 55.0);

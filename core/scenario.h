@@ -244,13 +244,13 @@ struct PoseDef {
 
 /// [controller.pose-naive]: Alg. 1, naive pose control by pushes along the goal's axes.
 struct PoseNaiveDef {
-  double x_m = 40.0, y_m = 22.0, theta_rad = 1.0471975511965976;  ///< the goal pose (major-axis angle)
+  double x_m = 40.0, y_m = 22.0, theta_rad = 1.0471975511965976;       ///< the goal pose (major-axis angle)
   double T_x_m = 1.0, T_y_m = 1.0, T_theta_rad = 0.08726646259971647;  ///< Alg. 1's thresholds (5 deg)
-  double k_orient_m_per_rad = 10.0;  ///< eq. (6), the orient stage
-  double orient_clamp_m = 4.0;       ///< m; 0 = none
-  double k_tau_m_per_rad = 7.0;      ///< eq. (7), the translate stages
-  double k_tau_clamp_m = 0.0;        ///< m; 0 = none
-  double stop_radius_m = 0.0;        ///< force off with the COM within this (per axis) of the goal; 0 = never
+  double k_orient_m_per_rad = 10.0;                                    ///< eq. (6), the orient stage
+  double orient_clamp_m = 4.0;                                         ///< m; 0 = none
+  double k_tau_m_per_rad = 7.0;                                        ///< eq. (7), the translate stages
+  double k_tau_clamp_m = 0.0;                                          ///< m; 0 = none
+  double stop_radius_m = 0.0;  ///< force off with the COM within this (per axis) of the goal; 0 = never
 };
 
 /// The controller: the task law of `type`, which reads only its own settings, then PD control of
@@ -290,8 +290,8 @@ struct Scenario {
 };
 
 /// A setting that was read but is written in an older form, or that this scenario does not read
-/// (see docs/scenarios.md, "Warnings"). Loading goes on; the CLI prints each one as a line
-/// "globalswarm: warning: FILE:LINE: field 'KEY': MESSAGE" on stderr.
+/// (docs/scenarios.md, "What a scenario reads, and the warnings"). Loading goes on; the CLI
+/// prints each one as a line "globalswarm: warning: FILE:LINE: field 'KEY': MESSAGE" on stderr.
 ///
 /// Why it exists: files written before the controller settings had a table per type (every run
 /// folder's scenario.toml, old figure overrides and sweep files) must keep loading, with a word on

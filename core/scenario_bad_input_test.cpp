@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The bad-input catalogue for scenario TOML (issue 9): every malformed input below must be
+// The bad-input catalogue for scenario TOML: every malformed input below must be
 // refused with gs::Error whose message holds the file name, the line, the field and the reason.
 // A second table holds the bounds that keep Box2D in its working range.
 #include <gtest/gtest.h>
@@ -34,7 +34,9 @@ TEST(ScenarioBadInput, Catalogue) {
       {"truncated_in_string", "[scenario]\nname = \"do", {"@:2: field 'scenario.name': ", "string"}},
       {"truncated_after_equals", "[robots]\ncount = 12\nradius_m =", {"@:3: field 'robots.radius_m': "}},
       {"truncated_in_header", "[robots]\ncount = 12\n[contr", {"@:3: field 'contr': "}},
-      {"truncated_in_array", "[controller.orientation]\ntargets_rad = [1.0, 2.", {"@:2: field 'controller.orientation.targets_rad': "}},
+      {"truncated_in_array",
+       "[controller.orientation]\ntargets_rad = [1.0, 2.",
+       {"@:2: field 'controller.orientation.targets_rad': "}},
       {"truncated_before_equals", "[robots]\ncount = 12\nradius_m", {"@:3: field 'robots.radius_m': "}},
       // syntax errors name the key on the line, the key whose multi-line value the line
       // continues, or the table the line belongs to
@@ -73,7 +75,9 @@ TEST(ScenarioBadInput, Catalogue) {
       {"radius_nan", "[robots]\nradius_m = nan\n", {"@:2:", "robots.radius_m", "must be finite"}},
       {"dt_inf", "[physics]\ndt_s = inf\n", {"@:2:", "physics.dt_s", "must be finite"}},
       {"length_minus_inf", "[object]\nlength_m = -inf\n", {"@:2:", "object.length_m", "must be finite"}},
-      {"target_nan", "[controller.orientation]\ntargets_rad = [1.0, nan]\n", {"@:2:", "controller.orientation.targets_rad", "must be finite"}},
+      {"target_nan",
+       "[controller.orientation]\ntargets_rad = [1.0, nan]\n",
+       {"@:2:", "controller.orientation.targets_rad", "must be finite"}},
       {"gain_nan", "[controller]\nkp_N_per_m = -nan\n", {"@:2:", "controller.kp_N_per_m", "must be finite"}},
       // negative sizes
       {"radius_negative",

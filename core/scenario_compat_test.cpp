@@ -174,8 +174,9 @@ TEST(FlatKeys, OldAndNewKeyInOneFileAreRefused) {
   }
   // An old key in the file and the new one in --set: the override wins, as for any key.
   ScenarioWarnings w;
-  EXPECT_EQ(load_scenario_text("[controller]\nC = 0.5\n", "old.toml", {"controller.torque.C=0.7"}, &w).controller.torque.C,
-            0.7);
+  EXPECT_EQ(
+      load_scenario_text("[controller]\nC = 0.5\n", "old.toml", {"controller.torque.C=0.7"}, &w).controller.torque.C,
+      0.7);
 }
 
 TEST(FlatKeys, ErrorsNameTheOldKeyAsWritten) {

@@ -34,9 +34,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 const std::map<std::string, std::string>& range_reasons() {
   static const std::map<std::string, std::string> m = {
       {"robots.count",
-       fmt::format("a scenario needs at least one robot, and at most {} (README, \"Input limits\": Box2D keeps "
-                   "every body and contact in memory and a larger swarm does not finish in useful time); refused "
-                   "before anything is allocated",
+       fmt::format("a scenario needs at least one robot, and at most {} (core/input_limits.h: Box2D keeps every "
+                   "body and contact in memory and a larger swarm does not finish in useful time); refused before "
+                   "anything is allocated",
                    kMaxRobots)},
       {"robots.radius_m",
        "Box2D (1 m = 1 unit here) resolves moving bodies of 0.01 to 10 units: smaller discs are below its "
@@ -330,8 +330,7 @@ void visit_fields(V& v, Scenario& s) {
   v.num("y_m", ps.y_m, "m", -kInf, kInf);
   v.num("theta_rad", ps.theta_rad, "rad, goal major-axis angle", -100.0, 100.0);
   v.num("C_m", ps.C_m, "m, switch to the final line when d < C (C < 1)", 0.0, 1e6);
-  v.num("orient_enter_rad", ps.orient_enter_rad, "rad, turn in place above this axis error", 0.0,
-        1.5707963267948966);
+  v.num("orient_enter_rad", ps.orient_enter_rad, "rad, turn in place above this axis error", 0.0, 1.5707963267948966);
   v.num("orient_exit_rad", ps.orient_exit_rad, "rad, stop turning below this axis error", 0.0, 1.5707963267948966);
   v.num("k_orient_m_per_rad", ps.k_orient_m_per_rad, "m/rad, eq. (6) (turning in place)", 0.0, 1e6);
   v.num("orient_clamp_m", ps.orient_clamp_m, "m, 0 = none", 0.0, 1e6);
@@ -800,7 +799,8 @@ void validate(const Scenario& s, const std::string& source, const Origins& origi
   for (double m : s.kilobot.program_masks)
     if (m != std::floor(m) || m < 0 || m > 255)
       bad("kilobot.program_masks", fmt::format("{} is not a light mask (an integer 0..255)", m));
-  if (s.run.duration_s / s.physics.dt_s > 1e9)
+  static_assert(kMaxSteps == 1e9, "the message below states the limit");
+  if (s.run.duration_s / s.physics.dt_s > kMaxSteps)
     bad("run.duration_s",
         fmt::format("{} s at {} s per step is more than 1e9 steps", s.run.duration_s, s.physics.dt_s));
 }
@@ -817,8 +817,8 @@ std::vector<ScenarioWarning> warnings_of(const Scenario& s, const Origins& origi
   Usage u;
   visit_fields(u, const_cast<Scenario&>(s));
   struct Input {
-    std::vector<ScenarioWarning> lines;                   // one per key
-    std::vector<std::pair<long, std::string>> unread;     // (line, key as written)
+    std::vector<ScenarioWarning> lines;                // one per key
+    std::vector<std::pair<long, std::string>> unread;  // (line, key as written)
     bool old_keys = false;
   };
   std::map<std::string, Input> by_source;
@@ -880,9 +880,9 @@ std::vector<ScenarioWarning> warnings_of(const Scenario& s, const Origins& origi
     std::string list;
     for (std::size_t i = 0; i < keys.size() && i < kListed; ++i) list += (i ? ", " : "") + keys[i].second;
     if (keys.size() > kListed) list += fmt::format(" and {} more", keys.size() - kListed);
-    w.push_back({src, 0, "",
-                 fmt::format("{} settings not read by this scenario ({}), ignored: {}{}", keys.size(), context, list,
-                             hint)});
+    w.push_back(
+        {src, 0, "",
+         fmt::format("{} settings not read by this scenario ({}), ignored: {}{}", keys.size(), context, list, hint)});
   }
   return w;
 }

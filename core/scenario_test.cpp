@@ -44,15 +44,14 @@ TEST(Scenario, ErrorsNameFileLineAndKey) {
 }
 
 TEST(Scenario, SetOverridesAreCheckedLikeTheFile) {
-  Scenario s =
-      load_scenario("door", {"controller.torque.C=1.0", "robots.count=120", "controller.torque.law=original"});
+  Scenario s = load_scenario("door", {"controller.torque.C=1.0", "robots.count=120", "controller.torque.law=original"});
   EXPECT_DOUBLE_EQ(s.controller.torque.C, 1.0);
   EXPECT_EQ(s.robots.count, 120);
   EXPECT_EQ(s.controller.torque.law, TorqueLaw::original);
-  expect_error("", {"--set controller.torque.Cx=1", "controller.torque.Cx", "unknown key"},
-               {"controller.torque.Cx=1"});
-  expect_error("", {"--set controller.torque.law=sideways", "controller.torque.law", "unknown value \"sideways\"",
-                    "\"paper\", \"original\""},
+  expect_error("", {"--set controller.torque.Cx=1", "controller.torque.Cx", "unknown key"}, {"controller.torque.Cx=1"});
+  expect_error("",
+               {"--set controller.torque.law=sideways", "controller.torque.law", "unknown value \"sideways\"",
+                "\"paper\", \"original\""},
                {"controller.torque.law=sideways"});
   expect_error("", {"--set robots.count=x"}, {"robots.count=x"});
   expect_error("", {"expected KEY=VALUE"}, {"robots.count"});
@@ -176,8 +175,8 @@ TEST(Scenario, SettingsTheScenarioDoesNotReadAreWarned) {
             std::vector<std::string>{"--set controller.pose.x_m=3: field 'controller.pose.x_m': not read by this "
                                      "scenario (controller.type = \"torque\", physics.input = \"force\"), ignored"});
   // What the scenario reads warns nothing, whichever input set it.
-  EXPECT_TRUE(warnings("[controller]\ntype = \"pose\"\n[controller.pose]\nx_m = 3.0\n", {"controller.pose.y_m=4"})
-                  .empty());
+  EXPECT_TRUE(
+      warnings("[controller]\ntype = \"pose\"\n[controller.pose]\nx_m = 3.0\n", {"controller.pose.y_m=4"}).empty());
 }
 
 TEST(Scenario, WarningsGoToStderrWithoutASink) {
@@ -199,9 +198,8 @@ TEST(Scenario, LawsAreCheckedWhenTheFileLoads) {
 }
 
 TEST(Scenario, PosePrevIsRefusedWithWhatToUseInstead) {
-  expect_error("[controller]\ntype = \"pose-prev\"\n",
-               {"bad.toml:2:", "controller.type", "\"pose-prev\" was removed", "type = \"pose\" (Alg. 2",
-                "\"orientation\" with targets_rad"});
+  expect_error("[controller]\ntype = \"pose-prev\"\n", {"bad.toml:2:", "controller.type", "\"pose-prev\" was removed",
+                                                        "type = \"pose\" (Alg. 2", "\"orientation\" with targets_rad"});
   expect_error("", {"--set controller.type=pose-prev", "was removed"}, {"controller.type=pose-prev"});
 }
 
@@ -213,8 +211,8 @@ TEST(Scenario, GoalPoseOfThePoseControllersOnly) {
   s.controller.type = ControllerType::pose_naive;
   s.controller.pose_naive.y_m = 7.0;
   EXPECT_EQ(goal_pose(s.controller)->y_m, 7.0);
-  for (auto t : {ControllerType::mean, ControllerType::torque, ControllerType::orientation,
-                 ControllerType::translation, ControllerType::line}) {
+  for (auto t : {ControllerType::mean, ControllerType::torque, ControllerType::orientation, ControllerType::translation,
+                 ControllerType::line}) {
     s.controller.type = t;
     EXPECT_FALSE(goal_pose(s.controller)) << to_string(t);
   }

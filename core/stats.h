@@ -13,7 +13,7 @@
 
 namespace gs {
 
-/// Population statistics (divide by N), as the original simulations used (reference §3.6).
+/// Population statistics (divide by N), as the original simulations used.
 struct SwarmStats {
   Vec2 mean_m;
   double var_x_m2 = 0.0, var_y_m2 = 0.0, cov_xy_m2 = 0.0;

@@ -13,24 +13,24 @@ namespace {
 
 TEST(TomlFieldAt, KeysHeadersAndContinuations) {
   const std::string t =
-      "# comment\n"                // 1
-      "top = 1\n"                  // 2
-      "[robots]\n"                 // 3
-      "count = 12\n"               // 4
-      "  \"radius m\" = 0.2\n"     // 5
-      "grid . x0_m = 2\n"          // 6
-      "\n"                         // 7
+      "# comment\n"                            // 1
+      "top = 1\n"                              // 2
+      "[robots]\n"                             // 3
+      "count = 12\n"                           // 4
+      "  \"radius m\" = 0.2\n"                 // 5
+      "grid . x0_m = 2\n"                      // 6
+      "\n"                                     // 7
       "[controller.orientation]  # eq. (6)\n"  // 8
-      "targets_rad = [\n"          // 9
-      "  1.0, # ]\n"               // 10
-      "  \"]\", 2.0,\n"            // 11
-      "]\n"                        // 12
-      "after = { a = [1,\n"        // 13
-      "  2] }\n"                   // 14
-      "text = '''\n"               // 15
-      "[not.a.header]\n"           // 16
-      "'''\n"                      // 17
-      "junk line here\n";          // 18
+      "targets_rad = [\n"                      // 9
+      "  1.0, # ]\n"                           // 10
+      "  \"]\", 2.0,\n"                        // 11
+      "]\n"                                    // 12
+      "after = { a = [1,\n"                    // 13
+      "  2] }\n"                               // 14
+      "text = '''\n"                           // 15
+      "[not.a.header]\n"                       // 16
+      "'''\n"                                  // 17
+      "junk line here\n";                      // 18
   EXPECT_EQ(toml_field_at(t, 1), "");
   EXPECT_EQ(toml_field_at(t, 2), "top");
   EXPECT_EQ(toml_field_at(t, 3), "robots");

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // gs::World: the mutable state of one simulation (MuJoCo's mjData), stepped from a Scenario.
 //
-// One call of step() does what one frame of the original simulations did (reference §3.4):
+// One call of step() does what one frame of the original simulations did, in their order:
 //   1. step the physics once (forces applied at the end of the previous step act now);
 //   2. measure: swarm statistics from the post-step positions and velocities, the object pose,
 //      the contact set rho_i (eq. 2) and the torque the robots' contacts delivered;

@@ -86,7 +86,8 @@ enabled = false
   EXPECT_NEAR(w.command().u_N.x, 120.0, 1e-9);
   EXPECT_NEAR(w.command().u_N.y, 0.0, 1e-9);
   w.step();
-  // A free robot starting at rest under u moves h^2 u / (m (1 + h c)) in one step (reference §2.2).
+  // A free robot starting at rest under u moves h^2 u / (m (1 + h c)) in one step: Box2D 2.4's
+  // damping v / (1 + h c) after the force's h u / m, then one step at that velocity.
   const double h = 1.0 / 60, m = 0.2 * 0.2 * std::numbers::pi, c = s.physics.robot_damping_per_s;
   const double dx = h * h * 120.0 / (m * (1 + h * c));
   for (int i = 0; i < 3; ++i) {

@@ -104,7 +104,8 @@ TEST(FigureBadInput, Catalogue) {
        {"@:7:", "field 'run[1].seed_count'", "[1, 10000]"}},
       {"sweep_values_times_seeds",
        kFig +
-           "[[sweep]]\nid = \"s\"\nscenario = \"door\"\nparameter = \"controller.torque.C\"\nseed_count = 10000\nvalues = " +
+           "[[sweep]]\nid = \"s\"\nscenario = \"door\"\nparameter = \"controller.torque.C\"\nseed_count = "
+           "10000\nvalues = " +
            values(20) + "\n[[panel]]\n  [[panel.series]]\n  sweep = \"s\"\n  y = \"tilt_deg\"\n",
        {"@:9:", "field 'sweep[1].values'", "20 values x 10000 seeds", "100000 simulations"}},
       {"runs_times_seeds",

@@ -114,8 +114,9 @@ TEST(FigureSpec, ErrorsNameFileLineAndKey) {
             "fig.toml:30: field 'panel[1].series[1].width': must be a number");
   EXPECT_EQ(error_of(replaced(kGood, "legend = \"upper-left\"", "legend = \"top\"")).substr(0, 41),
             "fig.toml:22: field 'panel[1].legend': leg");
-  EXPECT_EQ(error_of(replaced(kGood, "overrides = [\"controller.torque.C=0.5\"]", "overrides = [\"controller.torque.C\"]")),
-            "fig.toml:9: field 'run[1].overrides': 'controller.torque.C' is not key=value");
+  EXPECT_EQ(
+      error_of(replaced(kGood, "overrides = [\"controller.torque.C=0.5\"]", "overrides = [\"controller.torque.C\"]")),
+      "fig.toml:9: field 'run[1].overrides': 'controller.torque.C' is not key=value");
   EXPECT_EQ(error_of(replaced(kGood, "name = \"door\"", "name = \"a/b\"")),
             "fig.toml:3: field 'figure.name': must be a non-empty file name without '/', '\\' or spaces");
 }

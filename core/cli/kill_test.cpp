@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Interrupted work (issue 9): `globalswarm run`, `sweep` and `report --quick`, killed with
+// Interrupted work: `globalswarm run`, `sweep` and `report --quick`, killed with
 // SIGKILL at several moments, never leave a half-written file under its final name, and the
 // next command into the same folder succeeds with complete outputs.
 //
@@ -192,7 +192,7 @@ int expect_no_half_written(const std::string& dir, const std::string& when) {
   return checked;
 }
 
-// Kill moments: the fixed ones of the issue plus seeded random ones within the full run time.
+// Kill moments: three fixed ones (50, 200 and 800 ms) plus seeded random ones within the full run time.
 std::vector<int> kill_moments_ms(double full_s, unsigned seed, int random_count) {
   std::vector<int> ms = {50, 200, 800};
   std::mt19937 g(seed);

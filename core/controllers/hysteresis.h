@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Hysteresis variance control ("regather", reference §3.7, after the paper's ref. [1]):
+// Hysteresis variance control ("regather", as the original simulations did it, after the paper's
+// ref. [1]):
 // enter when either variance exceeds var_max or on the task's extra trigger; leave when both
 // variances are below var_min. While regathering, the swarm's goal is a corner of the workspace:
 // the walls squeeze the swarm together there.

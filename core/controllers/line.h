@@ -9,7 +9,7 @@
 // With K_p > 0 this places the goal on the far side of O from the line; see the report's list of
 // discrepancies for how it behaves in simulation.
 //
-// line_goal_original() is the law the original simulation used for Fig. 5 (reference §4.4), in
+// line_goal_original() is the law the original simulation used for Fig. 5 (its Linear page), in
 // the y-up frame: both terms projected on the long axis e = (cos O_theta, sin O_theta), |dtheta|
 // in x and dtheta in y, K_p = 0.3, K_o = 10, and a clamp of 6.667 m with a signed, x-only test.
 #pragma once
@@ -35,7 +35,7 @@ double perpendicular_angle(const Line& l, double near_rad);
 /// Eq. (9) as printed.
 Vec2 line_goal_paper(Pose object, const Line& l, double goal_theta_rad, double k_p, double k_tau_m_per_rad);
 
-/// The original simulation's law (reference §4.4, y-up form).
+/// The original simulation's law behind Fig. 5, in the y-up frame.
 Vec2 line_goal_original(Pose object, const Line& l, double goal_theta_rad, double k_p, double k_o_m_per_rad,
                         double clamp_m);
 

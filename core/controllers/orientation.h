@@ -12,7 +12,7 @@
 // because there the swarm meets the object from wherever the last push left it.
 //
 // orientation_goal_fixed_point() is the bang-bang law that produced the data of Fig. 3
-// (reference §4.2): goal = O + s (-a cos O_theta, -b sin O_theta), s = sign(goal_theta - pi/2),
+// (the original torqueCont3 page): goal = O + s (-a cos O_theta, -b sin O_theta), s = sign(goal_theta - pi/2),
 // a = 6 m, b = 4 m; it uses no gain and no angle error.
 #pragma once
 

@@ -2,7 +2,7 @@
 // PD control of the swarm mean, eq. (4) of the paper:
 //   u = K_p (goal - mean) + K_d (0 - mean_velocity)
 // The result is the force (N) applied to EVERY robot: no saturation, no scaling by the robot
-// count (reference §3.5). Original gains: K_p = 12 N/m, K_d = 0.5 N s/m.
+// count, as in the original simulations, whose gains were K_p = 12 N/m, K_d = 0.5 N s/m.
 #pragma once
 
 #include "core/geometry.h"

@@ -23,10 +23,10 @@ GoalFrame alg1_goal_frame(const PoseNaiveDef& c, Pose o) {
 
 Mode alg1_next_stage(Mode stage, bool theta_ok, bool x_ok, bool y_ok) {
   for (int k = 0; k < 4; ++k) {
-    if (stage == Mode::orient && theta_ok) stage = Mode::translate_x;                      // line 3 ends
-    else if (stage == Mode::translate_x && x_ok) stage = Mode::translate_y;                // line 6 ends
+    if (stage == Mode::orient && theta_ok) stage = Mode::translate_x;                                   // line 3 ends
+    else if (stage == Mode::translate_x && x_ok) stage = Mode::translate_y;                             // line 6 ends
     else if (stage == Mode::translate_y && y_ok) stage = theta_ok && x_ok ? Mode::done : Mode::orient;  // 9, 2
-    else if (stage == Mode::done && !(theta_ok && x_ok && y_ok)) stage = Mode::orient;     // line 2 again
+    else if (stage == Mode::done && !(theta_ok && x_ok && y_ok)) stage = Mode::orient;                  // line 2 again
     else break;
   }
   return stage;
@@ -44,14 +44,13 @@ Command alg1_naive_pose(const PoseNaiveDef& c, const Measurement& m, ControllerS
   Command cmd;
   cmd.mode = st.mode;
   cmd.target_theta_rad = o.theta_rad - f.theta_rad;  // goal_theta, the representative nearest the object's axis
-  if (st.mode == Mode::orient) {  // line 4
+  if (st.mode == Mode::orient) {                     // line 4
     cmd.goal_m = orientation_goal(o, cmd.target_theta_rad, c.k_orient_m_per_rad, c.orient_clamp_m);
   } else if (st.mode == Mode::translate_x || st.mode == Mode::translate_y) {  // lines 7 and 10
     const Vec2 axis = st.mode == Mode::translate_x ? f.ex : f.ey;
     const double e = st.mode == Mode::translate_x ? f.x_m : f.y_m;
     const Vec2 d = (e > 0 ? -1.0 : 1.0) * axis;  // push toward the goal
-    cmd.goal_m =
-        translation_goal(o, cmd.target_theta_rad, c.k_tau_m_per_rad, std::atan2(d.y, d.x), c.k_tau_clamp_m);
+    cmd.goal_m = translation_goal(o, cmd.target_theta_rad, c.k_tau_m_per_rad, std::atan2(d.y, d.x), c.k_tau_clamp_m);
   } else {
     cmd.goal_m = m.swarm.mean_m;
     cmd.force_on = false;
@@ -91,8 +90,8 @@ Vec2 alg2_regather_corner(double W, double H, Vec2 O, Vec2 push_dir) {
 Command alg2_pose(const PoseDef& c, const Measurement& m, ControllerState& st) {
   const Pose o = m.object;
   const Vec2 G{c.x_m, c.y_m}, O = o.position();
-  const Line final_line = alg2_final_line(c);     // lines 1-3
-  const Vec2 P = nearest_point(final_line, O);    // lines 5-6
+  const Line final_line = alg2_final_line(c);              // lines 1-3
+  const Vec2 P = nearest_point(final_line, O);             // lines 5-6
   if (st.phase == 0 && norm(P - O) < c.C_m) st.phase = 1;  // lines 12-13
   // Line 11 on the auxiliary line toward P, or line 14 on the final line toward G.
   const Line l = st.phase == 0 ? alg2_auxiliary_line(c, P) : final_line;  // lines 7-10

@@ -44,9 +44,9 @@ namespace gs {
 /// Line 1: the object's pose in the goal frame (x along the goal's major axis, y across it) and
 /// its axis error wrapped to (-pi/2, pi/2] (a major axis has no direction).
 struct GoalFrame {
-  Vec2 ex, ey;        ///< the frame's axes in the world
-  double x_m = 0.0;   ///< O_x in the frame
-  double y_m = 0.0;   ///< O_y
+  Vec2 ex, ey;             ///< the frame's axes in the world
+  double x_m = 0.0;        ///< O_x in the frame
+  double y_m = 0.0;        ///< O_y
   double theta_rad = 0.0;  ///< O_theta in the frame
 };
 GoalFrame alg1_goal_frame(const PoseNaiveDef& c, Pose object);

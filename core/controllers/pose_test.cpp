@@ -181,7 +181,7 @@ TEST(Alg2, Lines7To10AuxiliaryLineThroughPAcrossTheFinalOne) {
   const Vec2 P = nearest_point(alg2_final_line(c), {10, 22});  // lines 5-6, eq. (8)
   const Line aux = alg2_auxiliary_line(c, P);
   EXPECT_NEAR(aux.a * P.x + aux.b * P.y + aux.c, 0.0, 1e-12);  // through P
-  EXPECT_NEAR(std::atan2(aux.b, aux.a), rad(150), 1e-12);       // normal angle theta_t = goal + 90 deg
+  EXPECT_NEAR(std::atan2(aux.b, aux.a), rad(150), 1e-12);      // normal angle theta_t = goal + 90 deg
   const Line fin = alg2_final_line(c);
   EXPECT_NEAR(aux.a * fin.a + aux.b * fin.b, 0.0, 1e-15);  // the two lines cross at right angles
   // O lies on the auxiliary line (P is O's foot on the final line), so line 11 pushes O along it.
@@ -202,7 +202,7 @@ TEST(Alg2, Line11PushesTowardPWithTheAxisAcrossTheAuxiliaryLine) {
   ASSERT_TRUE(cmd.has_line);
   EXPECT_NEAR(cmd.line.a * 0 + cmd.line.b * 25 + cmd.line.c, 0.0, 1e-9);  // y = 25
   EXPECT_NEAR(cmd.push_dir.x, 1.0, 1e-12);                                // toward P
-  const Vec2 g = translation_goal(m.object, pi / 2, 7.0, 0.0, 4.0);        // eq. (7) toward +x
+  const Vec2 g = translation_goal(m.object, pi / 2, 7.0, 0.0, 4.0);       // eq. (7) toward +x
   EXPECT_NEAR(cmd.goal_m.x, g.x, 1e-12);
   EXPECT_NEAR(cmd.goal_m.y, g.y, 1e-12);
   EXPECT_NEAR(cmd.goal_m.y, 25 + 7 * rad(2), 1e-12);
@@ -230,7 +230,7 @@ TEST(Alg2, Line14FollowsTheFinalLineTowardG) {
   Command cmd = alg2_pose(c, m, st);
   EXPECT_EQ(cmd.mode, Mode::follow);
   EXPECT_NEAR(cmd.target_theta_rad, 0.0, 1e-12);  // the axis along the final line's normal
-  EXPECT_NEAR(cmd.push_dir.x, 0.0, 1e-12);         // from (40, 30) to G = (40, 22): down
+  EXPECT_NEAR(cmd.push_dir.x, 0.0, 1e-12);        // from (40, 30) to G = (40, 22): down
   EXPECT_NEAR(cmd.push_dir.y, -1.0, 1e-12);
   const Vec2 g = translation_goal(m.object, 0.0, 7.0, -pi / 2, 0.0);
   EXPECT_NEAR(cmd.goal_m.x, g.x, 1e-12);

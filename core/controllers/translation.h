@@ -8,7 +8,8 @@
 //
 // Sign: with counter-clockwise angles the error must be O_theta - goal_theta (a push on the
 // +perp side turns the object clockwise). The paper's dtheta = goal_theta - O_theta is right in
-// its clockwise screen angles and destabilising in ours (reference §4.3, discrepancy 6).
+// its clockwise screen angles (the original Fig. 4 page used O_theta - goal_theta in those) and
+// destabilising in ours; see the report's list of discrepancies.
 // The axis error is wrapped to (-pi/2, pi/2]: a major axis has no direction.
 #pragma once
 

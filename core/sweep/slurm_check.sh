@@ -1,7 +1,7 @@
 #!/bin/bash
 # SPDX-License-Identifier: MIT
 # Manual check (not in ctest: daemons in CI are too fragile) that a Slurm allocation can run
-# `globalswarm sweep` as it is (issue 8). It sets up a throwaway one-node Slurm cluster in a
+# `globalswarm sweep` as it is. It sets up a throwaway one-node Slurm cluster in a
 # temporary directory (munged, slurmctld and slurmd as root, private ports and sockets, nothing
 # in /etc), runs the small test sweep through Slurm, compares runs.csv and aggregate.csv byte
 # for byte with a local `--jobs 1` run, checks that launches which would run the sweep once per
@@ -177,7 +177,8 @@ rc=$?
 cat "$W/out/sbatch_mpirun.job.log" >>"$W/out/sbatch_mpirun.log" 2>/dev/null
 same_as_local sbatch_mpirun $rc
 
-# mpi-notes §7: without PMIx every task would be a 1-rank job running the whole sweep.
+# Without PMIx (or PMI) the tasks cannot find each other: each would be a 1-rank job running the
+# whole sweep, so the command must refuse it.
 launch srun_mpi_none srun --mpi=none -O -n 3 "$bin" sweep "$sweep" --out "$W/out/srun_mpi_none"
 refused srun_mpi_none $? 2 "launch with \`srun --mpi=pmix\`" 3
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The bad-input catalogue for sweep files (issue 9): every malformed file is refused by
+// The bad-input catalogue for sweep files: every malformed file is refused by
 // load_sweep_file() with gs::Error naming the file, the line, the key and the reason.
 #include <gtest/gtest.h>
 
@@ -32,7 +32,8 @@ void load(const std::string& path) { load_sweep_file(path); }
 // k parameters of n integer values each (start/stop/step), so the point count is n^k.
 std::string many_parameters(int k, long n) {
   std::string s = "[sweep]\nscenario = \"door\"\n";
-  const char* keys[] = {"controller.kp_N_per_m", "controller.kd_N_s_per_m", "controller.torque.C", "noise.brownian_force_N"};
+  const char* keys[] = {"controller.kp_N_per_m", "controller.kd_N_s_per_m", "controller.torque.C",
+                        "noise.brownian_force_N"};
   for (int i = 0; i < k; ++i)
     s += std::string("[[parameter]]\nkey = \"") + keys[i] + "\"\nstart = 1\nstop = " + std::to_string(n) +
          "\nstep = 1\n";
@@ -40,10 +41,10 @@ std::string many_parameters(int k, long n) {
 }
 
 TEST(SweepBadInput, Catalogue) {
-  ASSERT_EQ(
-      load_sweep_file(write("good", kHead + "[[parameter]]\nkey = \"controller.torque.C\"\nvalues = [0.5, 1.0]\n" + kOut))
-          .runs(),
-      4u);
+  ASSERT_EQ(load_sweep_file(
+                write("good", kHead + "[[parameter]]\nkey = \"controller.torque.C\"\nvalues = [0.5, 1.0]\n" + kOut))
+                .runs(),
+            4u);
   const std::vector<test::BadInput> cases = {
       // truncated
       {"truncated_string", "[sweep]\nscenario = \"do", {"@:2: field 'sweep.scenario': "}},
@@ -96,7 +97,8 @@ TEST(SweepBadInput, Catalogue) {
        {"@:6:", "field 'parameter[0].values'", "is empty"}},
       // run counts: 10^7 seeds x 20 values, and a product that wraps 64 bits (65536^4 = 2^64)
       {"seeds_1e7_times_20",
-       "[sweep]\nscenario = \"door\"\nseeds = 10000000\n[[parameter]]\nkey = \"controller.torque.C\"\nstart = 0.0\nstop = "
+       "[sweep]\nscenario = \"door\"\nseeds = 10000000\n[[parameter]]\nkey = \"controller.torque.C\"\nstart = "
+       "0.0\nstop = "
        "1.9\nstep = 0.1\n" +
            kOut,
        {"@:1:", "field 'parameter'", "more than 100000000 runs"}},
@@ -111,7 +113,8 @@ TEST(SweepBadInput, Catalogue) {
       // duplicates
       {"key_twice",
        kHead +
-           "[[parameter]]\nkey = \"controller.torque.C\"\nvalues = [1]\n[[parameter]]\nkey = \"controller.torque.C\"\nvalues = "
+           "[[parameter]]\nkey = \"controller.torque.C\"\nvalues = [1]\n[[parameter]]\nkey = "
+           "\"controller.torque.C\"\nvalues = "
            "[2]\n" +
            kOut,
        {"@:7:", "field 'parameter[1].key'", "varied twice"}},

@@ -68,8 +68,9 @@ TEST(SweepCli, SameRunsCsvWithOneAndTwoJobs) {
   const std::string csv = gs::read_file((a / "runs.csv").string());
   EXPECT_EQ(csv, gs::read_file((b / "runs.csv").string()));
   EXPECT_EQ(gs::read_file((a / "aggregate.csv").string()), gs::read_file((b / "aggregate.csv").string()));
-  EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "run,controller.torque.C,seed,status,error,outcome.rotation_deg,final_object.theta_rad,outcome.max_rotation_deg");
+  EXPECT_EQ(
+      csv.substr(0, csv.find('\n')),
+      "run,controller.torque.C,seed,status,error,outcome.rotation_deg,final_object.theta_rad,outcome.max_rotation_deg");
   EXPECT_EQ(count_lines(csv), 7);
   // Real outcomes: the door turned (clockwise, positive rotation_deg) in every run, by different
   // amounts for different seeds (Brownian noise).
@@ -261,7 +262,8 @@ TEST(SweepCli, MalformedSweepFilesGiveTheirMessages) {
        "bad3.toml:2: field 'sweep.scenario': 'dor': unknown scenario"},
       {"[sweep]\nscenario = 'door'\noverrides = ['physics.dt_s=abc']\n[outputs]\nsummary = ['steps']\n",
        "bad4.toml:2: field 'sweep.scenario': 'door': "},
-      {"[sweep]\nscenario = 'door'\n[[parameter]]\nkey = 'controller.torque.C'\nvalues = []\n[outputs]\nsummary = ['steps']\n",
+      {"[sweep]\nscenario = 'door'\n[[parameter]]\nkey = 'controller.torque.C'\nvalues = []\n[outputs]\nsummary = "
+       "['steps']\n",
        "bad5.toml:5: field 'parameter[0].values': is empty"},
       {"[sweep]\nscenario = 'door'\n[outputs]\nsummary = ['steps']\n[aggregate]\nquantiles = [0.5, 1.5]\n",
        "bad6.toml:6: field 'aggregate.quantiles[1]': 1.5 is not a probability"},

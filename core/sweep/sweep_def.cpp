@@ -89,8 +89,6 @@ std::uint64_t fnv1a64(std::string_view s) {
 
 namespace {
 
-constexpr std::size_t kMaxRuns = 100'000'000;
-
 long line_of(const toml::node& n) { return static_cast<long>(n.source().begin.line); }
 
 struct Ctx {
@@ -211,7 +209,9 @@ ParameterDef parse_parameter(const Ctx& c, const toml::table& t, std::size_t k, 
   if (d == 0) c.fail(*step, pre + "step", "must not be 0");
   if ((b - a) * d < 0) c.fail(*step, pre + "step", fmt::format("goes away from stop ({} -> {} by {})", a, b, d));
   const double q = (b - a) / d;
-  if (q > 1e7) c.fail(*step, pre + "step", fmt::format("gives more than 1e7 values ({} -> {} by {})", a, b, d));
+  static_assert(kMaxSweepRangeValues == 1e7, "the message below states the limit");
+  if (q > kMaxSweepRangeValues)
+    c.fail(*step, pre + "step", fmt::format("gives more than 1e7 values ({} -> {} by {})", a, b, d));
   // Inclusive of stop, with a relative tolerance: 0.3 to 1.0 by 0.01 gives 71 values.
   const long n = static_cast<long>(std::floor(q + 1e-9)) + 1;
   const bool ints = start->is_integer() && stop->is_integer() && step->is_integer();
@@ -274,7 +274,9 @@ SweepDef parse_sweep(const std::string& text, const std::string& source) {
   if (seeds && seed_list) c.fail(*seed_list, "sweep.seed_list", "give either seeds (a count) or seed_list, not both");
   if (seeds) {
     long long n = c.integer(*seeds, "sweep.seeds");
-    if (n < 1 || n > 10'000'000) c.fail(*seeds, "sweep.seeds", fmt::format("{} runs per point: expected 1..1e7", n));
+    static_assert(kMaxSweepSeeds == 10'000'000, "the message below states the limit");
+    if (n < 1 || n > kMaxSweepSeeds)
+      c.fail(*seeds, "sweep.seeds", fmt::format("{} runs per point: expected 1..1e7", n));
     d.seeds = static_cast<int>(n);
   }
   if (seed_list) {
@@ -349,11 +351,11 @@ SweepDef parse_sweep(const std::string& text, const std::string& source) {
   else
     for (const auto& p : d.parameters) {
       const std::size_t n = p.values.size();
-      points = (n != 0 && points > kMaxRuns / n) ? kMaxRuns + 1 : points * n;
+      points = (n != 0 && points > kMaxSweepRuns / n) ? kMaxSweepRuns + 1 : points * n;
     }
   const std::size_t per = d.seeds_per_point();
-  if (points > kMaxRuns || (points > 0 && per > kMaxRuns / points))
-    c.fail(1, "parameter", fmt::format("more than {} runs", kMaxRuns));
+  if (points > kMaxSweepRuns || (points > 0 && per > kMaxSweepRuns / points))
+    c.fail(1, "parameter", fmt::format("more than {} runs", kMaxSweepRuns));
   return d;
 }
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The harness of the bad-input catalogues (issue 9): one table row per malformed input, the
+// The harness of the bad-input catalogues: one table row per malformed input, the
 // input written to a file, the real loader run on it, and the message checked.
 //
 // Why it exists: the catalogues of scenarios, sweeps, figures, recordings, calibrations and PNGs

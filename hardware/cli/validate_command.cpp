@@ -70,7 +70,8 @@ void setup(CLI::App& app) {
   cmd->add_option("--frame-flush", o.frame_flush_s, "Silence that completes a tracker frame, s (default 0.03)");
   cmd->add_option("--ready-wait", o.ready_wait_s, "Seconds to wait for the firmware's READY (default 3)");
   cmd->add_option("--camera-hz", o.camera_hz, "Nominal camera rate for rig.toml and gap counting (default 10)");
-  cmd->add_option("--set", args->sets, "Override a scenario field: KEY=VALUE, e.g. controller.torque.C=0.5 (repeatable)");
+  cmd->add_option("--set", args->sets,
+                  "Override a scenario field: KEY=VALUE, e.g. controller.torque.C=0.5 (repeatable)");
   cmd->add_flag("--verbose", o.verbose, "Print every line sent and received, timestamped, on stderr");
   cmd->callback([args] { run(*args); });
 }

@@ -77,8 +77,8 @@ LastCommand last_light_command(const std::string& rig_log) {
 TEST(Validate, FullRunOfRigDoorAgainstTheVirtualRigRotatesTheDoor) {
   TempDir d;
   const std::string rec_dir = d.path + "/rec";
-  Proc rig(
-      {"virtual-rig", "rig-door", "--duration", "90", "--speed", "30", "--set", "controller.torque.C=0.5", "--wait", "10"});
+  Proc rig({"virtual-rig", "rig-door", "--duration", "90", "--speed", "30", "--set", "controller.torque.C=0.5",
+            "--wait", "10"});
   ASSERT_TRUE(rig.wait_lines(2, 10)) << rig.output();
   const std::string port = after(rig.line(0), "serial ");
   const std::string tracker = after(rig.line(1), "tracker ");
@@ -115,15 +115,16 @@ TEST(Validate, RunsAgainstTheVirtualRigThroughAFifo) {
   TempDir d;
   const std::string fifo = d.path + "/camera.fifo";
   const std::string rec_dir = d.path + "/rec";
-  Proc rig({"virtual-rig", "rig-door", "--duration", "20", "--speed", "20", "--set", "controller.torque.C=0.5", "--wait", "10",
-            "--tracker-fifo", fifo});
+  Proc rig({"virtual-rig", "rig-door", "--duration", "20", "--speed", "20", "--set", "controller.torque.C=0.5",
+            "--wait", "10", "--tracker-fifo", fifo});
   ASSERT_TRUE(rig.wait_lines(2, 10)) << rig.output();
   const std::string port = after(rig.line(0), "serial ");
   ASSERT_FALSE(port.empty()) << rig.output();
   ASSERT_EQ(rig.line(1), "tracker " + fifo) << rig.output();
   EXPECT_TRUE(std::filesystem::is_fifo(fifo));
 
-  Proc v({"validate", "rig-door", "--port", port, "--tracker", fifo, "--out", rec_dir, "--set", "controller.torque.C=0.5"});
+  Proc v({"validate", "rig-door", "--port", port, "--tracker", fifo, "--out", rec_dir, "--set",
+          "controller.torque.C=0.5"});
   ASSERT_EQ(v.wait(30), 0) << v.output();
   EXPECT_EQ(rig.wait(10), 0) << rig.output();
   // The rig closed its end after 20 simulated seconds: the validate run ended with the stream.
