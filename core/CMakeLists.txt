@@ -19,6 +19,8 @@ add_library(gs_core STATIC
   progress.cpp
   cli/registry.cpp
   scenario_io.cpp
+  scenario_validate.cpp
+  scenario_warnings.cpp
   toml_parse.cpp
   ${GS_BUILTIN_CPP}
   kilobot.cpp

@@ -68,7 +68,9 @@ TEST(FlatKeys, RunFoldersReadAsTheScenarioThatWroteThem) {
       EXPECT_GT(w[i].line, 60) << w[i].text();
       EXPECT_EQ(w[i].field.rfind("controller.", 0), 0u) << w[i].text();
       EXPECT_NE(w[i].message.find("an old key, read as " + table), std::string::npos) << w[i].text();
-      if (i > 0) EXPECT_LT(w[i - 1].line, w[i].line) << "in file order";
+      if (i > 0) {
+        EXPECT_LT(w[i - 1].line, w[i].line) << "in file order";
+      }
     }
     EXPECT_EQ(w.back().line, 0);
     EXPECT_NE(w.back().message.find("settings not read by this scenario"), std::string::npos) << w.back().text();

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -22,10 +23,11 @@ struct Result {
   std::string out, err;
 };
 
-// Runs the binary with arguments through the shell (from the source root, where ctest runs).
+// Runs the binary with arguments through the shell (from the source root, where ctest runs);
+// stdout and stderr apart.
 Result run(const std::string& args) {
   fs::create_directories(kWork);
-  const fs::path err = kWork / "stderr.txt";
+  const fs::path err = kWork / ("stderr_" + std::to_string(getpid()) + ".txt");  // ctest runs tests in parallel
   Result r;
   const std::string cmd = kBin + " " + args + " 2>" + err.string();
   FILE* p = popen(cmd.c_str(), "r");
