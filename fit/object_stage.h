@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Internal to fit/: stage 2, the object's ground friction from the windows in which the swarm
-// pushes it, with the robot parameters held fixed (fit/README.md, "The fit", 2).
+// pushes it, with the robot parameters held fixed (fit/README.md, "The fit", 2). The windows and
+// their replay are fit/push_windows.h, the memo of replays fit/replay_cache.h, the start
+// fit/friction_bracket.h; object_stage.cpp holds the Ceres fit and the friction's sd.
 #pragma once
 
 #include <map>
