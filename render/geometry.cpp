@@ -4,11 +4,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 
 namespace gs::render {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 struct Colour {
   float r, g, b, a;
@@ -197,7 +196,7 @@ std::vector<Vertex> build_geometry(const Scene& scene, const ViewSettings& view,
     std::vector<P> pts;
     constexpr int kSegments = 72;
     for (int i = 0; i < kSegments; ++i) {
-      const double phi = 2.0 * kPi * i / kSegments;
+      const double phi = 2.0 * std::numbers::pi * i / kSegments;
       const double lx = 0.5 * e.major_full_m * std::cos(phi), ly = 0.5 * e.minor_full_m * std::sin(phi);
       pts.push_back(pt({st.mean_m.x + lx * ca - ly * sa, st.mean_m.y + lx * sa + ly * ca}));
     }

@@ -28,7 +28,8 @@ std::vector<Vertex> build_geometry(const Scene& scene, const ViewSettings& view,
 
 /// Full axes (not half-axes) and angle of the covariance ellipse at `sigma` standard deviations:
 /// eigenvalues of [[var_x, cov], [cov, var_y]]; full axis = 2 * sigma * sqrt(lambda); the angle
-/// of the first axis is 0.5 * atan2(2 cov, var_x - var_y) (reference §3.6).
+/// of the first axis is 0.5 * atan2(2 cov, var_x - var_y), as the original simulations drew it
+/// (a red ellipse on the mean, full axes 3 sqrt(lambda): sigma = 1.5).
 struct EllipseAxes {
   double major_full_m = 0.0;
   double minor_full_m = 0.0;

@@ -5,11 +5,9 @@
 
 #include <cmath>
 
+#include "core/geometry.h"
+
 namespace gs::render {
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-double deg(double rad) { return rad * 180.0 / kPi; }
-}  // namespace
 
 void Trails::add(const FrameRecord& r, long every_steps) {
   if (r.step <= last_step_) return;  // fed twice (e.g. a replay that restarts): keep the first
@@ -52,7 +50,7 @@ Scene build_scene(const SceneGeometry& g, const FrameRecord& r, std::span<const 
   s.goal_m = Vec2{r.goal_x_m, r.goal_y_m};
   s.input_N = Vec2{r.u_x_N, r.u_y_N};
 
-  // The target pose: the original drew a green rectangle of 2.1 h_L x 2.1 h_W (reference §3.6).
+  // The target pose: the original simulations drew it as a green rectangle of 2.1 h_L x 2.1 h_W.
   // Pose tasks have a target position; orientation tasks show the target angle on the object.
   if (r.target_theta_rad && g.object_kind != ObjectKind::none) {
     TargetPose tp;

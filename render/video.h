@@ -3,7 +3,7 @@
 //
 // Why a command and not libav*: the libraries' API changes between releases and video is an
 // optional output; the command line is stable. ffmpeg is run without a shell (no quoting
-// issues), writes to a temporary name that is renamed into place on success, and its error
+// problems), writes to a temporary name that is renamed into place on success, and its error
 // output is passed on in the gs::Error when it fails.
 #pragma once
 

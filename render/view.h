@@ -19,7 +19,8 @@ struct Rgb {
   bool operator==(const Rgb&) const = default;
 };
 
-/// The colours of the original simulations (reference §3.6), plus the contact colour.
+/// The colours of the original simulations (robots blue, object pink, walls brown, mean and
+/// ellipse red, goal cyan, centre of mass orange, target green), plus the contact colour.
 struct Palette {
   Rgb background{208, 208, 208};   ///< outside the walls
   Rgb floor{255, 255, 255};        ///< free region inside the walls

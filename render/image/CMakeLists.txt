@@ -45,7 +45,7 @@ gs_add_test(image_diff_golden_test
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/compare_bench.cpp)
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_image)
 
-# The bad-input catalogue of PNG files (issue 9).
+# The bad-input catalogue of PNG files.
 gs_add_test(image_png_bad_input_test
   SOURCES png_bad_input_test.cpp
   LIBS gs_image gs_test_support)

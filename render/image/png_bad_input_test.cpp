@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The bad-input catalogue for PNG files (issue 9): read_png() refuses every malformed file with
+// The bad-input catalogue for PNG files: read_png() refuses every malformed file with
 // gs::Error naming the file, the byte offset and the chunk (a PNG has no lines: "a.png: byte 33:
 // chunk 'IDAT': reason"), without crashing, hanging or allocating for a header's claims that the
 // file cannot back (decompression bombs).
