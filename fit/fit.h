@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
-// gs::fit: calibrating the kilobot model to a recording, in two stages (engineering notes §5).
+// gs::fit: calibrating the kilobot model to a recording, in two stages. Contacts make a cost
+// non-smooth in every parameter that acts through them, so the robots' own parameters come first
+// from free motion (a smooth problem), and the object's friction second, alone, with them fixed.
 //
 // Stage 1 (robots, smooth): free-motion segments, i.e. windows around each light change in which
 // a robot stays away from the walls, the other robots and the object. Within a segment the model

@@ -66,7 +66,7 @@ gs_add_test(hardware_validate_test
 target_compile_definitions(hardware_validate_test PRIVATE GS_BINARY="$<TARGET_FILE:globalswarm>")
 add_dependencies(hardware_validate_test globalswarm)
 
-# The bad-input catalogue (issue 9) of the tracker stream and the firmware's replies.
+# The bad-input catalogues of the tracker stream and of the firmware's replies.
 gs_add_test(hardware_bad_input_test
   SOURCES tracker_bad_input_test.cpp light_rig_bad_input_test.cpp
   LIBS gs_hardware util)

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// `globalswarm fit` as a process on the malformed recordings of issue 6: every case exits 2 with
+// `globalswarm fit` as a process on a catalogue of malformed recordings: every case exits 2 with
 // one message that names the file, the line and the column (or, for a missing file, the file),
 // and writes no calibration.toml; too few free-motion samples is an error too.
 #include <gtest/gtest.h>
@@ -105,7 +105,7 @@ TEST_P(FitCommandBadRecording, ExitsTwoNamingTheProblemAndWritesNothing) {
   fs::remove_all(d);
 }
 
-INSTANTIATE_TEST_SUITE_P(Issue6, FitCommandBadRecording, ::testing::ValuesIn(kCases),
+INSTANTIATE_TEST_SUITE_P(MalformedRecordings, FitCommandBadRecording, ::testing::ValuesIn(kCases),
                          [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
 
 }  // namespace

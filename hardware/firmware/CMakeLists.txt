@@ -1,10 +1,12 @@
 # The light rig's firmware (ATmega328P, plain avr-libc) and its firmware-in-the-loop test.
 #
-# The ELF is built with avr-gcc directly (no Arduino core, no arduino-mk: see
-# shared/reference/firmware-notes.md §2), without a .mmcu section, so that the ELF simavr runs
-# is the one that is flashed: avrdude -p m328p -c arduino -P /dev/ttyACM0 -U flash:w:globalswarm-lights.hex
+# The ELF is built with avr-gcc and avr-libc directly (Debian gcc-avr, avr-libc): the firmware
+# uses the UART, a timer and the watchdog and needs neither the Arduino core nor arduino-mk. It
+# carries no .mmcu section (the simavr harness, sim/avr_sim.cpp, sets the ATmega328P at 16 MHz
+# itself), so that the ELF simavr runs is byte for byte the one that is flashed:
+#   avrdude -p m328p -c arduino -P /dev/ttyACM0 -U flash:w:globalswarm-lights.hex
 
-# The protocol parser, for the host (fake firmware, tests, fuzzing later).
+# The protocol parser, for the host too (fake firmware, tests, the firmware_commands fuzz target).
 add_library(gs_hardware_protocol STATIC protocol.c)
 target_include_directories(gs_hardware_protocol PUBLIC ${GS_SOURCE_DIR})
 set_target_properties(gs_hardware_protocol PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON

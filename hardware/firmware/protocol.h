@@ -2,7 +2,7 @@
 /* The light rig's line protocol: parsing commands and formatting replies.
  *
  * Why it exists: the same code must run on the ATmega328P (the firmware), on the host (the fake
- * firmware that the transport's tests talk to, and later a fuzz target), so that the protocol has
+ * firmware that the transport's tests talk to, and the firmware_commands fuzz target), so that the protocol has
  * one definition. It is plain C99 with no allocation, no stdio and no libc beyond <stdint.h> and
  * <stddef.h>, so it compiles with avr-gcc and with the host compiler alike.
  *
