@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The bad-input catalogue for the firmware's reply lines as the host reads them (issue 9). A
+// The bad-input catalogue for the firmware's reply lines as the host reads them. A
 // board on a pseudo-terminal answers the host's commands with malformed lines; LightRig must
 // never accept them as acknowledgements, must not hang or grow without bound, and when it gives
 // up its message names the port, the reply (the field, for a STATE mask) and the reason.
@@ -213,7 +213,9 @@ TEST(LightRigBadInput, Catalogue) {
     } catch (const gs::Error& e) {
       what = e.what();
     }
-    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 10.0) << c.name;
+    // Nominally under 1 s (a READY wait of 0.05 s, two attempts of 0.25 s, a 0.3 s reconnect):
+    // the bound only catches a hang.
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 60.0) << c.name;
     ASSERT_FALSE(what.empty()) << c.name << ": accepted";
     for (std::string f : c.expected) {
       for (auto at = f.find('@'); at != std::string::npos; at = f.find('@')) f.replace(at, 1, b.path());

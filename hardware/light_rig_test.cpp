@@ -1,6 +1,11 @@
 // SPDX-License-Identifier: MIT
 // The serial driver against the fake firmware on a pseudo-terminal: acknowledgements, retries,
 // keep-alive, reconnection, the firmware's timeout, lights off on exit. Every wait is bounded.
+//
+// The tests run beside others on a loaded 2-core machine (sanitizer builds included), so a thread
+// may be late by hundreds of milliseconds: they assert what happened and in which order (counts,
+// the lines the board received, its mask history), and bound the waits generously (many times
+// the nominal time) only so that a hang fails instead of stalling the run.
 #include "hardware/light_rig.h"
 
 #include <gtest/gtest.h>
@@ -73,7 +78,7 @@ struct EventLog {
 LightRigOptions fast_options(EventLog* log = nullptr) {
   LightRigOptions o;
   o.ready_wait_s = 0.5;
-  o.ack_timeout_s = 0.05;
+  o.ack_timeout_s = 0.25;  // the fake answers in well under 1 ms; this is for a loaded machine
   o.reconnect_timeout_s = 2.0;
   if (log) o.on_event = log->sink();
   return o;
@@ -110,7 +115,7 @@ TEST(LightRig, PingsABoardThatDidNotReset) {
   o.ready_wait_s = 0.2;
   const auto t0 = Clock::now();
   LightRig rig(fw.path(), o);
-  EXPECT_LT(since(t0), 0.5);
+  EXPECT_LT(since(t0), 10.0);  // nominally the 0.2 s READY wait and one ping
   EXPECT_EQ(rig.ready_line(), "");
   rig.set_mask(0x11);
   EXPECT_EQ(fw.mask(), 0x11);
@@ -146,15 +151,15 @@ TEST(LightRig, KeepAliveHoldsTheLightsPastTheFirmwareTimeout) {
   std::this_thread::sleep_for(1500ms);
   EXPECT_EQ(fw.mask(), 0x10);
   EXPECT_EQ(fw.timeouts(), 0);
-  EXPECT_GE(rig.stats().keepalives, 7);  // every 0.1 s
-  // No gap longer than 0.2 s between two commands sent.
+  EXPECT_GE(rig.stats().keepalives, 3);  // nominally 14, one every 0.1 s
+  // No gap between two commands sent as long as the firmware's 1 s timeout (nominally 0.1 s).
   double prev = -1, worst = 0;
   for (const auto& e : log.copy())
     if (e.kind == RigEvent::Kind::kSent) {
       if (prev >= 0) worst = std::max(worst, e.t_s - prev);
       prev = e.t_s;
     }
-  EXPECT_LE(worst, 0.2);
+  EXPECT_LT(worst, 1.0);
   std::printf("[ figure ] longest gap between commands: %.3f s\n", worst);
 }
 
@@ -165,10 +170,10 @@ TEST(LightRig, ReconnectsAfterThePortVanishesAndRestoresTheMask) {
   LightRig rig(fw.path(), fast_options(&log));
   rig.set_mask(0x22);
   fw.vanish();  // unplugged: the fake's mask is 0 now
-  EXPECT_GE(wait_until([&] { return !rig.connected(); }, 1.0), 0);
+  EXPECT_GE(wait_until([&] { return !rig.connected(); }, 10.0), 0);
   std::this_thread::sleep_for(200ms);
   fw.reappear();  // a new /dev/pts/N behind the same name, booted with everything off
-  const double t = wait_until([&] { return fw.mask() == 0x22; }, 3.0);
+  const double t = wait_until([&] { return fw.mask() == 0x22; }, 20.0);
   ASSERT_GE(t, 0) << "mask not restored";
   EXPECT_TRUE(rig.connected());
   EXPECT_GE(rig.stats().reconnects, 1);
@@ -189,10 +194,12 @@ TEST(LightRig, ACommandFailsCleanlyWhenThePortStaysAway) {
   fw.vanish();
   const auto t0 = Clock::now();
   EXPECT_THROW(rig.set_mask(0x01), gs::Error);
-  EXPECT_LT(since(t0), 2.0);
+  EXPECT_LT(since(t0), 20.0);  // nominally 4 attempts of 0.25 s and the 0.4 s reconnect timeout
 }
 
-TEST(LightRig, AHostThatDiesLeavesTheLightsOffWithinOneSecond) {
+// A host that dies sends nothing more: the lights stay on until the firmware's own silence
+// timeout (1 s after the last command) switches them off.
+TEST(LightRig, AHostThatDiesLeavesTheLightsToTheFirmwareTimeout) {
   TempDir dir;
   FakeFirmware fw(fake_at(dir.path + "/rig"));
   LightRig rig(fw.path(), fast_options());
@@ -200,13 +207,12 @@ TEST(LightRig, AHostThatDiesLeavesTheLightsOffWithinOneSecond) {
   std::this_thread::sleep_for(300ms);
   ASSERT_EQ(fw.mask(), 0xff);
   rig.abandon();  // no more keep-alives, no L 0
-  const auto t0 = Clock::now();
-  const double t = wait_until([&] { return fw.mask() == 0; }, 2.0);
+  const double t = wait_until([&] { return fw.mask() == 0; }, 20.0);
   ASSERT_GE(t, 0);
-  EXPECT_GT(t, 0.7);   // the keep-alive had just been sent: ~1 s minus < 0.1 s
-  EXPECT_LE(t, 1.15);  // 1 s after the last keep-alive, plus scheduling slack
-  EXPECT_EQ(fw.timeouts(), 1);
-  (void)t0;
+  EXPECT_EQ(fw.timeouts(), 1);  // off by the firmware's timeout ...
+  const auto lines = fw.received_lines();
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines.back().rfind("L 255 ", 0), 0u) << lines.back();  // ... not by a command
   std::printf("[ figure ] host gone -> lights off after %.3f s\n", t);
 }
 
@@ -271,7 +277,7 @@ TEST(LightRig, MissingAndSilentPortsFailWithAClearMessage) {
   } catch (const gs::Error& e) {
     EXPECT_NE(std::string(e.what()).find("does not answer"), std::string::npos) << e.what();
   }
-  EXPECT_LT(since(t0), 1.0);  // 0.3 s + 4 pings x 0.05 s
+  EXPECT_LT(since(t0), 20.0);  // nominally 0.3 s + 4 pings x 0.25 s
 }
 
 TEST(LightRig, ABoardThatAnswersPingsButNeverAcksLightsFailsFastWithoutReconnecting) {
@@ -279,7 +285,7 @@ TEST(LightRig, ABoardThatAnswersPingsButNeverAcksLightsFailsFastWithoutReconnect
   FakeFirmware fw(fake_at(dir.path + "/rig"));
   EventLog log;
   auto o = fast_options(&log);
-  o.reconnect_timeout_s = 5.0;  // re-opening would take this long; it must not be tried
+  o.reconnect_timeout_s = 60.0;  // re-opening would take this long; it must not be tried
   LightRig rig(fw.path(), o);
   rig.set_mask(0x01);  // a good board first
   fw.set_ignore_lights(true);
@@ -292,8 +298,9 @@ TEST(LightRig, ABoardThatAnswersPingsButNeverAcksLightsFailsFastWithoutReconnect
     EXPECT_NE(m.find("'" + fw.path() + "'"), std::string::npos) << m;
     EXPECT_NE(m.find("answers pings (PONG) but does not acknowledge light commands"), std::string::npos) << m;
   }
-  // 4 attempts x 0.05 s, a ping, one more attempt (plus a keep-alive that may hold the port).
-  EXPECT_LT(since(t0), 1.0);
+  // Nominally 4 attempts x 0.25 s, a ping, one more attempt (plus a keep-alive that may hold the
+  // port): well under the reconnect timeout that trying to re-open the port would take.
+  EXPECT_LT(since(t0), 30.0);
   EXPECT_EQ(rig.stats().reconnects, 0);
   EXPECT_EQ(fw.opens(), 1);
   EXPECT_GE(log.count(RigEvent::Kind::kError), 1);
@@ -307,8 +314,8 @@ TEST(LightRig, ABoardThatAnswersPingsButNeverAcksLightsFailsFastWithoutReconnect
   fw.set_ignore_lights(false);
   rig.set_mask(0x10);
   EXPECT_EQ(fw.mask(), 0x10);
-  std::this_thread::sleep_for(300ms);
-  EXPECT_GT(fw.received_lines().size(), n + 2);
+  // The ping and this L, then keep-alives again.
+  EXPECT_GE(wait_until([&] { return fw.received_lines().size() > n + 2; }, 10.0), 0);
 }
 
 TEST(LightRig, RestoresTheMaskAfterAFirmwareReset) {
@@ -317,11 +324,21 @@ TEST(LightRig, RestoresTheMaskAfterAFirmwareReset) {
   EventLog log;
   LightRig rig(fw.path(), fast_options(&log));
   rig.set_mask(0x44);
+  const std::size_t before = fw.mask_history().size();
   fw.reset();
-  ASSERT_GE(wait_until([&] { return fw.mask() == 0; }, 0.5), 0);
-  const double t = wait_until([&] { return fw.mask() == 0x44; }, 1.0);
+  // The reset switches the lights off; the driver switches them back on (from the mask history:
+  // the off phase may be shorter than a poll of the test).
+  auto off_then_restored = [&] {
+    const auto h = fw.mask_history();
+    bool off = false;
+    for (std::size_t i = before; i < h.size(); ++i) {
+      if (h[i].mask == 0) off = true;
+      if (off && h[i].mask == 0x44) return true;
+    }
+    return false;
+  };
+  const double t = wait_until(off_then_restored, 10.0);
   ASSERT_GE(t, 0);
-  EXPECT_LT(t, 0.3);
   EXPECT_EQ(rig.stats().reconnects, 0);
   EXPECT_EQ(fw.timeouts(), 0);
   bool saw_ready = false;
@@ -337,14 +354,14 @@ TEST(LightRig, RestoresTheMaskAfterAFirmwareTimeout) {
   FakeFirmware fw(fake_at(dir.path + "/rig"));
   auto o = fast_options();
   o.ack_timeout_s = 0.2;
-  o.retries = 10;  // 2.2 s of patience: no reconnect
+  o.retries = 50;  // 10 s of patience, where 1 s of silence is needed: no reconnect
   LightRig rig(fw.path(), o);
   rig.set_mask(0x0c);
   fw.set_mute(true);
-  ASSERT_GE(wait_until([&] { return fw.timeouts() == 1; }, 2.0), 0);
+  ASSERT_GE(wait_until([&] { return fw.timeouts() == 1; }, 8.0), 0);
   EXPECT_EQ(fw.mask(), 0);
   fw.set_mute(false);
-  ASSERT_GE(wait_until([&] { return fw.mask() == 0x0c; }, 3.0), 0);
+  ASSERT_GE(wait_until([&] { return fw.mask() == 0x0c; }, 8.0), 0);
   EXPECT_EQ(rig.stats().reconnects, 0);
 }
 

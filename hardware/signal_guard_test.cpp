@@ -13,15 +13,15 @@ TEST(SignalGuard, TurnsSigtermIntoAStopRequest) {
   SignalGuard guard;
   EXPECT_FALSE(guard.stop_requested());
   EXPECT_FALSE(guard.wait_for(std::chrono::milliseconds(30)));
-  ::kill(::getpid(), SIGTERM);  // would kill the test without the guard
-  EXPECT_TRUE(guard.wait_for(std::chrono::seconds(1)));
+  ::kill(::getpid(), SIGTERM);                            // would kill the test without the guard
+  EXPECT_TRUE(guard.wait_for(std::chrono::seconds(10)));  // nominally at once
   EXPECT_EQ(guard.signal_number(), SIGTERM);
 }
 
 TEST(SignalGuard, TurnsSigintIntoAStopRequest) {
   SignalGuard guard;
   ::kill(::getpid(), SIGINT);
-  EXPECT_TRUE(guard.wait_for(std::chrono::seconds(1)));
+  EXPECT_TRUE(guard.wait_for(std::chrono::seconds(10)));  // nominally at once
   EXPECT_EQ(guard.signal_number(), SIGINT);
 }
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The bad-input catalogue for tracker streams (issue 9). A live camera stream must not stop a
+// The bad-input catalogue for tracker streams. A live camera stream must not stop a
 // run, so a malformed line is skipped and counted (hardware/tracker.h); what the catalogue
 // checks is that every kind is skipped, the good frames around it survive, the counters say
 // what happened, and the first skipped line is explained: "FILE:LINE: field 'F': reason".
@@ -53,6 +53,7 @@ std::string garbage(std::size_t n, unsigned seed) {
 struct Result {
   TrackerStats stats;
   std::vector<TrackerFrame> frames;
+  bool ended = false;  ///< the source reached the end of the file (not the deadline)
 };
 
 Result read_all(const std::string& path, std::size_t max_line = 4096) {
@@ -62,12 +63,14 @@ Result read_all(const std::string& path, std::size_t max_line = 4096) {
   TrackerSource src(path, o);
   Result r;
   TrackerFrame f;
-  // A file source ends with kEnd; kTimeout only means the 1 GB line is still streaming through.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  // A file source ends with kEnd; kTimeout only means the 1 GB line is still streaming through
+  // (about 10 s in a Release build on a loaded 2-core machine). The deadline only stops a hang.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(600);
   for (;;) {
     const auto st = src.next(f, 1.0);
     if (st == TrackerSource::Status::kFrame) r.frames.push_back(f);
-    if (st == TrackerSource::Status::kEnd || std::chrono::steady_clock::now() > deadline) break;
+    if (st == TrackerSource::Status::kEnd) r.ended = true;
+    if (r.ended || std::chrono::steady_clock::now() > deadline) break;
   }
   r.stats = src.stats();
   return r;
@@ -176,10 +179,9 @@ TEST(TrackerBadInput, OneGigabyteLineIsSkippedInBoundedMemory) {
     ASSERT_EQ(::write(fd, end.data(), end.size()), ssize_t(end.size()));
     ::close(fd);
   }
-  const auto t0 = std::chrono::steady_clock::now();
   const Result r = read_all(path);
   fs::remove(path);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 30.0);
+  EXPECT_TRUE(r.ended);  // read through to the end, not stuck in the line
   EXPECT_EQ(r.stats.too_long, 1);
   EXPECT_EQ(r.stats.malformed, 1);
   EXPECT_EQ(r.stats.first_bad_line, 2);

@@ -56,7 +56,7 @@ TEST(TrackerFifo, PublishesFramesToATrackerSourceAndRemovesItsFifo) {
     for (int k = 1; k <= 5; ++k) {
       fifo.publish(frame_at(0.1 * k, 3));
       TrackerFrame r;
-      ASSERT_EQ(src.next(r, 1.0), TrackerSource::Status::kFrame) << k;
+      ASSERT_EQ(src.next(r, 10.0), TrackerSource::Status::kFrame) << k;
       EXPECT_NEAR(r.t_s, 0.1 * k, 1e-9);
       ASSERT_EQ(r.robots.size(), 3u);
       EXPECT_NEAR(r.robots[2].x_m, 0.02 + 0.1 * k, 1e-5);
@@ -107,7 +107,7 @@ TEST(TrackerFifo, AReaderThatGoesAwayIsDroppedWithoutSigpipeAndANewOneIsServed) 
   fifo.publish(frame_at(0.3, 2));
   EXPECT_EQ(fifo.readers(), 1);
   TrackerFrame r;
-  ASSERT_EQ(again.next(r, 1.0), TrackerSource::Status::kFrame);
+  ASSERT_EQ(again.next(r, 10.0), TrackerSource::Status::kFrame);
   EXPECT_NEAR(r.t_s, 0.3, 1e-9);
 }
 

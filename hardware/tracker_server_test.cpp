@@ -43,7 +43,7 @@ TEST(TrackerServer, PublishesFramesToATrackerSourceOverLoopback) {
     server.publish(f);
     EXPECT_EQ(server.readers(), 1);
     TrackerFrame r;
-    ASSERT_EQ(src.next(r, 1.0), TrackerSource::Status::kFrame) << k;
+    ASSERT_EQ(src.next(r, 10.0), TrackerSource::Status::kFrame) << k;
     got.push_back(r);
   }
   ASSERT_EQ(got.size(), 5u);
@@ -66,7 +66,7 @@ TEST(TrackerServer, AReaderThatHangsUpIsDropped) {
   TrackerFrame f;
   f.robots = {{1, 0, 0}};
   // The first send after the hang-up may still succeed (the kernel learns of the RST from it).
-  for (int i = 0; i < 20 && server.readers() > 0; ++i) {
+  for (int i = 0; i < 2000 && server.readers() > 0; ++i) {  // at most about 10 s
     server.publish(f);
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }

@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -133,6 +134,9 @@ TEST(Tracker, ToleratesLateDuplicateAndDroppedFrames) {
   EXPECT_EQ(src.stats().malformed, 0);
 }
 
+// The frame at 10.0 comes out while the writer is still holding back the next line: it was
+// completed by the silence, not by the later time stamp. The writer waits (bounded) for the reader
+// at each step, so that the order does not depend on how quickly either thread runs.
 TEST(Tracker, ReadsAFifoLiveAndFlushesTheLastFrameOnSilence) {
   TempDir d;
   const std::string fifo = d.path + "/cam";
@@ -140,25 +144,32 @@ TEST(Tracker, ReadsAFifoLiveAndFlushesTheLastFrameOnSilence) {
   TrackerOptions o;
   o.frame_flush_s = 0.05;
   TrackerSource src(fifo, o);  // opens before the writer exists
+  std::atomic<int> reader_step{0};
+  auto wait_reader = [&](int step) {
+    const auto t0 = std::chrono::steady_clock::now();
+    while (reader_step.load() < step && std::chrono::steady_clock::now() - t0 < 30s) std::this_thread::sleep_for(1ms);
+  };
+  std::atomic<bool> second_written{false};
   std::thread writer([&] {
     std::ofstream w(fifo);
     w << "10.0,1,0.5,0.5\n10.0,2,0.6,0.5\n" << std::flush;
-    std::this_thread::sleep_for(200ms);
+    wait_reader(1);  // the first frame is out before 10.2 is written
+    second_written = true;
     w << "10.2,1,0.51,0.5\n" << std::flush;
-    std::this_thread::sleep_for(200ms);
+    wait_reader(2);  // open until the reader has seen it idle
   });
   TrackerFrame f;
-  const auto t0 = std::chrono::steady_clock::now();
-  ASSERT_EQ(src.next(f, 2.0), TrackerSource::Status::kFrame);
-  const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_EQ(src.next(f, 10.0), TrackerSource::Status::kFrame);
+  EXPECT_FALSE(second_written.load());  // flushed by silence, not held until 10.2 arrived
+  reader_step = 1;
   EXPECT_DOUBLE_EQ(f.t_s, 10.0);
   EXPECT_EQ(f.robots.size(), 2u);
-  EXPECT_LT(dt, 0.2);  // flushed by silence, not held until 10.2 arrives
-  ASSERT_EQ(src.next(f, 2.0), TrackerSource::Status::kFrame);
+  ASSERT_EQ(src.next(f, 10.0), TrackerSource::Status::kFrame);
   EXPECT_DOUBLE_EQ(f.t_s, 10.2);
   EXPECT_EQ(src.next(f, 0.05), TrackerSource::Status::kTimeout);  // the writer is still there
+  reader_step = 2;
   writer.join();
-  EXPECT_EQ(src.next(f, 2.0), TrackerSource::Status::kEnd);
+  EXPECT_EQ(src.next(f, 10.0), TrackerSource::Status::kEnd);
 }
 
 // A caller that was busy longer than frame_flush_s must not cut a frame whose rest is already
@@ -171,9 +182,13 @@ TEST(Tracker, ABusyCallerDoesNotCutAFrameInTwo) {
   o.frame_flush_s = 0.03;
   TrackerSource src(fifo, o);
   std::ofstream w;
-  std::thread opener([&] { w.open(fifo); });
+  std::atomic<bool> opened{false};
+  std::thread opener([&] {
+    w.open(fifo);
+    opened = true;
+  });
   TrackerFrame f;
-  for (int i = 0; i < 50 && !w.is_open(); ++i) src.next(f, 0.002);
+  for (int i = 0; i < 5000 && !opened.load(); ++i) src.next(f, 0.002);  // at most about 10 s
   opener.join();
   ASSERT_TRUE(w.is_open());
   w << "5.0,1,0.5,0.5\n" << std::flush;

@@ -36,8 +36,9 @@ class TestProcess {
   void signal(int sig);
   /// Waits at most `timeout_s` from this call for the exit, reading the output meanwhile. Returns
   /// the exit code, or -1 when it died on a signal or timed out (then it is killed and the test
-  /// fails). Calling it again after the exit returns the same code.
-  int wait(double timeout_s = 10.0);
+  /// fails). Calling it again after the exit returns the same code. The default is generous: the
+  /// tests run beside others on a loaded machine, and only a hang should fail it.
+  int wait(double timeout_s = 60.0);
   /// Seconds from the start to the exit (valid after wait() returned).
   double seconds() const { return seconds_; }
 

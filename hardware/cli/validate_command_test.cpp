@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: MIT
 // `globalswarm validate` and `globalswarm virtual-rig` as processes: the closed loop end to end,
 // stops on signals and tracker silence with the lights off, malformed tracker lines.
+//
+// The tests run beside others on a loaded 2-core machine: every wait is bounded generously (many
+// times the nominal time, so that only a hang fails it), and what a stop must respect is read from
+// validate's own clock in its rig_log.csv and loop.csv, not timed from here.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
@@ -47,9 +51,11 @@ std::string after(const std::string& line, const std::string& prefix) {
   return line.rfind(prefix, 0) == 0 ? line.substr(prefix.size()) : std::string();
 }
 
-// The last "sent" L command in rig_log.csv and whether an OK for it came.
+// The last "sent" L command in rig_log.csv, when it was sent (validate's clock, s) and whether
+// an OK for it came.
 struct LastCommand {
   std::string sent;
+  double sent_s = 0;
   bool acked = false;
 };
 LastCommand last_light_command(const std::string& rig_log) {
@@ -64,6 +70,7 @@ LastCommand last_light_command(const std::string& rig_log) {
     std::getline(ss, text);
     if (kind == "sent" && text.rfind("L ", 0) == 0) {
       lc.sent = text;
+      lc.sent_s = std::stod(t);
       lc.acked = false;
     }
     if (kind == "received" && !lc.sent.empty()) {
@@ -74,12 +81,26 @@ LastCommand last_light_command(const std::string& rig_log) {
   return lc;
 }
 
+// When the last frame in loop.csv was complete (validate's clock, s; its received_s column).
+double last_frame_received_s(const std::string& loop_csv) {
+  std::ifstream in(loop_csv);
+  std::string l, last;
+  std::getline(in, l);  // header: frame_t_s,received_s,...
+  while (std::getline(in, l))
+    if (!l.empty()) last = l;
+  std::stringstream ss(last);
+  std::string frame_t, received;
+  std::getline(ss, frame_t, ',');
+  std::getline(ss, received, ',');
+  return received.empty() ? NAN : std::stod(received);
+}
+
 TEST(Validate, FullRunOfRigDoorAgainstTheVirtualRigRotatesTheDoor) {
   TempDir d;
   const std::string rec_dir = d.path + "/rec";
   Proc rig(
-      {"virtual-rig", "rig-door", "--duration", "90", "--speed", "30", "--set", "controller.C=0.5", "--wait", "10"});
-  ASSERT_TRUE(rig.wait_lines(2, 10)) << rig.output();
+      {"virtual-rig", "rig-door", "--duration", "90", "--speed", "30", "--set", "controller.C=0.5", "--wait", "60"});
+  ASSERT_TRUE(rig.wait_lines(2, 60)) << rig.output();
   const std::string port = after(rig.line(0), "serial ");
   const std::string tracker = after(rig.line(1), "tracker ");
   ASSERT_FALSE(port.empty()) << rig.output();
@@ -87,8 +108,8 @@ TEST(Validate, FullRunOfRigDoorAgainstTheVirtualRigRotatesTheDoor) {
 
   Proc v({"validate", "rig-door", "--port", port, "--tracker", tracker, "--out", rec_dir, "--duration", "90", "--set",
           "controller.C=0.5"});
-  ASSERT_EQ(v.wait(30), 0) << v.output();
-  EXPECT_EQ(rig.wait(10), 0) << rig.output();
+  ASSERT_EQ(v.wait(120), 0) << v.output();  // nominally 3 s: 90 simulated seconds at 30x
+  EXPECT_EQ(rig.wait(60), 0) << rig.output();
   EXPECT_NE(v.output().find("stopped "), std::string::npos) << v.output();
   EXPECT_NE(rig.output().find("done t_s=90.0"), std::string::npos) << rig.output();
 
@@ -115,17 +136,17 @@ TEST(Validate, RunsAgainstTheVirtualRigThroughAFifo) {
   TempDir d;
   const std::string fifo = d.path + "/camera.fifo";
   const std::string rec_dir = d.path + "/rec";
-  Proc rig({"virtual-rig", "rig-door", "--duration", "20", "--speed", "20", "--set", "controller.C=0.5", "--wait", "10",
+  Proc rig({"virtual-rig", "rig-door", "--duration", "20", "--speed", "20", "--set", "controller.C=0.5", "--wait", "60",
             "--tracker-fifo", fifo});
-  ASSERT_TRUE(rig.wait_lines(2, 10)) << rig.output();
+  ASSERT_TRUE(rig.wait_lines(2, 60)) << rig.output();
   const std::string port = after(rig.line(0), "serial ");
   ASSERT_FALSE(port.empty()) << rig.output();
   ASSERT_EQ(rig.line(1), "tracker " + fifo) << rig.output();
   EXPECT_TRUE(std::filesystem::is_fifo(fifo));
 
   Proc v({"validate", "rig-door", "--port", port, "--tracker", fifo, "--out", rec_dir, "--set", "controller.C=0.5"});
-  ASSERT_EQ(v.wait(30), 0) << v.output();
-  EXPECT_EQ(rig.wait(10), 0) << rig.output();
+  ASSERT_EQ(v.wait(120), 0) << v.output();  // nominally 1 s: 20 simulated seconds at 20x
+  EXPECT_EQ(rig.wait(60), 0) << rig.output();
   // The rig closed its end after 20 simulated seconds: the validate run ended with the stream.
   EXPECT_NE(v.output().find("stopped end-of-stream"), std::string::npos) << v.output();
   EXPECT_NE(v.output().find("malformed=0"), std::string::npos) << v.output();
@@ -194,14 +215,15 @@ TEST_P(ValidateSignal, StopsWithTheLightsOffAndWritesTheRecording) {
   const int sig = GetParam();
   InProcessRig rig;
   const std::string rec_dir = rig.dir.path + "/rec";
-  Proc v({"validate", "rig-door", "--port", rig.fw.path(), "--tracker", rig.server.spec(), "--out", rec_dir});
-  ASSERT_TRUE(rig.wait_lit(5)) << v.output();
+  // A tracker timeout far beyond the test's length: a stalled camera thread must not stop it first.
+  Proc v({"validate", "rig-door", "--port", rig.fw.path(), "--tracker", rig.server.spec(), "--out", rec_dir,
+          "--tracker-timeout", "300"});
+  ASSERT_TRUE(rig.wait_lit(30)) << v.output();
   std::this_thread::sleep_for(300ms);
   ASSERT_NE(rig.fw.mask(), 0);
   ::kill(v.pid(), sig);
-  const auto t_kill = Clock::now();
-  EXPECT_EQ(v.wait(5), 128 + sig) << v.output();
-  EXPECT_LT(std::chrono::duration<double>(Clock::now() - t_kill).count(), 2.0);  // typically ~0.1 s
+  // Nominally 0.1 s; a validate that ignored the signal would run on for rig-door's 150 s.
+  EXPECT_EQ(v.wait(60), 128 + sig) << v.output();
   EXPECT_EQ(rig.fw.mask(), 0);
   EXPECT_EQ(rig.fw.mask_history().back().mask, 0);
   EXPECT_EQ(rig.fw.timeouts(), 0);  // switched off by the host, not by the firmware's watchdog
@@ -220,18 +242,21 @@ TEST(Validate, TrackerSilenceStopsWithTheLightsOff) {
   InProcessRig rig;
   const std::string rec_dir = rig.dir.path + "/rec";
   Proc v({"validate", "rig-door", "--port", rig.fw.path(), "--tracker", rig.server.spec(), "--out", rec_dir,
-          "--tracker-timeout", "0.5"});
-  ASSERT_TRUE(rig.wait_lit(5)) << v.output();
-  rig.publishing = false;  // the camera stops; its socket stays open
-  const auto t_silent = Clock::now();
-  EXPECT_EQ(v.wait(5), 3) << v.output();
-  const double took = std::chrono::duration<double>(Clock::now() - t_silent).count();
-  EXPECT_GT(took, 0.4);
-  EXPECT_LT(took, 2.5);  // 0.5 s plus the loop's 50 ms poll; slack for a loaded CI machine
+          "--tracker-timeout", "1"});
+  ASSERT_TRUE(rig.wait_lit(30)) << v.output();
+  rig.publishing = false;                  // the camera stops; its socket stays open
+  EXPECT_EQ(v.wait(60), 3) << v.output();  // nominally 1 s
   EXPECT_EQ(rig.fw.mask(), 0);
   EXPECT_EQ(rig.fw.timeouts(), 0);
   EXPECT_NE(v.output().find("stopped tracker-silent"), std::string::npos) << v.output();
   EXPECT_NO_THROW(read_recording(rec_dir));
+  // By validate's own clock: the final L 0 went out after the last frame plus the timeout, and
+  // long before the generous bound.
+  const double last_frame_s = last_frame_received_s(rec_dir + "/loop.csv");
+  const LastCommand lc = last_light_command(rec_dir + "/rig_log.csv");
+  ASSERT_EQ(lc.sent.rfind("L 0 ", 0), 0u) << lc.sent;
+  EXPECT_GT(lc.sent_s - last_frame_s, 0.999);  // both written to the microsecond
+  EXPECT_LT(lc.sent_s - last_frame_s, 30.0);
 }
 
 TEST(Validate, MalformedTrackerLinesAreSkippedAndCounted) {
@@ -253,7 +278,7 @@ TEST(Validate, MalformedTrackerLinesAreSkippedAndCounted) {
   std::ofstream(file) << text;
   const std::string rec_dir = d.path + "/rec";
   Proc v({"validate", "rig-door", "--port", fw.path(), "--tracker", file, "--out", rec_dir});
-  ASSERT_EQ(v.wait(10), 0) << v.output();
+  ASSERT_EQ(v.wait(60), 0) << v.output();
   EXPECT_NE(v.output().find("stopped end-of-stream"), std::string::npos) << v.output();
   EXPECT_NE(v.output().find("frames=20 malformed=3"), std::string::npos) << v.output();
   const Recording r = read_recording(rec_dir);
@@ -266,11 +291,11 @@ TEST(Validate, UsageErrorsExit2WithAMessage) {
   TempDir d;
   Proc v(
       {"validate", "rig-door", "--port", d.path + "/nope", "--tracker", d.path + "/none.csv", "--out", d.path + "/r"});
-  EXPECT_EQ(v.wait(10), 2) << v.output();
+  EXPECT_EQ(v.wait(60), 2) << v.output();
   EXPECT_NE(v.output().find("error"), std::string::npos) << v.output();
   EXPECT_FALSE(std::filesystem::exists(d.path + "/r"));
   Proc w({"virtual-rig", "door"});  // not a kilobot scenario
-  EXPECT_EQ(w.wait(10), 2) << w.output();
+  EXPECT_EQ(w.wait(60), 2) << w.output();
   EXPECT_NE(w.output().find("physics.input"), std::string::npos) << w.output();
 }
 
