@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Internal to fit/: a recording read as one track per robot, and the recording's rig as a
-// scenario. Shared by the robot stage (robot_stage.cpp), the object stage (object_stage.cpp) and
+// scenario. Shared by the robot stage (robot_stage.cpp), the object stage (push_windows.cpp) and
 // the replay of a whole recording for the report (fit.cpp). Units: metres, seconds, radians.
 #pragma once
 
