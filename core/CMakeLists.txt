@@ -16,6 +16,7 @@ add_library(gs_core STATIC
   atomic_file.cpp
   csv.cpp
   html.cpp
+  engine_info.cpp
   progress.cpp
   cli/registry.cpp
   scenario_io.cpp

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/atomic_file.h"
+#include "core/html.h"
 #include "fit/fit.h"
 
 namespace gs::fit {
@@ -137,7 +138,7 @@ void write_report(const std::string& dir, const FitResult& r, const std::string&
       "<!doctype html><html><head><meta charset='utf-8'><title>globalswarm fit</title>"
       "<style>body{font-family:sans-serif;max-width:1000px;margin:2em auto}svg{margin:4px}"
       "td,th{padding:2px 10px;text-align:left}</style></head><body>\n";
-  h += fmt::format("<h1>Calibration of {}</h1>\n<table>", recording_name);
+  h += fmt::format("<h1>Calibration of {}</h1>\n<table>", html_escape(recording_name));
   h += fmt::format("<tr><th>speed</th><td>{}</td></tr>", value(c.speed_mps, "m/s"));
   h += fmt::format("<tr><th>response time</th><td>{}</td></tr>", value(c.response_time_s, "s"));
   if (c.has_object)
@@ -150,7 +151,7 @@ void write_report(const std::string& dir, const FitResult& r, const std::string&
     h += fmt::format("<tr><th>stage 2</th><td>{} object samples, residual RMS {:.3g} mm</td></tr>", c.object_samples,
                      1e3 * c.object_residual_rms_m);
   h += "</table>\n";
-  for (const auto& m : r.messages) h += fmt::format("<p style='color:#b00'>{}</p>\n", m);
+  for (const auto& m : r.messages) h += fmt::format("<p style='color:#b00'>{}</p>\n", html_escape(m));
   h += "<h2>Free-motion segments: recorded (dots) and fitted model (lines)</h2>\n";
   const std::size_t n_show = std::min<std::size_t>(6, r.segments.size());
   for (std::size_t i = 0; i < n_show; ++i) {

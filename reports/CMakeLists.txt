@@ -14,6 +14,7 @@ add_custom_command(OUTPUT ${GS_BUILTIN_FIGURES_CPP}
 
 add_library(gs_reports STATIC
   figure_def.cpp
+  toml_reader.cpp
   run_table.cpp
   figure_build.cpp
   figure_run.cpp

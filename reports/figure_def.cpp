@@ -13,6 +13,7 @@
 #include "core/input_limits.h"
 #include "core/toml_parse.h"
 #include "reports/run_table.h"
+#include "reports/toml_reader.h"
 
 namespace gs::reports {
 
@@ -33,94 +34,7 @@ namespace {
 // Most simulations (runs x seeds) one figure may ask for (README, "Input limits").
 constexpr double kMaxFigureSimulations = 100000;
 
-class Reader {
- public:
-  explicit Reader(std::string source) : src_(std::move(source)) {}
-
-  [[noreturn]] void fail(const toml::node* n, const std::string& key, const std::string& msg) const {
-    input_error(src_, n ? static_cast<long>(n->source().begin.line) : 0, key, msg);
-  }
-
-  void known(const toml::table& t, std::initializer_list<const char*> keys, const std::string& prefix) const {
-    for (const auto& [k, v] : t) {
-      std::string_view name = k.str();
-      if (std::none_of(keys.begin(), keys.end(), [&](const char* x) { return name == x; }))
-        fail(&v, prefix + std::string(name), "unknown key");
-    }
-  }
-
-  const toml::node* get(const toml::table& t, const char* key) const { return t.get(key); }
-
-  std::string str(const toml::table& t, const char* key, const std::string& prefix, std::string def = {},
-                  bool required = false) const {
-    const toml::node* n = t.get(key);
-    if (!n) {
-      if (required) fail(&t, prefix + key, "is required");
-      return def;
-    }
-    if (!n->is_string()) fail(n, prefix + key, "must be a string");
-    return std::string(n->as_string()->get());
-  }
-
-  double num(const toml::table& t, const char* key, const std::string& prefix, double def) const {
-    const toml::node* n = t.get(key);
-    if (!n) return def;
-    if (n->is_integer()) return static_cast<double>(n->as_integer()->get());
-    if (n->is_floating_point()) {
-      double v = n->as_floating_point()->get();
-      if (!std::isfinite(v)) fail(n, prefix + key, "must be a finite number");
-      return v;
-    }
-    fail(n, prefix + key, "must be a number");
-  }
-
-  std::optional<double> opt_num(const toml::table& t, const char* key, const std::string& prefix) const {
-    if (!t.get(key)) return std::nullopt;
-    return num(t, key, prefix, 0);
-  }
-
-  bool boolean(const toml::table& t, const char* key, const std::string& prefix, bool def) const {
-    const toml::node* n = t.get(key);
-    if (!n) return def;
-    if (!n->is_boolean()) fail(n, prefix + key, "must be true or false");
-    return n->as_boolean()->get();
-  }
-
-  // Parses with one of the gs::plot parse_* functions; its gs::Error gets the location.
-  template <class F>
-  auto parsed(const toml::table& t, const char* key, const std::string& prefix, F parse) const
-      -> std::optional<decltype(parse(std::string_view{}))> {
-    const toml::node* n = t.get(key);
-    if (!n) return std::nullopt;
-    if (!n->is_string()) fail(n, prefix + key, "must be a string");
-    try {
-      return parse(n->as_string()->get());
-    } catch (const Error& e) {
-      fail(n, prefix + key, e.what());
-    }
-  }
-
-  std::vector<const toml::table*> tables(const toml::table& t, const char* key, const std::string& prefix) const {
-    std::vector<const toml::table*> out;
-    const toml::node* n = t.get(key);
-    if (!n) return out;
-    const toml::array* a = n->as_array();
-    if (!a) fail(n, prefix + key, fmt::format("must be an array of tables ([[{}{}]])", prefix, key));
-    for (const toml::node& e : *a) {
-      if (!e.is_table()) fail(&e, prefix + key, "must be an array of tables");
-      out.push_back(e.as_table());
-    }
-    return out;
-  }
-
-  long line(const toml::table& t) const { return static_cast<long>(t.source().begin.line); }
-  const std::string& source() const { return src_; }
-
- private:
-  std::string src_;
-};
-
-plot::Stroke stroke(const Reader& r, const toml::table& t, const std::string& p, plot::Stroke def) {
+plot::Stroke stroke(const TomlReader& r, const toml::table& t, const std::string& p, plot::Stroke def) {
   if (auto c = r.parsed(t, "color", p, plot::parse_color)) def.color = *c;
   def.width_pt = r.num(t, "width", p, def.width_pt);
   if (def.width_pt <= 0) r.fail(t.get("width"), p + "width", "must be positive");
@@ -128,7 +42,7 @@ plot::Stroke stroke(const Reader& r, const toml::table& t, const std::string& p,
   return def;
 }
 
-void check_column(const Reader& r, const toml::table& t, const char* key, const std::string& p,
+void check_column(const TomlReader& r, const toml::table& t, const char* key, const std::string& p,
                   const std::string& column) {
   const auto& cols = run_table_columns();
   if (std::find(cols.begin(), cols.end(), column) == cols.end()) {
@@ -138,7 +52,7 @@ void check_column(const Reader& r, const toml::table& t, const char* key, const 
   }
 }
 
-void check_run(const Reader& r, const FigureSpec& f, const toml::table& t, const std::string& p,
+void check_run(const TomlReader& r, const FigureSpec& f, const toml::table& t, const std::string& p,
                const std::string& id) {
   if (!f.find_run(id)) r.fail(t.get("run"), p + "run", fmt::format("no [[run]] has id '{}'", id));
 }
@@ -148,7 +62,8 @@ constexpr double kMaxTilePx = 4096, kMaxSheetPixels = 100e6;
 constexpr std::size_t kMaxSheetTimes = 64;
 
 /// An integer-valued number in [lo, hi] (TOML 3 or 3.0).
-int integer_in(const Reader& r, const toml::table& t, const char* key, const std::string& p, int def, int lo, int hi) {
+int integer_in(const TomlReader& r, const toml::table& t, const char* key, const std::string& p, int def, int lo,
+               int hi) {
   const double v = r.num(t, key, p, def);
   if (v < lo || v > hi || v != std::floor(v))
     r.fail(t.get(key), p + key, fmt::format("must be an integer in [{}, {}]", lo, hi));
@@ -156,8 +71,8 @@ int integer_in(const Reader& r, const toml::table& t, const char* key, const std
 }
 
 /// An array of finite numbers in [lo, hi]; absent: empty.
-std::vector<double> numbers_in(const Reader& r, const toml::table& t, const char* key, const std::string& p, double lo,
-                               double hi, const char* range) {
+std::vector<double> numbers_in(const TomlReader& r, const toml::table& t, const char* key, const std::string& p,
+                               double lo, double hi, const char* range) {
   std::vector<double> out;
   const toml::node* n = t.get(key);
   if (!n) return out;
@@ -177,7 +92,8 @@ std::vector<double> numbers_in(const Reader& r, const toml::table& t, const char
   return out;
 }
 
-void parse_sheet(const Reader& r, const toml::table& doc, const std::vector<const toml::table*>& runs, FigureSpec& f) {
+void parse_sheet(const TomlReader& r, const toml::table& doc, const std::vector<const toml::table*>& runs,
+                 FigureSpec& f) {
   const toml::node* n = doc.get("sheet");
   if (!n) r.fail(&doc, "sheet", "a contact sheet (kind = \"sheet\") needs a [sheet] table");
   if (!n->is_table()) r.fail(n, "sheet", "must be a table ([sheet])");
@@ -234,15 +150,9 @@ void parse_sheet(const Reader& r, const toml::table& doc, const std::vector<cons
       r.fail(runs[i], fmt::format("run[{}].id", i + 1), fmt::format("run '{}' is on no [[sheet.row]]", f.runs[i].id));
 }
 
-}  // namespace
-
-FigureSpec parse_figure_spec(const std::string& text, const std::string& source) {
-  Reader r(source);
-  toml::table doc = parse_toml_text(text, source, 1);  // a syntax error names the field too ("run[1].id")
-  r.known(doc, {"figure", "run", "sweep", "panel", "sheet"}, "");
-  FigureSpec f;
-  f.source = source;
-
+/// Reads the [figure] table: the kind first (a sheet refuses the keys of a plot and a plot the
+/// [sheet] table), then the name, labels, size, quick-mode bounds and place on the page.
+void parse_figure_table(const TomlReader& r, const toml::table& doc, FigureSpec& f) {
   const toml::node* fig_node = doc.get("figure");
   if (!fig_node || !fig_node->is_table()) r.fail(&doc, "figure", "a [figure] table is required");
   const toml::table& ft = *fig_node->as_table();
@@ -254,8 +164,7 @@ FigureSpec parse_figure_spec(const std::string& text, const std::string& source)
   if (kind == "sheet") f.kind = FigureKind::sheet;
   else if (kind != "plot")
     r.fail(ft.get("kind"), "figure.kind", fmt::format("'{}' is neither \"plot\" nor \"sheet\"", kind));
-  const bool sheet = f.kind == FigureKind::sheet;
-  if (sheet) {
+  if (f.kind == FigureKind::sheet) {
     // Keys that only mean something for a plot are refused, not ignored.
     for (const char* k : {"width_pt", "height_pt", "share_x", "quick_seeds"})
       if (ft.get(k))
@@ -288,78 +197,93 @@ FigureSpec parse_figure_spec(const std::string& text, const std::string& source)
   if (f.section != "paper" && f.section != "beyond")
     r.fail(ft.get("section"), "figure.section", fmt::format("'{}' is neither \"paper\" nor \"beyond\"", f.section));
   f.order = r.num(ft, "order", "figure.", f.order);
+}
 
-  // Runs, and the runs of sweeps.
+/// What the [[run]]s and [[sweep]]s share while they are read: the ids used so far (one
+/// namespace for both) and the simulations (runs x seeds) asked for so far.
+struct RunContext {
   std::set<std::string> ids;
-  auto read_seeds = [&](const toml::table& t, const std::string& p, std::vector<unsigned long long>& seeds) {
-    if (t.get("seeds") && t.get("seed_count"))
-      r.fail(t.get("seed_count"), p + "seed_count", "give seeds or seed_count, not both");
-    if (const toml::node* n = t.get("seeds")) {
-      const toml::array* a = n->as_array();
-      if (!a || a->empty()) r.fail(n, p + "seeds", "must be a non-empty array of non-negative integers");
-      for (const toml::node& e : *a) {
-        if (!e.is_integer() || e.as_integer()->get() < 0) r.fail(&e, p + "seeds", "must be non-negative integers");
-        seeds.push_back(static_cast<unsigned long long>(e.as_integer()->get()));
-      }
+  double simulations = 0;  ///< bounded by kMaxFigureSimulations
+};
+
+/// seeds = [...] or seed_count = N (seeds 1..N); neither: left empty (the scenario's seed).
+void read_seeds(const TomlReader& r, const toml::table& t, const std::string& p,
+                std::vector<unsigned long long>& seeds) {
+  if (t.get("seeds") && t.get("seed_count"))
+    r.fail(t.get("seed_count"), p + "seed_count", "give seeds or seed_count, not both");
+  if (const toml::node* n = t.get("seeds")) {
+    const toml::array* a = n->as_array();
+    if (!a || a->empty()) r.fail(n, p + "seeds", "must be a non-empty array of non-negative integers");
+    for (const toml::node& e : *a) {
+      if (!e.is_integer() || e.as_integer()->get() < 0) r.fail(&e, p + "seeds", "must be non-negative integers");
+      seeds.push_back(static_cast<unsigned long long>(e.as_integer()->get()));
     }
-    if (t.get("seed_count")) {
-      double n = r.num(t, "seed_count", p, 0);
-      if (n < 1 || n > 10000 || n != std::floor(n))
-        r.fail(t.get("seed_count"), p + "seed_count", "must be an integer in [1, 10000]");
-      for (int k = 1; k <= static_cast<int>(n); ++k) seeds.push_back(static_cast<unsigned long long>(k));
+  }
+  if (t.get("seed_count")) {
+    double n = r.num(t, "seed_count", p, 0);
+    if (n < 1 || n > 10000 || n != std::floor(n))
+      r.fail(t.get("seed_count"), p + "seed_count", "must be an integer in [1, 10000]");
+    for (int k = 1; k <= static_cast<int>(n); ++k) seeds.push_back(static_cast<unsigned long long>(k));
+  }
+}
+
+/// overrides = ["key=value", ...], appended to out.
+void read_overrides(const TomlReader& r, const toml::table& t, const std::string& p, std::vector<std::string>& out) {
+  if (const toml::node* n = t.get("overrides")) {
+    const toml::array* a = n->as_array();
+    if (!a) r.fail(n, p + "overrides", "must be an array of \"key=value\" strings");
+    for (const toml::node& e : *a) {
+      if (!e.is_string()) r.fail(&e, p + "overrides", "must be an array of \"key=value\" strings");
+      std::string v(e.as_string()->get());
+      if (v.find('=') == std::string::npos) r.fail(&e, p + "overrides", fmt::format("'{}' is not key=value", v));
+      out.push_back(std::move(v));
     }
-  };
-  auto read_overrides = [&](const toml::table& t, const std::string& p, std::vector<std::string>& out) {
-    if (const toml::node* n = t.get("overrides")) {
-      const toml::array* a = n->as_array();
-      if (!a) r.fail(n, p + "overrides", "must be an array of \"key=value\" strings");
-      for (const toml::node& e : *a) {
-        if (!e.is_string()) r.fail(&e, p + "overrides", "must be an array of \"key=value\" strings");
-        std::string v(e.as_string()->get());
-        if (v.find('=') == std::string::npos) r.fail(&e, p + "overrides", fmt::format("'{}' is not key=value", v));
-        out.push_back(std::move(v));
-      }
-    }
-  };
-  auto read_id = [&](const toml::table& t, const std::string& p) {
-    std::string id = r.str(t, "id", p, {}, true);
-    if (id.empty() || id.find_first_of("[]") != std::string::npos)
-      r.fail(t.get("id"), p + "id", "must be non-empty, without '[' or ']'");
-    if (!ids.insert(id).second) r.fail(t.get("id"), p + "id", fmt::format("id '{}' is used twice", id));
-    return id;
-  };
-  double simulations = 0;  // runs x seeds, bounded by kMaxFigureSimulations
-  auto runs = r.tables(doc, "run", "");
-  auto sweeps = r.tables(doc, "sweep", "");
-  if (runs.empty() && sweeps.empty())
-    r.fail(&doc, "run", sheet ? "at least one [[run]] is required" : "at least one [[run]] or [[sweep]] is required");
+  }
+}
+
+/// A run's or sweep's id: non-empty, without brackets (sweeps name their runs "ID[k]"), unique.
+std::string read_id(const TomlReader& r, const toml::table& t, const std::string& p, RunContext& ctx) {
+  std::string id = r.str(t, "id", p, {}, true);
+  if (id.empty() || id.find_first_of("[]") != std::string::npos)
+    r.fail(t.get("id"), p + "id", "must be non-empty, without '[' or ']'");
+  if (!ctx.ids.insert(id).second) r.fail(t.get("id"), p + "id", fmt::format("id '{}' is used twice", id));
+  return id;
+}
+
+/// The [[run]] tables, into f.runs.
+void parse_runs(const TomlReader& r, const std::vector<const toml::table*>& runs, FigureSpec& f, RunContext& ctx) {
+  const bool sheet = f.kind == FigureKind::sheet;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const toml::table& t = *runs[i];
     const std::string p = fmt::format("run[{}].", i + 1);
     r.known(t, {"id", "scenario", "overrides", "seeds", "seed_count"}, p);
     RunSpec run;
     run.line = r.line(t);
-    run.id = read_id(t, p);
+    run.id = read_id(r, t, p, ctx);
     run.scenario = r.str(t, "scenario", p, {}, true);
-    read_overrides(t, p, run.overrides);
-    read_seeds(t, p, run.seeds);
+    read_overrides(r, t, p, run.overrides);
+    read_seeds(r, t, p, run.seeds);
     if (sheet && run.seeds.size() > 1)
       r.fail(t.get("seeds") ? t.get("seeds") : t.get("seed_count"), p + (t.get("seeds") ? "seeds" : "seed_count"),
              "a contact sheet's row shows one simulation: give at most one seed");
-    simulations += double(std::max<std::size_t>(1, run.seeds.size()));
-    if (simulations > kMaxFigureSimulations)
+    ctx.simulations += double(std::max<std::size_t>(1, run.seeds.size()));
+    if (ctx.simulations > kMaxFigureSimulations)
       r.fail(&t, p + "seed_count",
              fmt::format("the runs so far take the figure past {} simulations (runs x seeds; the report runs them all)",
                          kMaxFigureSimulations));
     f.runs.push_back(std::move(run));
   }
+}
+
+/// The [[sweep]] tables, into f.sweeps, each expanded into runs "ID[k]" (one per value) in f.runs.
+void parse_sweeps(const TomlReader& r, const std::vector<const toml::table*>& sweeps, FigureSpec& f, RunContext& ctx) {
   for (std::size_t i = 0; i < sweeps.size(); ++i) {
     const toml::table& t = *sweeps[i];
     const std::string p = fmt::format("sweep[{}].", i + 1);
     r.known(t, {"id", "scenario", "parameter", "values", "overrides", "seeds", "seed_count"}, p);
     SweepSpec w;
     w.line = r.line(t);
-    w.id = read_id(t, p);
+    w.id = read_id(r, t, p, ctx);
     RunSpec base;
     base.line = w.line;
     base.scenario = r.str(t, "scenario", p, {}, true);
@@ -375,11 +299,11 @@ FigureSpec parse_figure_spec(const std::string& text, const std::string& source)
         w.values.push_back(e.as_floating_point()->get());
       else r.fail(&e, p + "values", "must be finite numbers");
     }
-    read_overrides(t, p, base.overrides);
-    read_seeds(t, p, base.seeds);
+    read_overrides(r, t, p, base.overrides);
+    read_seeds(r, t, p, base.seeds);
     // Each value becomes a run holding the seed list: bound the simulations before expanding.
-    simulations += double(w.values.size()) * double(std::max<std::size_t>(1, base.seeds.size()));
-    if (simulations > kMaxFigureSimulations)
+    ctx.simulations += double(w.values.size()) * double(std::max<std::size_t>(1, base.seeds.size()));
+    if (ctx.simulations > kMaxFigureSimulations)
       r.fail(vn, p + "values",
              fmt::format("{} values x {} seeds take the figure past {} simulations (the report runs them all)",
                          w.values.size(), std::max<std::size_t>(1, base.seeds.size()), kMaxFigureSimulations));
@@ -392,139 +316,171 @@ FigureSpec parse_figure_spec(const std::string& text, const std::string& source)
     }
     f.sweeps.push_back(std::move(w));
   }
+}
 
-  if (sheet) {
-    parse_sheet(r, doc, runs, f);
-    return f;
+/// The keys only a sweep series takes: which statistic of each run is plotted, over which window.
+void parse_sweep_series(const TomlReader& r, const toml::table& st, const std::string& q, const FigureSpec& f,
+                        SeriesSpec& s) {
+  s.sweep = r.str(st, "sweep", q);
+  if (!f.find_sweep(s.sweep)) r.fail(st.get("sweep"), q + "sweep", fmt::format("no [[sweep]] has id '{}'", s.sweep));
+  if (st.get("x")) r.fail(st.get("x"), q + "x", "a sweep series plots against its parameter; x is not used");
+  std::string stat = r.str(st, "stat", q, "final");
+  static const std::pair<const char*, SweepStat> kStats[] = {
+      {"final", SweepStat::final}, {"mean", SweepStat::mean},   {"max", SweepStat::max},
+      {"min", SweepStat::min},     {"slope", SweepStat::slope}, {"time_to", SweepStat::time_to}};
+  bool found = false;
+  for (const auto& [name, v] : kStats)
+    if (stat == name) {
+      s.stat = v;
+      found = true;
+    }
+  if (!found)
+    r.fail(st.get("stat"), q + "stat", fmt::format("'{}' is not one of final, mean, max, min, slope, time_to", stat));
+  s.from_s = r.num(st, "from_s", q, s.from_s);
+  s.to_s = r.num(st, "to_s", q, s.to_s);
+  if (!(s.from_s < s.to_s)) r.fail(st.get("to_s"), q + "to_s", "must be greater than from_s");
+  if (s.stat == SweepStat::time_to && !st.get("threshold"))
+    r.fail(&st, q + "threshold", "stat = \"time_to\" needs a threshold");
+  s.threshold = r.num(st, "threshold", q, 0);
+}
+
+/// One [[panel.series]]: a run's columns, or a statistic of each run of a sweep.
+SeriesSpec parse_series(const TomlReader& r, const toml::table& st, const std::string& q, const FigureSpec& f) {
+  r.known(st, {"run",      "sweep", "x",          "y",     "x_scale", "x_offset", "y_scale",
+               "y_offset", "label", "color",      "width", "dash",    "kind",     "marker",
+               "size",     "band",  "band_color", "stat",  "from_s",  "to_s",     "threshold"},
+          q);
+  SeriesSpec s;
+  s.line = r.line(st);
+  if (st.get("run") && st.get("sweep")) r.fail(st.get("sweep"), q + "sweep", "give run or sweep, not both");
+  if (st.get("sweep")) {
+    parse_sweep_series(r, st, q, f, s);
+  } else {
+    for (const char* k : {"stat", "from_s", "to_s", "threshold"})
+      if (st.get(k)) r.fail(st.get(k), q + k, "only sweep series take this key");
+    s.run = r.str(st, "run", q, {}, true);
+    check_run(r, f, st, q, s.run);
+    s.x.column = r.str(st, "x", q, "t_s");
+    check_column(r, st, "x", q, s.x.column);
   }
+  s.y.column = r.str(st, "y", q, {}, true);
+  check_column(r, st, "y", q, s.y.column);
+  s.x.scale = r.num(st, "x_scale", q, 1);
+  s.x.offset = r.num(st, "x_offset", q, 0);
+  s.y.scale = r.num(st, "y_scale", q, 1);
+  s.y.offset = r.num(st, "y_offset", q, 0);
+  s.label = r.str(st, "label", q);
+  s.stroke = stroke(r, st, q, s.stroke);
+  std::string kind = r.str(st, "kind", q, "line");
+  if (kind == "line") s.kind = SeriesSpec::Kind::line;
+  else if (kind == "scatter") s.kind = SeriesSpec::Kind::scatter;
+  else r.fail(st.get("kind"), q + "kind", fmt::format("'{}' is not line or scatter", kind));
+  if (auto m = r.parsed(st, "marker", q, plot::parse_marker)) s.marker = *m;
+  s.marker_size_pt = r.num(st, "size", q, s.marker_size_pt);
+  if (s.marker_size_pt <= 0) r.fail(st.get("size"), q + "size", "must be positive");
+  s.band = r.boolean(st, "band", q, false);
+  s.band_color = r.parsed(st, "band_color", q, plot::parse_color);
+  return s;
+}
 
-  // Panels.
+/// One [[panel.span]]: shaded where a 0/1 column of a run is 1.
+SpanSpec parse_span(const TomlReader& r, const toml::table& st, const std::string& q, const FigureSpec& f) {
+  r.known(st, {"run", "column", "x", "x_scale", "x_offset", "label", "color"}, q);
+  SpanSpec s;
+  s.line = r.line(st);
+  s.run = r.str(st, "run", q, {}, true);
+  check_run(r, f, st, q, s.run);
+  s.column = r.str(st, "column", q, s.column);
+  check_column(r, st, "column", q, s.column);
+  s.x = r.str(st, "x", q, s.x);
+  check_column(r, st, "x", q, s.x);
+  s.x_scale = r.num(st, "x_scale", q, 1);
+  s.x_offset = r.num(st, "x_offset", q, 0);
+  s.label = r.str(st, "label", q);
+  if (auto c = r.parsed(st, "color", q, plot::parse_color)) s.color = *c;
+  return s;
+}
+
+/// One [[panel.hline]] or [[panel.vline]] (key "hline" or "vline").
+RefLineSpec parse_ref_line(const TomlReader& r, const toml::table& lt, const std::string& q, const char* key) {
+  r.known(lt, {"value", "label", "color", "width", "dash"}, q);
+  RefLineSpec l;
+  l.orientation = key[0] == 'h' ? plot::RefLine::Orientation::horizontal : plot::RefLine::Orientation::vertical;
+  if (!lt.get("value")) r.fail(&lt, q + "value", "is required");
+  l.value = r.num(lt, "value", q, 0);
+  l.label = r.str(lt, "label", q);
+  l.stroke = stroke(r, lt, q, l.stroke);
+  return l;
+}
+
+/// One [[panel]]: its axes, then its series, spans and reference lines.
+PanelSpec parse_panel(const TomlReader& r, const toml::table& t, const std::string& p, const FigureSpec& f) {
+  r.known(t,
+          {"title", "x_label", "y_label", "x_csv", "y_csv", "x_min", "x_max", "y_min", "y_max", "legend", "grid",
+           "series", "span", "hline", "vline"},
+          p);
+  PanelSpec ps;
+  ps.title = r.str(t, "title", p);
+  ps.x_label = r.str(t, "x_label", p);
+  ps.y_label = r.str(t, "y_label", p);
+  ps.x_csv = r.str(t, "x_csv", p);
+  ps.y_csv = r.str(t, "y_csv", p);
+  ps.x_min = r.opt_num(t, "x_min", p);
+  ps.x_max = r.opt_num(t, "x_max", p);
+  ps.y_min = r.opt_num(t, "y_min", p);
+  ps.y_max = r.opt_num(t, "y_max", p);
+  if (ps.x_min && ps.x_max && !(*ps.x_min < *ps.x_max))
+    r.fail(t.get("x_max"), p + "x_max", "must be greater than x_min");
+  if (ps.y_min && ps.y_max && !(*ps.y_min < *ps.y_max))
+    r.fail(t.get("y_max"), p + "y_max", "must be greater than y_min");
+  if (auto l = r.parsed(t, "legend", p, plot::parse_legend_position)) ps.legend = *l;
+  ps.grid = r.boolean(t, "grid", p, false);
+
+  auto series = r.tables(t, "series", p);
+  for (std::size_t k = 0; k < series.size(); ++k)
+    ps.series.push_back(parse_series(r, *series[k], fmt::format("{}series[{}].", p, k + 1), f));
+  auto spans = r.tables(t, "span", p);
+  for (std::size_t k = 0; k < spans.size(); ++k)
+    ps.spans.push_back(parse_span(r, *spans[k], fmt::format("{}span[{}].", p, k + 1), f));
+  for (const char* key : {"hline", "vline"}) {
+    auto lines = r.tables(t, key, p);
+    for (std::size_t k = 0; k < lines.size(); ++k)
+      ps.ref_lines.push_back(parse_ref_line(r, *lines[k], fmt::format("{}{}[{}].", p, key, k + 1), key));
+  }
+  if (ps.series.empty() && ps.ref_lines.empty())
+    r.fail(&t, p + "series", "a panel needs at least one [[panel.series]] or reference line");
+  return ps;
+}
+
+/// The [[panel]]s of a plot, into f.panels.
+void parse_panels(const TomlReader& r, const toml::table& doc, FigureSpec& f) {
   auto panels = r.tables(doc, "panel", "");
   if (panels.empty()) r.fail(&doc, "panel", "at least one [[panel]] is required");
-  for (std::size_t i = 0; i < panels.size(); ++i) {
-    const toml::table& t = *panels[i];
-    const std::string p = fmt::format("panel[{}].", i + 1);
-    r.known(t,
-            {"title", "x_label", "y_label", "x_csv", "y_csv", "x_min", "x_max", "y_min", "y_max", "legend", "grid",
-             "series", "span", "hline", "vline"},
-            p);
-    PanelSpec ps;
-    ps.title = r.str(t, "title", p);
-    ps.x_label = r.str(t, "x_label", p);
-    ps.y_label = r.str(t, "y_label", p);
-    ps.x_csv = r.str(t, "x_csv", p);
-    ps.y_csv = r.str(t, "y_csv", p);
-    ps.x_min = r.opt_num(t, "x_min", p);
-    ps.x_max = r.opt_num(t, "x_max", p);
-    ps.y_min = r.opt_num(t, "y_min", p);
-    ps.y_max = r.opt_num(t, "y_max", p);
-    if (ps.x_min && ps.x_max && !(*ps.x_min < *ps.x_max))
-      r.fail(t.get("x_max"), p + "x_max", "must be greater than x_min");
-    if (ps.y_min && ps.y_max && !(*ps.y_min < *ps.y_max))
-      r.fail(t.get("y_max"), p + "y_max", "must be greater than y_min");
-    if (auto l = r.parsed(t, "legend", p, plot::parse_legend_position)) ps.legend = *l;
-    ps.grid = r.boolean(t, "grid", p, false);
+  for (std::size_t i = 0; i < panels.size(); ++i)
+    f.panels.push_back(parse_panel(r, *panels[i], fmt::format("panel[{}].", i + 1), f));
+}
 
-    auto series = r.tables(t, "series", p);
-    for (std::size_t k = 0; k < series.size(); ++k) {
-      const toml::table& st = *series[k];
-      const std::string q = fmt::format("{}series[{}].", p, k + 1);
-      r.known(st, {"run",      "sweep", "x",          "y",     "x_scale", "x_offset", "y_scale",
-                   "y_offset", "label", "color",      "width", "dash",    "kind",     "marker",
-                   "size",     "band",  "band_color", "stat",  "from_s",  "to_s",     "threshold"},
-              q);
-      SeriesSpec s;
-      s.line = r.line(st);
-      if (st.get("run") && st.get("sweep")) r.fail(st.get("sweep"), q + "sweep", "give run or sweep, not both");
-      if (st.get("sweep")) {
-        s.sweep = r.str(st, "sweep", q);
-        if (!f.find_sweep(s.sweep))
-          r.fail(st.get("sweep"), q + "sweep", fmt::format("no [[sweep]] has id '{}'", s.sweep));
-        if (st.get("x")) r.fail(st.get("x"), q + "x", "a sweep series plots against its parameter; x is not used");
-        std::string stat = r.str(st, "stat", q, "final");
-        static const std::pair<const char*, SweepStat> kStats[] = {
-            {"final", SweepStat::final}, {"mean", SweepStat::mean},   {"max", SweepStat::max},
-            {"min", SweepStat::min},     {"slope", SweepStat::slope}, {"time_to", SweepStat::time_to}};
-        bool found = false;
-        for (const auto& [name, v] : kStats)
-          if (stat == name) {
-            s.stat = v;
-            found = true;
-          }
-        if (!found)
-          r.fail(st.get("stat"), q + "stat",
-                 fmt::format("'{}' is not one of final, mean, max, min, slope, time_to", stat));
-        s.from_s = r.num(st, "from_s", q, s.from_s);
-        s.to_s = r.num(st, "to_s", q, s.to_s);
-        if (!(s.from_s < s.to_s)) r.fail(st.get("to_s"), q + "to_s", "must be greater than from_s");
-        if (s.stat == SweepStat::time_to && !st.get("threshold"))
-          r.fail(&st, q + "threshold", "stat = \"time_to\" needs a threshold");
-        s.threshold = r.num(st, "threshold", q, 0);
-      } else {
-        for (const char* k : {"stat", "from_s", "to_s", "threshold"})
-          if (st.get(k)) r.fail(st.get(k), q + k, "only sweep series take this key");
-        s.run = r.str(st, "run", q, {}, true);
-        check_run(r, f, st, q, s.run);
-        s.x.column = r.str(st, "x", q, "t_s");
-        check_column(r, st, "x", q, s.x.column);
-      }
-      s.y.column = r.str(st, "y", q, {}, true);
-      check_column(r, st, "y", q, s.y.column);
-      s.x.scale = r.num(st, "x_scale", q, 1);
-      s.x.offset = r.num(st, "x_offset", q, 0);
-      s.y.scale = r.num(st, "y_scale", q, 1);
-      s.y.offset = r.num(st, "y_offset", q, 0);
-      s.label = r.str(st, "label", q);
-      s.stroke = stroke(r, st, q, s.stroke);
-      std::string kind = r.str(st, "kind", q, "line");
-      if (kind == "line") s.kind = SeriesSpec::Kind::line;
-      else if (kind == "scatter") s.kind = SeriesSpec::Kind::scatter;
-      else r.fail(st.get("kind"), q + "kind", fmt::format("'{}' is not line or scatter", kind));
-      if (auto m = r.parsed(st, "marker", q, plot::parse_marker)) s.marker = *m;
-      s.marker_size_pt = r.num(st, "size", q, s.marker_size_pt);
-      if (s.marker_size_pt <= 0) r.fail(st.get("size"), q + "size", "must be positive");
-      s.band = r.boolean(st, "band", q, false);
-      s.band_color = r.parsed(st, "band_color", q, plot::parse_color);
-      ps.series.push_back(std::move(s));
-    }
-    auto spans = r.tables(t, "span", p);
-    for (std::size_t k = 0; k < spans.size(); ++k) {
-      const toml::table& st = *spans[k];
-      const std::string q = fmt::format("{}span[{}].", p, k + 1);
-      r.known(st, {"run", "column", "x", "x_scale", "x_offset", "label", "color"}, q);
-      SpanSpec s;
-      s.line = r.line(st);
-      s.run = r.str(st, "run", q, {}, true);
-      check_run(r, f, st, q, s.run);
-      s.column = r.str(st, "column", q, s.column);
-      check_column(r, st, "column", q, s.column);
-      s.x = r.str(st, "x", q, s.x);
-      check_column(r, st, "x", q, s.x);
-      s.x_scale = r.num(st, "x_scale", q, 1);
-      s.x_offset = r.num(st, "x_offset", q, 0);
-      s.label = r.str(st, "label", q);
-      if (auto c = r.parsed(st, "color", q, plot::parse_color)) s.color = *c;
-      ps.spans.push_back(std::move(s));
-    }
-    for (const char* key : {"hline", "vline"}) {
-      auto lines = r.tables(t, key, p);
-      for (std::size_t k = 0; k < lines.size(); ++k) {
-        const toml::table& lt = *lines[k];
-        const std::string q = fmt::format("{}{}[{}].", p, key, k + 1);
-        r.known(lt, {"value", "label", "color", "width", "dash"}, q);
-        RefLineSpec l;
-        l.orientation = key[0] == 'h' ? plot::RefLine::Orientation::horizontal : plot::RefLine::Orientation::vertical;
-        if (!lt.get("value")) r.fail(&lt, q + "value", "is required");
-        l.value = r.num(lt, "value", q, 0);
-        l.label = r.str(lt, "label", q);
-        l.stroke = stroke(r, lt, q, l.stroke);
-        ps.ref_lines.push_back(std::move(l));
-      }
-    }
-    if (ps.series.empty() && ps.ref_lines.empty())
-      r.fail(&t, p + "series", "a panel needs at least one [[panel.series]] or reference line");
-    f.panels.push_back(std::move(ps));
-  }
+}  // namespace
+
+FigureSpec parse_figure_spec(const std::string& text, const std::string& source) {
+  TomlReader r(source);
+  toml::table doc = parse_toml_text(text, source, 1);  // a syntax error names the field too ("run[1].id")
+  r.known(doc, {"figure", "run", "sweep", "panel", "sheet"}, "");
+  FigureSpec f;
+  f.source = source;
+  parse_figure_table(r, doc, f);
+
+  const bool sheet = f.kind == FigureKind::sheet;
+  const auto runs = r.tables(doc, "run", "");
+  const auto sweeps = r.tables(doc, "sweep", "");
+  if (runs.empty() && sweeps.empty())
+    r.fail(&doc, "run", sheet ? "at least one [[run]] is required" : "at least one [[run]] or [[sweep]] is required");
+  RunContext ctx;
+  parse_runs(r, runs, f, ctx);
+  parse_sweeps(r, sweeps, f, ctx);
+
+  if (sheet) parse_sheet(r, doc, runs, f);
+  else parse_panels(r, doc, f);
   return f;
 }
 

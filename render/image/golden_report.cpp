@@ -17,6 +17,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/html.h"
 
 namespace fs = std::filesystem;
 
@@ -54,29 +55,6 @@ GoldenOutputs golden_outputs(const std::string& out_dir, const std::string& suit
 
 namespace {
 
-std::string html(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 std::string rel(const GoldenOutputs& o, const std::string& p) {
   return fs::path(p).lexically_relative(o.out_dir).string();
 }
@@ -106,13 +84,13 @@ void rebuild_index(const std::string& out_dir) {
       "Accept with <code>GLOBALSWARM_UPDATE_GOLDEN=1 ctest -L golden</code>.</p>\n",
       records.size(), records.size());
   for (const auto& r : records) {
-    s += fmt::format("<h2>{}</h2>\n<p>baseline: <code>{}</code></p>\n<pre>{}</pre>\n", html(r.value("key", "")),
-                     html(r.value("baseline", "")), html(r.value("metrics", "")));
+    s += fmt::format("<h2>{}</h2>\n<p>baseline: <code>{}</code></p>\n<pre>{}</pre>\n", html_escape(r.value("key", "")),
+                     html_escape(r.value("baseline", "")), html_escape(r.value("metrics", "")));
     for (const char* k : {"expected", "actual", "diff"}) {
       const std::string img = r.value(k, "");
       if (!img.empty())
-        s += fmt::format("<figure><img src=\"{}\" alt=\"{}\"><figcaption>{}: {}</figcaption></figure>", html(img), k, k,
-                         html(img));
+        s += fmt::format("<figure><img src=\"{}\" alt=\"{}\"><figcaption>{}: {}</figcaption></figure>",
+                         html_escape(img), k, k, html_escape(img));
     }
     s += "\n";
   }

@@ -20,6 +20,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/html.h"
 #include "reports/plot/utf8.h"
 
 namespace gs::plot {
@@ -633,29 +634,6 @@ cairo_status_t append_to_string(void* closure, const unsigned char* data, unsign
   return CAIRO_STATUS_SUCCESS;
 }
 
-std::string xml_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        o += "&amp;";
-        break;
-      case '<':
-        o += "&lt;";
-        break;
-      case '>':
-        o += "&gt;";
-        break;
-      case '"':
-        o += "&quot;";
-        break;
-      default:
-        o += c;
-    }
-  }
-  return o;
-}
-
 // cairo numbers SVG surfaces with a process-wide counter ("surface17"); renumber them in order
 // of appearance so that the same figure gives the same bytes however many were drawn before.
 std::string renumber_svg_surfaces(const std::string& svg) {
@@ -689,13 +667,13 @@ std::string renumber_svg_surfaces(const std::string& svg) {
 
 std::string add_svg_text_layer(const std::string& svg, const Figure& fig, const std::vector<TextItem>& texts) {
   std::string layer;
-  if (!fig.title.empty()) layer += "<title>" + xml_escape(fig.title) + "</title>\n";
+  if (!fig.title.empty()) layer += "<title>" + html_escape(fig.title) + "</title>\n";
   layer += "<g id=\"text-layer\" font-family=\"DejaVu Sans\" fill=\"#000000\" fill-opacity=\"0\">\n";
   for (const TextItem& t : texts) {
     layer += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"{:.2f}\" text-anchor=\"{}\"", t.x, t.y, t.size,
                          t.anchor);
     if (t.angle_deg != 0) layer += fmt::format(" transform=\"rotate({:.2f} {:.2f} {:.2f})\"", -t.angle_deg, t.x, t.y);
-    layer += ">" + xml_escape(t.text) + "</text>\n";
+    layer += ">" + html_escape(t.text) + "</text>\n";
   }
   layer += "</g>\n";
   std::size_t end = svg.rfind("</svg>");
