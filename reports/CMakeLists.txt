@@ -14,6 +14,8 @@ add_custom_command(OUTPUT ${GS_BUILTIN_FIGURES_CPP}
 
 add_library(gs_reports STATIC
   figure_def.cpp
+  figure_def_panels.cpp
+  figure_def_sheet.cpp
   toml_reader.cpp
   run_table.cpp
   figure_build.cpp

@@ -12,7 +12,7 @@
 #include "core/error.h"
 #include "core/input_limits.h"
 #include "core/toml_parse.h"
-#include "reports/run_table.h"
+#include "reports/figure_def_parse.h"
 #include "reports/toml_reader.h"
 
 namespace gs::reports {
@@ -29,126 +29,19 @@ const SweepSpec* FigureSpec::find_sweep(const std::string& id) const {
   return nullptr;
 }
 
-namespace {
-
-// Most simulations (runs x seeds) one figure may ask for (README, "Input limits").
-constexpr double kMaxFigureSimulations = 100000;
-
-plot::Stroke stroke(const TomlReader& r, const toml::table& t, const std::string& p, plot::Stroke def) {
-  if (auto c = r.parsed(t, "color", p, plot::parse_color)) def.color = *c;
-  def.width_pt = r.num(t, "width", p, def.width_pt);
-  if (def.width_pt <= 0) r.fail(t.get("width"), p + "width", "must be positive");
-  if (auto d = r.parsed(t, "dash", p, plot::parse_dash)) def.dash = *d;
-  return def;
-}
-
-void check_column(const TomlReader& r, const toml::table& t, const char* key, const std::string& p,
-                  const std::string& column) {
-  const auto& cols = run_table_columns();
-  if (std::find(cols.begin(), cols.end(), column) == cols.end()) {
-    std::string list;
-    for (const auto& c : cols) list += (list.empty() ? "" : ", ") + c;
-    r.fail(t.get(key), p + key, fmt::format("unknown column '{}' (columns: {})", column, list));
-  }
-}
+namespace detail {
 
 void check_run(const TomlReader& r, const FigureSpec& f, const toml::table& t, const std::string& p,
                const std::string& id) {
   if (!f.find_run(id)) r.fail(t.get("run"), p + "run", fmt::format("no [[run]] has id '{}'", id));
 }
 
-// Largest tile side and sheet of a contact sheet (the sheet is held in memory as RGB).
-constexpr double kMaxTilePx = 4096, kMaxSheetPixels = 100e6;
-constexpr std::size_t kMaxSheetTimes = 64;
+}  // namespace detail
 
-/// An integer-valued number in [lo, hi] (TOML 3 or 3.0).
-int integer_in(const TomlReader& r, const toml::table& t, const char* key, const std::string& p, int def, int lo,
-               int hi) {
-  const double v = r.num(t, key, p, def);
-  if (v < lo || v > hi || v != std::floor(v))
-    r.fail(t.get(key), p + key, fmt::format("must be an integer in [{}, {}]", lo, hi));
-  return static_cast<int>(v);
-}
+namespace {
 
-/// An array of finite numbers in [lo, hi]; absent: empty.
-std::vector<double> numbers_in(const TomlReader& r, const toml::table& t, const char* key, const std::string& p,
-                               double lo, double hi, const char* range) {
-  std::vector<double> out;
-  const toml::node* n = t.get(key);
-  if (!n) return out;
-  const toml::array* a = n->as_array();
-  if (!a) r.fail(n, p + key, fmt::format("must be an array of numbers {}", range));
-  if (a->size() > kMaxSheetTimes)
-    r.fail(n, p + key, fmt::format("has {} entries; at most {}", a->size(), kMaxSheetTimes));
-  for (const toml::node& e : *a) {
-    double v;
-    if (e.is_integer()) v = static_cast<double>(e.as_integer()->get());
-    else if (e.is_floating_point()) v = e.as_floating_point()->get();
-    else r.fail(&e, p + key, fmt::format("must be an array of numbers {}", range));
-    if (!std::isfinite(v) || v < lo || v > hi)
-      r.fail(&e, p + key, fmt::format("{} is not a finite number {}", v, range));
-    out.push_back(v);
-  }
-  return out;
-}
-
-void parse_sheet(const TomlReader& r, const toml::table& doc, const std::vector<const toml::table*>& runs,
-                 FigureSpec& f) {
-  const toml::node* n = doc.get("sheet");
-  if (!n) r.fail(&doc, "sheet", "a contact sheet (kind = \"sheet\") needs a [sheet] table");
-  if (!n->is_table()) r.fail(n, "sheet", "must be a table ([sheet])");
-  const toml::table& t = *n->as_table();
-  const std::string p = "sheet.";
-  r.known(t,
-          {"tile_width_px", "tile_height_px", "times_s", "fractions", "round_s", "target_switches", "switch_min_gap",
-           "row"},
-          p);
-  SheetSpec& s = f.sheet;
-  s.line = r.line(t);
-  s.tile_width_px = integer_in(r, t, "tile_width_px", p, s.tile_width_px, 16, int(kMaxTilePx));
-  s.tile_height_px = integer_in(r, t, "tile_height_px", p, s.tile_height_px, 16, int(kMaxTilePx));
-  s.times_s = numbers_in(r, t, "times_s", p, 0, 1e9, "(seconds, >= 0)");
-  s.fractions = numbers_in(r, t, "fractions", p, 0, 1, "in [0, 1] (of the run's length)");
-  s.round_s = r.num(t, "round_s", p, s.round_s);
-  if (s.round_s < 0) r.fail(t.get("round_s"), p + "round_s", "must be >= 0 (0: not rounded)");
-  s.target_switches = integer_in(r, t, "target_switches", p, 0, 0, int(kMaxSheetTimes));
-  s.switch_min_gap = r.num(t, "switch_min_gap", p, s.switch_min_gap);
-  if (s.switch_min_gap < 0 || s.switch_min_gap >= 1)
-    r.fail(t.get("switch_min_gap"), p + "switch_min_gap", "must be in [0, 1) (a fraction of the run's length)");
-  if (t.get("switch_min_gap") && s.target_switches == 0)
-    r.fail(t.get("switch_min_gap"), p + "switch_min_gap", "only used with target_switches > 0");
-  const std::size_t times = s.times_s.size() + s.fractions.size() + static_cast<std::size_t>(s.target_switches);
-  if (times == 0)
-    r.fail(&t, p + "times_s", "a sheet needs at least one time: give times_s, fractions or target_switches");
-  if (times > kMaxSheetTimes)
-    r.fail(&t, p + "times_s",
-           fmt::format("{} times (times_s, fractions and target_switches); at most {}", times, kMaxSheetTimes));
-
-  auto rows = r.tables(t, "row", p);
-  if (rows.empty()) r.fail(&t, p + "row", "at least one [[sheet.row]] is required");
-  std::set<std::string> used;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const toml::table& rt = *rows[i];
-    const std::string q = fmt::format("{}row[{}].", p, i + 1);
-    r.known(rt, {"run", "label"}, q);
-    SheetRowSpec row;
-    row.line = r.line(rt);
-    row.run = r.str(rt, "run", q, {}, true);
-    check_run(r, f, rt, q, row.run);
-    row.label = r.str(rt, "label", q);
-    used.insert(row.run);
-    s.rows.push_back(std::move(row));
-    // The sheet is one RGB image in memory: bound it before anything is rendered.
-    const double w = double(times) * (s.tile_width_px + 8) + 8, h = double(s.rows.size()) * (s.tile_height_px + 8) + 8;
-    if (w * h > kMaxSheetPixels)
-      r.fail(&rt, q + "run",
-             fmt::format("the sheet would be {:.0f} x {:.0f} pixels, more than {:.0f} million", w, h,
-                         kMaxSheetPixels / 1e6));
-  }
-  for (std::size_t i = 0; i < f.runs.size(); ++i)
-    if (!used.count(f.runs[i].id))
-      r.fail(runs[i], fmt::format("run[{}].id", i + 1), fmt::format("run '{}' is on no [[sheet.row]]", f.runs[i].id));
-}
+// Most simulations (runs x seeds) one figure may ask for (README, "Input limits").
+constexpr double kMaxFigureSimulations = 100000;
 
 /// Reads the [figure] table: the kind first (a sheet refuses the keys of a plot and a plot the
 /// [sheet] table), then the name, labels, size, quick-mode bounds and place on the page.
@@ -318,148 +211,6 @@ void parse_sweeps(const TomlReader& r, const std::vector<const toml::table*>& sw
   }
 }
 
-/// The keys only a sweep series takes: which statistic of each run is plotted, over which window.
-void parse_sweep_series(const TomlReader& r, const toml::table& st, const std::string& q, const FigureSpec& f,
-                        SeriesSpec& s) {
-  s.sweep = r.str(st, "sweep", q);
-  if (!f.find_sweep(s.sweep)) r.fail(st.get("sweep"), q + "sweep", fmt::format("no [[sweep]] has id '{}'", s.sweep));
-  if (st.get("x")) r.fail(st.get("x"), q + "x", "a sweep series plots against its parameter; x is not used");
-  std::string stat = r.str(st, "stat", q, "final");
-  static const std::pair<const char*, SweepStat> kStats[] = {
-      {"final", SweepStat::final}, {"mean", SweepStat::mean},   {"max", SweepStat::max},
-      {"min", SweepStat::min},     {"slope", SweepStat::slope}, {"time_to", SweepStat::time_to}};
-  bool found = false;
-  for (const auto& [name, v] : kStats)
-    if (stat == name) {
-      s.stat = v;
-      found = true;
-    }
-  if (!found)
-    r.fail(st.get("stat"), q + "stat", fmt::format("'{}' is not one of final, mean, max, min, slope, time_to", stat));
-  s.from_s = r.num(st, "from_s", q, s.from_s);
-  s.to_s = r.num(st, "to_s", q, s.to_s);
-  if (!(s.from_s < s.to_s)) r.fail(st.get("to_s"), q + "to_s", "must be greater than from_s");
-  if (s.stat == SweepStat::time_to && !st.get("threshold"))
-    r.fail(&st, q + "threshold", "stat = \"time_to\" needs a threshold");
-  s.threshold = r.num(st, "threshold", q, 0);
-}
-
-/// One [[panel.series]]: a run's columns, or a statistic of each run of a sweep.
-SeriesSpec parse_series(const TomlReader& r, const toml::table& st, const std::string& q, const FigureSpec& f) {
-  r.known(st, {"run",      "sweep", "x",          "y",     "x_scale", "x_offset", "y_scale",
-               "y_offset", "label", "color",      "width", "dash",    "kind",     "marker",
-               "size",     "band",  "band_color", "stat",  "from_s",  "to_s",     "threshold"},
-          q);
-  SeriesSpec s;
-  s.line = r.line(st);
-  if (st.get("run") && st.get("sweep")) r.fail(st.get("sweep"), q + "sweep", "give run or sweep, not both");
-  if (st.get("sweep")) {
-    parse_sweep_series(r, st, q, f, s);
-  } else {
-    for (const char* k : {"stat", "from_s", "to_s", "threshold"})
-      if (st.get(k)) r.fail(st.get(k), q + k, "only sweep series take this key");
-    s.run = r.str(st, "run", q, {}, true);
-    check_run(r, f, st, q, s.run);
-    s.x.column = r.str(st, "x", q, "t_s");
-    check_column(r, st, "x", q, s.x.column);
-  }
-  s.y.column = r.str(st, "y", q, {}, true);
-  check_column(r, st, "y", q, s.y.column);
-  s.x.scale = r.num(st, "x_scale", q, 1);
-  s.x.offset = r.num(st, "x_offset", q, 0);
-  s.y.scale = r.num(st, "y_scale", q, 1);
-  s.y.offset = r.num(st, "y_offset", q, 0);
-  s.label = r.str(st, "label", q);
-  s.stroke = stroke(r, st, q, s.stroke);
-  std::string kind = r.str(st, "kind", q, "line");
-  if (kind == "line") s.kind = SeriesSpec::Kind::line;
-  else if (kind == "scatter") s.kind = SeriesSpec::Kind::scatter;
-  else r.fail(st.get("kind"), q + "kind", fmt::format("'{}' is not line or scatter", kind));
-  if (auto m = r.parsed(st, "marker", q, plot::parse_marker)) s.marker = *m;
-  s.marker_size_pt = r.num(st, "size", q, s.marker_size_pt);
-  if (s.marker_size_pt <= 0) r.fail(st.get("size"), q + "size", "must be positive");
-  s.band = r.boolean(st, "band", q, false);
-  s.band_color = r.parsed(st, "band_color", q, plot::parse_color);
-  return s;
-}
-
-/// One [[panel.span]]: shaded where a 0/1 column of a run is 1.
-SpanSpec parse_span(const TomlReader& r, const toml::table& st, const std::string& q, const FigureSpec& f) {
-  r.known(st, {"run", "column", "x", "x_scale", "x_offset", "label", "color"}, q);
-  SpanSpec s;
-  s.line = r.line(st);
-  s.run = r.str(st, "run", q, {}, true);
-  check_run(r, f, st, q, s.run);
-  s.column = r.str(st, "column", q, s.column);
-  check_column(r, st, "column", q, s.column);
-  s.x = r.str(st, "x", q, s.x);
-  check_column(r, st, "x", q, s.x);
-  s.x_scale = r.num(st, "x_scale", q, 1);
-  s.x_offset = r.num(st, "x_offset", q, 0);
-  s.label = r.str(st, "label", q);
-  if (auto c = r.parsed(st, "color", q, plot::parse_color)) s.color = *c;
-  return s;
-}
-
-/// One [[panel.hline]] or [[panel.vline]] (key "hline" or "vline").
-RefLineSpec parse_ref_line(const TomlReader& r, const toml::table& lt, const std::string& q, const char* key) {
-  r.known(lt, {"value", "label", "color", "width", "dash"}, q);
-  RefLineSpec l;
-  l.orientation = key[0] == 'h' ? plot::RefLine::Orientation::horizontal : plot::RefLine::Orientation::vertical;
-  if (!lt.get("value")) r.fail(&lt, q + "value", "is required");
-  l.value = r.num(lt, "value", q, 0);
-  l.label = r.str(lt, "label", q);
-  l.stroke = stroke(r, lt, q, l.stroke);
-  return l;
-}
-
-/// One [[panel]]: its axes, then its series, spans and reference lines.
-PanelSpec parse_panel(const TomlReader& r, const toml::table& t, const std::string& p, const FigureSpec& f) {
-  r.known(t,
-          {"title", "x_label", "y_label", "x_csv", "y_csv", "x_min", "x_max", "y_min", "y_max", "legend", "grid",
-           "series", "span", "hline", "vline"},
-          p);
-  PanelSpec ps;
-  ps.title = r.str(t, "title", p);
-  ps.x_label = r.str(t, "x_label", p);
-  ps.y_label = r.str(t, "y_label", p);
-  ps.x_csv = r.str(t, "x_csv", p);
-  ps.y_csv = r.str(t, "y_csv", p);
-  ps.x_min = r.opt_num(t, "x_min", p);
-  ps.x_max = r.opt_num(t, "x_max", p);
-  ps.y_min = r.opt_num(t, "y_min", p);
-  ps.y_max = r.opt_num(t, "y_max", p);
-  if (ps.x_min && ps.x_max && !(*ps.x_min < *ps.x_max))
-    r.fail(t.get("x_max"), p + "x_max", "must be greater than x_min");
-  if (ps.y_min && ps.y_max && !(*ps.y_min < *ps.y_max))
-    r.fail(t.get("y_max"), p + "y_max", "must be greater than y_min");
-  if (auto l = r.parsed(t, "legend", p, plot::parse_legend_position)) ps.legend = *l;
-  ps.grid = r.boolean(t, "grid", p, false);
-
-  auto series = r.tables(t, "series", p);
-  for (std::size_t k = 0; k < series.size(); ++k)
-    ps.series.push_back(parse_series(r, *series[k], fmt::format("{}series[{}].", p, k + 1), f));
-  auto spans = r.tables(t, "span", p);
-  for (std::size_t k = 0; k < spans.size(); ++k)
-    ps.spans.push_back(parse_span(r, *spans[k], fmt::format("{}span[{}].", p, k + 1), f));
-  for (const char* key : {"hline", "vline"}) {
-    auto lines = r.tables(t, key, p);
-    for (std::size_t k = 0; k < lines.size(); ++k)
-      ps.ref_lines.push_back(parse_ref_line(r, *lines[k], fmt::format("{}{}[{}].", p, key, k + 1), key));
-  }
-  if (ps.series.empty() && ps.ref_lines.empty())
-    r.fail(&t, p + "series", "a panel needs at least one [[panel.series]] or reference line");
-  return ps;
-}
-
-/// The [[panel]]s of a plot, into f.panels.
-void parse_panels(const TomlReader& r, const toml::table& doc, FigureSpec& f) {
-  auto panels = r.tables(doc, "panel", "");
-  if (panels.empty()) r.fail(&doc, "panel", "at least one [[panel]] is required");
-  for (std::size_t i = 0; i < panels.size(); ++i)
-    f.panels.push_back(parse_panel(r, *panels[i], fmt::format("panel[{}].", i + 1), f));
-}
-
 }  // namespace
 
 FigureSpec parse_figure_spec(const std::string& text, const std::string& source) {
@@ -479,8 +230,8 @@ FigureSpec parse_figure_spec(const std::string& text, const std::string& source)
   parse_runs(r, runs, f, ctx);
   parse_sweeps(r, sweeps, f, ctx);
 
-  if (sheet) parse_sheet(r, doc, runs, f);
-  else parse_panels(r, doc, f);
+  if (sheet) detail::parse_sheet(r, doc, runs, f);
+  else detail::parse_panels(r, doc, f);
   return f;
 }
 
