@@ -12,6 +12,21 @@ add_custom_command(OUTPUT ${GS_BUILTIN_FIGURES_CPP}
   DEPENDS ${GS_FIGURE_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_figures.cmake
   COMMENT "Embedding figure definitions")
 
+# One file embedded as a function NAME() declared in reports/HEADER (embed_text.cmake).
+function(gs_embed_text FILE NAME HEADER OUT_VAR)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/generated/${NAME}.cpp)
+  add_custom_command(OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/${FILE} -DOUT=${out} -DNAME=${NAME} -DHEADER=${HEADER}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${FILE} ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
+    COMMENT "Embedding reports/${FILE}")
+  set(${OUT_VAR} ${out} PARENT_SCOPE)
+endfunction()
+# The claims' reference numbers and the table of differences between the paper, the original
+# simulations and globalswarm.
+gs_embed_text(reference_values.toml reference_values_toml reference_values.h GS_REFERENCE_VALUES_CPP)
+gs_embed_text(discrepancies.toml discrepancies_toml discrepancies.h GS_DISCREPANCIES_CPP)
+
 add_library(gs_reports STATIC
   figure_def.cpp
   figure_def_panels.cpp
@@ -20,34 +35,56 @@ add_library(gs_reports STATIC
   run_table.cpp
   figure_build.cpp
   figure_run.cpp
+  reference_values.cpp
+  discrepancies.cpp
   ${GS_BUILTIN_FIGURES_CPP}
+  ${GS_REFERENCE_VALUES_CPP}
+  ${GS_DISCREPANCIES_CPP}
 )
 target_link_libraries(gs_reports PUBLIC gs_plot gs_core gs_sweep)
 
 # The report (`globalswarm report`): all figures, the claims table, contact sheets, videos and
-# index.html. The discrepancies table is embedded at configure time.
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/discrepancies.toml)
-file(READ ${CMAKE_CURRENT_SOURCE_DIR}/discrepancies.toml GS_DISCREPANCIES_TOML)
-configure_file(discrepancies.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/discrepancies.cpp @ONLY)
+# index.html.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GS_REPORT_CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_library(gs_report STATIC
   claims.cpp
+  original_comparison.cpp
+  run_readback.cpp
   report.cpp
+  report_plan.cpp
+  report_media.cpp
+  report_html.cpp
   sheet_figure.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/generated/discrepancies.cpp
 )
-target_link_libraries(gs_report PUBLIC gs_reports gs_render PRIVATE box2d::box2d PkgConfig::GS_REPORT_CAIRO)
+target_link_libraries(gs_report PUBLIC gs_reports gs_render PRIVATE PkgConfig::GS_REPORT_CAIRO)
 
 # The `figure`, `figures` and `report` commands of the globalswarm binary.
 # sweep_plots.cpp: the plots of `globalswarm sweep` (a core/sweep ResultWriter).
-add_library(gs_reports_cli OBJECT cli/figure_command.cpp cli/report_command.cpp sweep_plots.cpp)
+add_library(gs_reports_cli OBJECT cli/figure_command.cpp cli/report_command.cpp cli/discrepancies_command.cpp
+  sweep_plots.cpp)
 # PUBLIC: the binary that links the objects also needs the libraries themselves.
 target_link_libraries(gs_reports_cli PUBLIC gs_reports gs_report)
 
 gs_add_test(reports_test
-  SOURCES figure_def_test.cpp figure_build_test.cpp figure_run_test.cpp run_table_test.cpp
+  SOURCES figure_def_test.cpp figure_build_test.cpp figure_run_test.cpp run_table_test.cpp discrepancies_test.cpp
   LIBS gs_reports gs_image)
+
+# The reference values of the claims (and the claim runs they give: gs_report).
+gs_add_test(reports_reference_values_test
+  SOURCES reference_values_test.cpp
+  LIBS gs_report)
+
+# docs/discrepancies.md is `globalswarm discrepancies` of the current reports/discrepancies.toml
+# (the README links it). `cmake --build build --target discrepancies_md` rewrites it.
+add_test(NAME reports_discrepancies_md
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/discrepancies_md_test.sh $<TARGET_FILE:globalswarm>
+          ${PROJECT_SOURCE_DIR}/docs/discrepancies.md ${CMAKE_CURRENT_BINARY_DIR}/discrepancies_md_test)
+set_tests_properties(reports_discrepancies_md PROPERTIES LABELS cpu)
+add_custom_target(discrepancies_md
+  COMMAND $<TARGET_FILE:globalswarm> discrepancies --out ${PROJECT_SOURCE_DIR}/docs/discrepancies.md
+  COMMENT "Writing docs/discrepancies.md from reports/discrepancies.toml" VERBATIM)
+add_dependencies(discrepancies_md globalswarm)
 
 # Contact-sheet definitions (kind = "sheet"): their times from made-up runs (CPU).
 gs_add_test(reports_sheet_test

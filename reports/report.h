@@ -48,10 +48,4 @@ std::vector<std::string> report_figure_names();
 /// (for the test that every referenced file exists).
 std::vector<std::string> html_references(const std::string& html);
 
-/// `&`, `<`, `>` and `"` as HTML entities.
-std::string html_escape(const std::string& text);
-
-/// The embedded reports/discrepancies.toml.
-const char* discrepancies_toml();
-
 }  // namespace gs::reports

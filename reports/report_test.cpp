@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Tests of the report on one quick report: made by the ctest fixture reports_report_quick
 // (GS_REPORT_DIR), or here when the variable is unset.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -12,8 +13,11 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/html.h"
 #include "reports/claims.h"
+#include "reports/discrepancies.h"
 #include "reports/figure_def.h"
+#include "reports/reference_values.h"
 #include "reports/report.h"
 #include "render/image/image.h"
 
@@ -136,9 +140,8 @@ TEST(Report, WritesEveryFigureAndTheSheetsOrSaysWhyNot) {
     EXPECT_EQ(img.height, static_cast<int>(spec.sheet.rows.size()) * (spec.sheet.tile_height_px + 8) + 8) << name;
     EXPECT_EQ((img.width - 8) % (spec.sheet.tile_width_px + 8), 0) << name;
     // The page shows it with the definition's title and caption.
-    EXPECT_NE(
-        html.find("<b>" + gs::reports::html_escape(spec.title) + "</b> " + gs::reports::html_escape(spec.caption)),
-        std::string::npos)
+    EXPECT_NE(html.find("<b>" + gs::html_escape(spec.title) + "</b> " + gs::html_escape(spec.caption)),
+              std::string::npos)
         << name;
   }
   if (gl && html.find("ffmpeg command is not available") == std::string::npos)
@@ -169,16 +172,24 @@ TEST(Report, PaperFiguresInOrderThenTheOnesBeyond) {
 
 TEST(Report, PageHasClaimsDiscrepanciesVersionsAndSeeds) {
   const std::string html = gs::read_file(report_dir() + "/index.html");
-  for (const char* s : {"fastest when the swarm pushes at C = 5L/8", "Pose control (Alg. 2) brings", "reference §7.2",
-                        "eq. (9) line law", "Box2D</th><td>2.4", "GL_RENDERER", "cairo</th><td>1.", "ffmpeg</th>",
-                        "runs/door_noise_c1_s2/scenario.toml", "<th>seed</th>"})
+  for (const char* s :
+       {"fastest when the swarm pushes at C = 5L/8", "Pose control (Alg. 2) brings",
+        "the original simulations (Fig. 2's page) re-run in simulated time", "eq. (9) line law", "Box2D</th><td>2.4",
+        "GL_RENDERER", "cairo</th><td>1.", "ffmpeg</th>", "runs/door_noise_c1_s2/scenario.toml", "<th>seed</th>"})
     EXPECT_NE(html.find(s), std::string::npos) << "index.html lacks: " << s;
-  // The discrepancies table holds every row of the embedded file.
-  std::size_t rows = 0;
-  for (std::size_t p = 0;
-       (p = std::string(gs::reports::discrepancies_toml()).find("[[discrepancy]]", p)) != std::string::npos; ++p)
-    ++rows;
-  EXPECT_GE(rows, 16u);
+  // The discrepancies table holds every row of the embedded file, numbered, in order.
+  const auto& rows = gs::reports::discrepancies();
+  EXPECT_GE(rows.size(), 16u);
+  std::size_t last = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::string row = fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>", i + 1,
+                                        gs::html_escape(rows[i].topic), gs::html_escape(rows[i].paper),
+                                        gs::html_escape(rows[i].original), gs::html_escape(rows[i].globalswarm));
+    const std::size_t p = html.find(row);
+    ASSERT_NE(p, std::string::npos) << "index.html lacks discrepancy " << i + 1 << ": " << rows[i].topic;
+    EXPECT_GT(p, last) << rows[i].topic;
+    last = p;
+  }
 }
 
 TEST(Claims, EqualThoseRecomputedFromTheWrittenRuns) {
@@ -201,7 +212,9 @@ TEST(Claims, EqualThoseRecomputedFromTheWrittenRuns) {
   EXPECT_EQ(written["reference"].size(), 16u);
   std::set<std::string> sources;
   for (const auto& r : written["reference"]) sources.insert(r["source"].get<std::string>());
-  EXPECT_EQ(sources, (std::set<std::string>{"reference §7.2", "reference §7.3", "reference §7.4", "reference §7.5"}));
+  const gs::reports::ReferenceValues& ref = gs::reports::reference_values();
+  EXPECT_EQ(sources, (std::set<std::string>{ref.door_angle.source.source, ref.translation_x.source.source,
+                                            ref.orientation_first_target.source.source, ref.line_x.source.source}));
 }
 
 TEST(Claims, VerdictsFollowTheRuns) {

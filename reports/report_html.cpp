@@ -1,0 +1,252 @@
+// SPDX-License-Identifier: MIT
+#include "reports/report_html.h"
+
+#include <cairo.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <set>
+#include <thread>
+
+#include "core/engine_info.h"
+#include "core/html.h"
+#include "core/version.h"
+#include "reports/discrepancies.h"
+
+namespace gs::reports {
+
+std::vector<std::string> html_references(const std::string& html) {
+  std::vector<std::string> refs;
+  for (const std::string key : {"src=\"", "href=\""}) {
+    for (std::size_t p = html.find(key); p != std::string::npos; p = html.find(key, p + 1)) {
+      // Only attributes: the key must follow whitespace (not e.g. "data-src=").
+      if (p == 0 || !std::isspace(static_cast<unsigned char>(html[p - 1]))) continue;
+      const std::size_t a = p + key.size(), b = html.find('"', a);
+      if (b == std::string::npos) break;
+      refs.push_back(html.substr(a, b - a));
+    }
+  }
+  return refs;
+}
+
+namespace detail {
+
+namespace {
+
+const char* kStyle =
+    R"(body{font-family:"DejaVu Sans",sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}
+figure{margin:1.5em 0;border-top:1px solid #ccc;padding-top:1em}img{max-width:100%;height:auto}
+table{border-collapse:collapse;margin:1em 0;font-size:0.9em}td,th{border:1px solid #bbb;padding:0.3em 0.5em;vertical-align:top;text-align:left}
+th{background:#eee}.agree,.within{background:#d8f5d0}.disagree,.outside{background:#f8d4d0}
+pre{background:#f6f6f6;padding:0.5em;overflow-x:auto;font-size:0.85em}.note{background:#fff4c0;padding:0.5em}
+video{max-width:100%})";
+
+int threads(const ReportOptions& o) {
+  return o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+std::string list_overrides(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s.empty() ? "(none)" : s;
+}
+
+std::string seeds_text(const FigureSpec& spec, const RunSpec& run, bool quick) {
+  std::vector<unsigned long long> seeds = run.seeds;
+  if (seeds.empty()) return std::to_string(load_scenario(run.scenario, run.overrides).run.seed) + " (the scenario's)";
+  if (quick && seeds.size() > static_cast<std::size_t>(spec.quick_seeds))
+    seeds.resize(static_cast<std::size_t>(spec.quick_seeds));
+  std::string s;
+  for (auto x : seeds) s += (s.empty() ? "" : ", ") + std::to_string(x);
+  return s;
+}
+
+/// The head, the title, the timings, the notes and the contents line.
+std::string page_header(const ReportPage& p) {
+  std::string h =
+      "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>globalswarm: figure "
+      "report</title>\n<style>";
+  h += kStyle;
+  h += "</style></head><body>\n<h1>globalswarm: the figures of Shahrokhi &amp; Becker (CASE 2016) from fresh "
+       "simulations</h1>\n";
+  std::string stages;
+  for (const auto& [name, sec] : p.stages_s)
+    stages += fmt::format("{}{} {:.1f} s", stages.empty() ? "" : ", ", name, sec);
+  h += fmt::format(
+      "<p>globalswarm {}{}. {} simulations ({} jobs in parallel) and the pictures took {:.0f} s of wall time ({}). "
+      "Time axes are simulated seconds (the paper's are the browser's wall clock, about 3.3–3.9 × simulated "
+      "time).</p>\n",
+      html_escape(kVersion),
+      p.options.quick ? ", <b>quick mode</b> (fewer seeds, shorter runs and videos: numbers differ from a full report)"
+                      : "",
+      p.simulations, threads(p.options), p.wall_s, stages);
+  for (const auto& n : p.media.notes) h += "<p class=\"note\">" + html_escape(n) + "</p>\n";
+  h +=
+      "<p>Contents: <a href=\"#figures\">figures</a> · <a href=\"#claims\">claims</a> · <a href=\"#videos\">videos</a> "
+      "· <a href=\"#parameters\">parameters and seeds</a> · <a href=\"#discrepancies\">paper, original code and "
+      "globalswarm</a> · <a href=\"#versions\">software</a> · <a href=\"claims.json\">claims.json</a></p>\n";
+  return h;
+}
+
+/// A contact sheet: its image, or a note when it could not be drawn.
+std::string sheet_figure(const FigureSpec& s, bool made) {
+  if (made)
+    return fmt::format(
+        "<figure id=\"{0}\"><img src=\"figures/{0}.png\" alt=\"{1}\"><figcaption><b>{1}</b> {2} Runs: "
+        "<a href=\"runs/\">runs/</a>.</figcaption></figure>\n",
+        s.name, html_escape(s.title), html_escape(s.caption));
+  return fmt::format(
+      "<figure id=\"{0}\"><p class=\"note\"><b>{1}</b>: not rendered (no OpenGL context; see the "
+      "note above).</p></figure>\n",
+      s.name, html_escape(s.title));
+}
+
+/// A plot: its image, its files and its runs.
+std::string plot_figure(const FigureSpec& s, bool quick) {
+  std::string h = fmt::format(
+      "<figure id=\"{0}\"><img src=\"figures/{0}.png\" alt=\"{1}\"><figcaption><b>{1}</b> {2} "
+      "Files: <a href=\"figures/{0}.svg\">SVG</a>, <a href=\"figures/{0}.pdf\">PDF</a>, <a "
+      "href=\"figures/{0}.csv\">CSV</a>.",
+      s.name, html_escape(s.title), html_escape(s.caption));
+  h += "<table><tr><th>run</th><th>scenario</th><th>overrides</th><th>seeds</th></tr>";
+  for (const RunSpec& r : s.runs)
+    h +=
+        fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>", html_escape(r.id), html_escape(r.scenario),
+                    html_escape(list_overrides(r.overrides)) +
+                        (quick ? fmt::format(" (quick: at most {} s)", s.quick_duration_s) : ""),
+                    html_escape(seeds_text(s, r, quick)));
+  h += "</table></figcaption></figure>\n";
+  return h;
+}
+
+/// Every definition in page order: the paper's figures and contact sheets by figure number, then
+/// the ones beyond the paper under their own heading.
+std::string figures_section(const ReportPage& p) {
+  std::string h = "<h2 id=\"figures\">Figures</h2>\n";
+  bool beyond_heading = false;
+  for (const FigureSpec& s : p.specs) {
+    if (s.section != "paper" && !beyond_heading) {
+      h += "<h2 id=\"beyond\">Beyond the paper</h2>\n";
+      beyond_heading = true;
+    }
+    h += s.kind == FigureKind::sheet ? sheet_figure(s, p.media.sheets_made.count(s.name) > 0)
+                                     : plot_figure(s, p.options.quick);
+  }
+  return h;
+}
+
+/// The claims table, then the comparison with the original simulations.
+std::string claims_section(const nlohmann::json& claims) {
+  std::string h =
+      "<h2 id=\"claims\">Claims of the paper against the runs</h2>\n<p>Every cell below is computed from the runs "
+      "under <a href=\"runs/\">runs/</a> (their trajectory.csv and summary.json); the same numbers are in <a "
+      "href=\"claims.json\">claims.json</a>.</p>\n";
+  h += "<table><tr><th>claim (paper)</th><th>section</th><th>measured</th><th>verdict</th></tr>\n";
+  for (const auto& c : claims["claims"]) {
+    std::string runs_cell;
+    for (const auto& r : c["runs"])
+      runs_cell += fmt::format(" <a href=\"runs/{0}/summary.json\">{0}</a>", html_escape(r.get<std::string>()));
+    const std::string v = c["verdict"].get<std::string>();
+    h += fmt::format("<tr><td>{}</td><td>{}</td><td>{}<br><small>runs:{}</small></td><td class=\"{}\">{}</td></tr>\n",
+                     html_escape(c["claim"].get<std::string>()), html_escape(c["section"].get<std::string>()),
+                     html_escape(c["measured"].get<std::string>()), runs_cell, v, v);
+  }
+  h += "</table>\n<h3>Against the original simulations, re-run in simulated time</h3>\n<table><tr><th>quantity</th>"
+       "<th>original</th><th>band [min, max]</th><th>measured</th><th>verdict</th><th>source</th></tr>\n";
+  for (const auto& r : claims["reference"]) {
+    const std::string v = r["verdict"].get<std::string>();
+    h += fmt::format(
+        "<tr><td>{}</td><td>{:.2f}</td><td>[{:.2f}, {:.2f}]<br><small>{}</small></td><td>{:.2f}<br><small><a "
+        "href=\"runs/{}/trajectory.csv\">run</a></small></td><td class=\"{}\">{}</td><td>{}</td></tr>\n",
+        html_escape(r["quantity"].get<std::string>()), r["original"].get<double>(), r["original_min"].get<double>(),
+        r["original_max"].get<double>(), html_escape(r["band"].get<std::string>()), r["measured"].get<double>(),
+        html_escape(r["run"].get<std::string>()), v, v, html_escape(r["source"].get<std::string>()));
+  }
+  h += "</table>\n";
+  return h;
+}
+
+std::string videos_section(const ReportPage& p) {
+  std::string h = "<h2 id=\"videos\">Videos</h2>\n";
+  if (p.media.videos_made.empty()) h += "<p class=\"note\">No videos: see the note at the top.</p>\n";
+  for (const ClaimRun& c : p.claim_runs)
+    if (p.media.videos_made.count(c.name))
+      h += fmt::format(
+          "<figure><video controls preload=\"none\" width=\"640\" height=\"360\" src=\"videos/{0}.mp4\"></video>"
+          "<figcaption>{1} (first {2:.0f} s simulated, twice real time): <a "
+          "href=\"videos/{0}.mp4\">videos/{0}.mp4</a></figcaption></figure>\n",
+          c.name, html_escape(c.summary), video_length_s(p.options.quick));
+  return h;
+}
+
+/// A run folder's row of the parameters table.
+std::string run_row(const std::string& name, const Scenario& scenario, const std::vector<std::string>& overrides) {
+  return fmt::format(
+      "<tr><td>{0}</td><td>{1}</td><td>{2}</td><td>{3}</td><td>{4:g}</td><td><a "
+      "href=\"runs/{0}/scenario.toml\">scenario.toml</a>, <a href=\"runs/{0}/summary.json\">summary.json</a>, <a "
+      "href=\"runs/{0}/trajectory.csv\">trajectory.csv</a></td></tr>\n",
+      html_escape(name), html_escape(scenario.name), html_escape(list_overrides(overrides)), scenario.run.seed,
+      scenario.run.duration_s);
+}
+
+/// The run folders of the claims, sheets and videos, then every built-in scenario the page's runs
+/// start from, resolved.
+std::string parameters_section(const ReportPage& p) {
+  std::string h =
+      "<h2 id=\"parameters\">Parameters and seeds</h2>\n<p>The runs of the claims, sheets and videos (each folder "
+      "holds the fully resolved scenario.toml, which <code>globalswarm run DIR/scenario.toml</code> reproduces). "
+      "The figures' runs are listed under each figure: a preset with the overrides shown.</p>\n<table><tr><th>run</th>"
+      "<th>scenario</th><th>overrides</th><th>seed</th><th>duration (s)</th><th>files</th></tr>\n";
+  for (const ClaimRun& c : p.claim_runs) h += run_row(c.name, c.scenario, c.overrides);
+  for (const SheetOnlyRun& r : p.sheet_only_runs) h += run_row(r.name, r.scenario, r.overrides);
+  h += "</table>\n<h3>Resolved presets</h3>\n";
+  std::set<std::string> used;
+  for (const ClaimRun& c : p.claim_runs) used.insert(c.scenario.name);
+  for (const FigureSpec& s : p.specs)
+    for (const RunSpec& r : s.runs) used.insert(r.scenario);
+  for (const BuiltinScenario& b : builtin_scenarios())
+    if (used.count(b.name))
+      h += fmt::format("<details><summary>{}</summary><pre>{}</pre></details>\n", b.name,
+                       html_escape(to_toml(load_scenario(b.name))));
+  return h;
+}
+
+std::string discrepancies_section() {
+  std::string h =
+      "<h2 id=\"discrepancies\">Paper, original code and globalswarm</h2>\n<p>Where the paper's text, the authors' "
+      "original simulations (the code and the data they plotted) and globalswarm differ "
+      "(reports/discrepancies.toml).</p>\n<table><tr><th>#</th><th>topic</th><th>paper</th><th>original "
+      "code</th><th>globalswarm</th></tr>\n";
+  int n = 0;
+  for (const Discrepancy& d : discrepancies())
+    h += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", ++n, html_escape(d.topic),
+                     html_escape(d.paper), html_escape(d.original), html_escape(d.globalswarm));
+  h += "</table>\n";
+  return h;
+}
+
+std::string software_section(const ReportPage& p) {
+  const std::string ffmpeg = ffmpeg_version();
+  std::string h = "<h2 id=\"versions\">Software</h2>\n<table>\n";
+  h += fmt::format("<tr><th>globalswarm</th><td>{}</td></tr>\n", html_escape(kVersion));
+  h += fmt::format("<tr><th>Box2D</th><td>{}</td></tr>\n", html_escape(physics_engine_version()));
+  h += fmt::format("<tr><th>GL_RENDERER</th><td>{}</td></tr>\n",
+                   html_escape(p.media.gl_renderer.empty() ? "(no context)" : p.media.gl_renderer));
+  h += fmt::format("<tr><th>cairo</th><td>{}</td></tr>\n", html_escape(cairo_version_string()));
+  h += fmt::format("<tr><th>ffmpeg</th><td>{}</td></tr>\n", html_escape(ffmpeg.empty() ? "(not found)" : ffmpeg));
+  h += fmt::format("<tr><th>threads</th><td>{}</td></tr>\n", threads(p.options));
+  h += "</table>\n";
+  return h;
+}
+
+}  // namespace
+
+std::string report_html(const ReportPage& p) {
+  return page_header(p) + figures_section(p) + claims_section(p.claims) + videos_section(p) + parameters_section(p) +
+         discrepancies_section() + software_section(p) + "</body></html>\n";
+}
+
+}  // namespace detail
+
+}  // namespace gs::reports
