@@ -98,7 +98,7 @@ target_link_libraries(reports_sheet_gl_test PRIVATE gs_report gs_image GTest::gt
 add_test(NAME reports_sheet_gl_test COMMAND reports_sheet_gl_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(reports_sheet_gl_test PROPERTIES LABELS gl SKIP_RETURN_CODE 77 TIMEOUT 300)
 
-# The bad-input catalogue of figure definitions (issue 9).
+# The bad-input catalogue of figure definitions.
 gs_add_test(reports_figure_bad_input_test
   SOURCES figure_def_bad_input_test.cpp
   LIBS gs_reports gs_test_support)
@@ -131,7 +131,7 @@ add_test(NAME reports_report_browser
 set_tests_properties(reports_report_browser PROPERTIES
   LABELS browser SKIP_RETURN_CODE 77 FIXTURES_REQUIRED gs_report_quick TIMEOUT 120)
 
-# The report's wall time, full and --quick, against issue 4's targets (180 s, 60 s).
+# The report's wall time, full and --quick, against its targets (180 s, 60 s on the 2-core machine).
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/report_bench.cpp)
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_report)
 

@@ -1,18 +1,21 @@
 // SPDX-License-Identifier: MIT
 // The claims table of the report: each claim of the paper beside what our runs measured.
 //
-// Why it exists: issue 4 asks for a table whose every cell is computed from the runs, never
-// written by hand. The report writes its claim runs to RUNS_DIR/<name>/ (trajectory.csv,
-// summary.json, ...), and compute_claims() reads them back from disk, so the table can be
-// recomputed from a report's folder alone (the test does that, and changes a run to see a
-// verdict change). claim_runs() says which runs the claims need; the report runs them.
+// Why it exists: every cell of the table is computed from the runs, never written by hand. The
+// report writes its claim runs to RUNS_DIR/<name>/ (trajectory.csv, summary.json, ...), and
+// compute_claims() reads them back from disk, so the table can be recomputed from a report's
+// folder alone (the test does that, and changes a run to see a verdict change). claim_runs()
+// says which runs the claims need; the report runs them.
 //
-// Also compares the runs with the reference's re-run of the original code
-// (../shared/reference/original-simulations.md §7.2-§7.5): the door angle at 5 s and 10 s for
-// each C against the ensemble band [min, max], the translation's object x at 20 s against the
-// spread of the five original start angles, the orientation's time to its first target against
-// the originals' start positions, and the line-following object x at 20, 40 and 60 s against the
-// original log and its re-run.
+// Also compares the runs with the authors' original simulations, re-run with the page clock at
+// exactly 1/60 s per step (so in simulated time) and repeated with the pushing point shifted by
+// up to 8e-12 m to show the band of equally valid outcomes: the door angle at 5 s and 10 s for
+// each C against that band [min, max], the translation's object x at 20 s against the spread of
+// the five original start angles, the orientation's time to its first target against the
+// originals' start positions, and the line-following object x at 20, 40 and 60 s against the
+// original's console log and its re-run. The claims' statements and every number they and the
+// comparison use are in reports/reference_values.toml, each with its source
+// (reports/reference_values.h).
 #pragma once
 
 #include <string>
@@ -47,7 +50,7 @@ std::vector<ClaimRun> claim_runs(const ClaimOptions& options);
 ///   {"quick": bool,
 ///    "claims": [{"id", "section", "claim", "measured", "values": {...}, "seeds": [...],
 ///                "runs": [...], "verdict": "agree" | "disagree"}],
-///    "reference": [{"id", "quantity", "original_median", "original_min", "original_max",
+///    "reference": [{"id", "quantity", "original", "original_min", "original_max", "band",
 ///                   "source", "measured", "run", "verdict": "within" | "outside"}]}
 nlohmann::json compute_claims(const std::string& runs_dir, const ClaimOptions& options);
 

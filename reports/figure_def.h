@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Figure definitions: which runs a figure needs and how their columns become plot series.
 //
-// Why it exists: the paper's figures are data, not code (issue 4): a TOML file in
+// Why it exists: the paper's figures are data, not code: a TOML file in
 // reports/figures/ names the scenarios, parameter overrides and seeds to run, which trajectory
 // columns go on which axes, and the labels and colours (chosen as in the paper). This header
 // holds the parsed form; figure_build.h turns it plus run tables into a gs::plot::Figure.

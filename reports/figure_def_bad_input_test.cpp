@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The bad-input catalogue for figure definitions (issue 9): load_figure_spec_file() refuses
+// The bad-input catalogue for figure definitions: load_figure_spec_file() refuses
 // every malformed file with gs::Error naming the file, the line, the key and the reason.
 #include <gtest/gtest.h>
 

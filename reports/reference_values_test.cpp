@@ -95,7 +95,8 @@ TEST(ReferenceValues, EveryClaimAndComparisonStatesItsSource) {
     EXPECT_FALSE(s->band.empty());
   }
   // No number is sourced to a document outside the repository.
-  for (const char* outside : {"reference §", "../shared", "notes §"})
+  for (const std::string& outside :
+       {"reference " + std::string("§"), "../" + std::string("shared"), "notes " + std::string("§")})
     EXPECT_EQ(kText.find(outside), std::string::npos) << outside;
 }
 

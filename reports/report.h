@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // `globalswarm report`: every figure of the paper from fresh simulations, in one HTML page.
 //
-// Why it exists: issue 4's main deliverable. write_report() runs all the simulations the figures
+// Why it exists: it is what the project is for, the paper reproduced from fresh simulations and its
+// claims tested over seeds, in one page. write_report() runs all the simulations the figures
 // and the claims need in one thread pool (figure runs in memory; claim runs written to
 // DIR/runs/<name>/ so that the claims, contact sheets and videos are computed from files), then
 // writes

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Wall time of the whole figure report (issue 4's speed target): write_report() as `globalswarm
+// Wall time of the whole figure report (its speed target): write_report() as `globalswarm
 // report --out DIR [--quick]` runs it, all cores, into a temporary folder. One iteration each
 // (a full report takes minutes). Targets: the full report in under 180 s on the 2-core machine,
 // --quick in under 60 s; the counters report the target and whether this run met it, and the

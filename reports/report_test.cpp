@@ -196,7 +196,7 @@ TEST(Claims, EqualThoseRecomputedFromTheWrittenRuns) {
   const nlohmann::json written = nlohmann::json::parse(gs::read_file(report_dir() + "/claims.json"));
   const nlohmann::json again = compute_claims(report_dir() + "/runs", quick());
   EXPECT_EQ(written, again);
-  // Every claim issue 4 lists, and the §V hardware claim, has its row.
+  // Every claim of the paper the report tests, and the §V hardware claim, has its row.
   std::set<std::string> ids;
   for (const auto& c : written["claims"]) ids.insert(c["id"].get<std::string>());
   EXPECT_EQ(ids, (std::set<std::string>{"fastest_turning", "end_loses_robots", "dtheta_converges", "line_reached",

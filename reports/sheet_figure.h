@@ -2,7 +2,7 @@
 // Contact-sheet figures (kind = "sheet" definitions: Figs. 6, 7 and 9): a run's frames at the
 // definition's times, one row of tiles per run.
 //
-// Why it exists: the sheets are figure definitions like the plots (issue 4), so `globalswarm
+// Why it exists: the sheets are figure definitions like the plots, so `globalswarm
 // figure fig6` and `globalswarm report` draw them from the same data. sheet_times() is the pure
 // part (which times a definition means for the runs at hand); render_sheet() needs a GL context
 // (gs::render::Renderer) and runs saved to folders (render::load_run), because tiles are replays
