@@ -1,8 +1,10 @@
 # Thin wrapper around CMake, in the manner of neovim's top-level Makefile.
 #   make build   configure (Release, build/) and build
-#   make test    build, then run the whole ctest suite
+#   make test    build, then run the whole ctest suite (CTEST_ARGS='-L golden' selects)
 #   make report  build, then render the figure report into report/
 #   make bench   build, then run the benchmarks
+#   make install PREFIX=/usr/local   build, then install bin/globalswarm (and the firmware .hex)
+#   make package build, then a Debian package (CPack): $(BUILD_DIR)/globalswarm_<version>_<arch>.deb
 #   make golden-update  rewrite the golden baselines (review before committing)
 #   make sanitize  ASan+UBSan build (build-asan/) and the CPU test suite under it
 #   make fuzz    libFuzzer targets (clang, build-fuzz/), each run FUZZ_SECONDS from its seed corpus
@@ -13,10 +15,13 @@ BUILD_TYPE   ?= Release
 JOBS         ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE        ?= cmake
 CTEST        ?= ctest
+CPACK        ?= cpack
 CMAKE_FLAGS  ?=
+CTEST_ARGS   ?=
+PREFIX       ?= /usr/local
 SUDO         := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps configure build test report bench golden-update sanitize fuzz clean
+.PHONY: all deps configure build test report bench install package golden-update sanitize fuzz clean
 
 all: build
 
@@ -37,14 +42,24 @@ configure: deps $(BUILD_DIR)/CMakeCache.txt
 build: configure
 	$(CMAKE) --build $(BUILD_DIR) -j $(JOBS)
 
+# A test whose capability (OpenGL, simavr, Chromium, mpirun) is missing is skipped, or fails with
+# GS_REQUIRE_ALL=1 in the environment, as .ci/run sets it (tests/capability.h).
 test: build
-	cd $(BUILD_DIR) && $(CTEST) --output-on-failure -j $(JOBS)
+	cd $(BUILD_DIR) && $(CTEST) --output-on-failure -j $(JOBS) $(CTEST_ARGS)
 
 report: build
 	$(BUILD_DIR)/globalswarm report --out report/
 
 bench: build
 	$(BUILD_DIR)/globalswarm-bench
+
+install: build
+	$(CMAKE) --install $(BUILD_DIR) --prefix $(PREFIX)
+
+# The .deb declares its Debian dependencies (dpkg-shlibdeps for the shared libraries, plus the
+# Mesa, font and ffmpeg packages the binary uses without linking them); see CMakeLists.txt.
+package: build
+	cd $(BUILD_DIR) && $(CPACK) -G DEB
 
 # Rewrites the golden baselines and tests/golden/manifest.toml from the current build.
 # CI never runs this; review the changed PNGs before committing them.
@@ -62,7 +77,7 @@ SAN_ENV      := ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0:pri
 sanitize: deps
 	@[ -f $(ASAN_DIR)/CMakeCache.txt ] || $(CMAKE) -S . -B $(ASAN_DIR) -DCMAKE_BUILD_TYPE=Debug -DGS_SANITIZE=ON $(CMAKE_FLAGS)
 	$(CMAKE) --build $(ASAN_DIR) -j $(JOBS)
-	cd $(ASAN_DIR) && $(SAN_ENV) $(CTEST) --output-on-failure -j $(JOBS) -LE 'gl|browser'
+	cd $(ASAN_DIR) && $(SAN_ENV) $(CTEST) --output-on-failure -j $(JOBS) -LE 'gl|browser' $(CTEST_ARGS)
 
 # libFuzzer (clang, -fsanitize=fuzzer,address,undefined) in $(FUZZ_DIR): builds every target of
 # tests/fuzz/ and runs each for FUZZ_SECONDS from a copy of its seed corpus (tests/fuzz/corpus/,

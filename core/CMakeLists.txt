@@ -36,13 +36,15 @@ add_library(gs_core STATIC
   calibration.cpp
 )
 target_include_directories(gs_core PUBLIC ${GS_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# CLI11 stays out of the library's interface: only the command registry and the gs_<module>_cli
+# objects (and main.cpp) include it.
 target_link_libraries(gs_core
-  PUBLIC fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads
-  PRIVATE box2d::box2d)
+  PUBLIC fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE box2d::box2d CLI11::CLI11)
 
 # Core's own commands (run, scenarios, version).
 add_library(gs_core_cli OBJECT cli/run_command.cpp cli/version_command.cpp)
-target_link_libraries(gs_core_cli PRIVATE gs_core)
+target_link_libraries(gs_core_cli PRIVATE gs_core CLI11::CLI11)
 
 # `globalswarm sweep` (core/sweep): gs_sweep and the sweep command in gs_core_cli.
 add_subdirectory(sweep)
@@ -61,19 +63,21 @@ gs_add_test(core_kilobot_test
   SOURCES kilobot_test.cpp recording_test.cpp
   LIBS gs_core)
 
-# The bad-input catalogue (issue 9): one table-driven test per input kind, beside its parser,
-# and the simulation's watch on itself. gs_test_support is the catalogues' shared harness
+# The bad-input catalogue: one table-driven test per input kind, beside its parser, and the
+# simulation's watch on itself. gs_test_support is the catalogues' shared harness
 # (core/testing/bad_input.h), linked by every *_bad_input_test.
-add_library(gs_test_support STATIC testing/bad_input.cpp)
-target_link_libraries(gs_test_support PUBLIC gs_core GTest::gtest)
+if(GS_BUILD_TESTS)
+  add_library(gs_test_support STATIC testing/bad_input.cpp)
+  target_link_libraries(gs_test_support PUBLIC gs_core GTest::gtest)
+endif()
 gs_add_test(core_bad_input_test
   SOURCES scenario_bad_input_test.cpp recording_bad_input_test.cpp calibration_bad_input_test.cpp sanity_test.cpp
           toml_parse_test.cpp
   LIBS gs_core gs_test_support)
 
-# Interrupted work (issue 9): run and report killed with SIGKILL leave no half-written file.
+# Interrupted work: run and report killed with SIGKILL leave no half-written file.
 gs_add_test(core_kill_test
   SOURCES cli/kill_test.cpp
-  LIBS gs_core gs_image)
-target_compile_definitions(core_kill_test PRIVATE GS_GLOBALSWARM="$<TARGET_FILE:globalswarm>")
-add_dependencies(core_kill_test globalswarm)
+  LIBS gs_core gs_image
+  DEFINITIONS GS_GLOBALSWARM="$<TARGET_FILE:globalswarm>"
+  DEPENDS globalswarm)

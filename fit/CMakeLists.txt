@@ -5,7 +5,7 @@ add_library(gs_fit STATIC fit.cpp fitted_value.cpp friction_bracket.cpp object_s
 target_link_libraries(gs_fit PUBLIC gs_core PRIVATE Ceres::ceres)
 
 add_library(gs_fit_cli OBJECT cli/fit_command.cpp)
-target_link_libraries(gs_fit_cli PRIVATE gs_fit gs_core Ceres::ceres)
+target_link_libraries(gs_fit_cli PRIVATE gs_fit gs_core Ceres::ceres CLI11::CLI11)
 
 gs_add_test(fit_test SOURCES fit_test.cpp LIBS gs_fit)
 gs_add_test(fit_bracket_test SOURCES friction_bracket_test.cpp LIBS gs_fit)
@@ -14,6 +14,5 @@ set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_fit)
 
 # `globalswarm fit` as a process on malformed recordings.
-gs_add_test(fit_cli_test SOURCES cli/fit_command_test.cpp)
-target_compile_definitions(fit_cli_test PRIVATE GS_BINARY="$<TARGET_FILE:globalswarm>")
-add_dependencies(fit_cli_test globalswarm)
+gs_add_test(fit_cli_test SOURCES cli/fit_command_test.cpp DEFINITIONS GS_BINARY="$<TARGET_FILE:globalswarm>"
+            DEPENDS globalswarm)

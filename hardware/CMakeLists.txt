@@ -18,7 +18,7 @@ target_link_libraries(gs_hardware PUBLIC gs_core gs_hardware_protocol Threads::T
 
 # `globalswarm lights`
 add_library(gs_hardware_cli OBJECT cli/lights_command.cpp cli/validate_command.cpp cli/virtual_rig_command.cpp)
-target_link_libraries(gs_hardware_cli PRIVATE gs_hardware gs_core)
+target_link_libraries(gs_hardware_cli PRIVATE gs_hardware gs_core CLI11::CLI11)
 # The OBJECT library's users (the globalswarm binary) need gs_hardware too.
 target_link_libraries(gs_hardware_cli INTERFACE gs_hardware)
 
@@ -31,42 +31,44 @@ gs_add_test(hardware_test
 # The command line, run as a process against the fake firmware.
 gs_add_test(hardware_cli_test
   SOURCES cli/lights_command_test.cpp cli/test_process.cpp
-  LIBS gs_hardware)
-target_compile_definitions(hardware_cli_test PRIVATE GS_BINARY="$<TARGET_FILE:globalswarm>")
-add_dependencies(hardware_cli_test globalswarm)
+  LIBS gs_hardware
+  DEFINITIONS GS_BINARY="$<TARGET_FILE:globalswarm>"
+  DEPENDS globalswarm)
 
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/light_rig_bench.cpp)
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_hardware)
 
-# ---- firmware-in-the-loop (simavr) ------------------------------------------------------------
+# ---- firmware-in-the-loop (simavr; capability "simavr": skipped without it, failed then under
+# GS_REQUIRE_ALL=1) --------------------------------------------------------------------------
 find_path(GS_SIMAVR_INCLUDE sim_avr.h PATH_SUFFIXES simavr)
 find_library(GS_SIMAVR_LIB simavr)
-if(GS_SIMAVR_INCLUDE AND GS_SIMAVR_LIB)
+if(GS_BUILD_TESTS AND GS_SIMAVR_INCLUDE AND GS_SIMAVR_LIB)
   add_executable(hardware_firmware_sim_test
     firmware/sim/avr_sim.cpp
     firmware/sim/firmware_sim_test.cpp)
   target_compile_definitions(hardware_firmware_sim_test PRIVATE GS_FIRMWARE_ELF="${GS_FIRMWARE_ELF}")
   target_include_directories(hardware_firmware_sim_test PRIVATE ${GS_SIMAVR_INCLUDE}/..)
-  target_link_libraries(hardware_firmware_sim_test PRIVATE gs_hardware ${GS_SIMAVR_LIB} GTest::gtest Threads::Threads)
+  target_link_libraries(hardware_firmware_sim_test PRIVATE gs_hardware gs_capability ${GS_SIMAVR_LIB} GTest::gtest
+                                                           Threads::Threads)
   if(TARGET gs_firmware)
     add_dependencies(hardware_firmware_sim_test gs_firmware)
   endif()
-  add_test(NAME hardware_firmware_sim COMMAND hardware_firmware_sim_test)
-  set_tests_properties(hardware_firmware_sim PROPERTIES SKIP_RETURN_CODE 77 LABELS "simavr;hardware" TIMEOUT 60)
-else()
+  gs_add_command_test(hardware_firmware_sim COMMAND hardware_firmware_sim_test LABELS simavr hardware
+                      PROPERTIES TIMEOUT 60)
+elseif(GS_BUILD_TESTS)
   message(STATUS "hardware: simavr (libsimavr-dev) not found: the firmware-in-the-loop test is skipped")
-  add_test(NAME hardware_firmware_sim COMMAND sh -c "echo 'simavr (libsimavr-dev) not installed: skipped'; exit 77")
-  set_tests_properties(hardware_firmware_sim PROPERTIES SKIP_RETURN_CODE 77 LABELS "simavr;hardware")
+  gs_add_missing_capability_test(hardware_firmware_sim simavr "libsimavr-dev was not found at configure time"
+                                 LABELS simavr hardware)
 endif()
 
 # `globalswarm validate` and `globalswarm virtual-rig` as processes (the closed loop end to end).
 gs_add_test(hardware_validate_test
   SOURCES cli/validate_command_test.cpp cli/test_process.cpp
-  LIBS gs_hardware)
-target_compile_definitions(hardware_validate_test PRIVATE GS_BINARY="$<TARGET_FILE:globalswarm>")
-add_dependencies(hardware_validate_test globalswarm)
+  LIBS gs_hardware
+  DEFINITIONS GS_BINARY="$<TARGET_FILE:globalswarm>"
+  DEPENDS globalswarm)
 
-# The bad-input catalogue (issue 9) of the tracker stream and the firmware's replies.
+# The bad-input catalogue of the tracker stream and the firmware's replies.
 gs_add_test(hardware_bad_input_test
   SOURCES tracker_bad_input_test.cpp light_rig_bad_input_test.cpp
   LIBS gs_hardware util)

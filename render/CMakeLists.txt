@@ -4,9 +4,8 @@ add_subdirectory(image)
 
 # No GL library is linked: OSMesa and EGL are dlopen()ed at run time and every GL call goes
 # through a function table (render/gl_api.h). Only the headers are needed at build time.
-find_package(PkgConfig REQUIRED)
+# cairo (PkgConfig::GS_CAIRO) is looked up once, in the top-level CMakeLists.txt.
 find_package(PNG REQUIRED)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_library(gs_render STATIC
   gl_api.cpp
@@ -25,38 +24,43 @@ add_library(gs_render STATIC
   run_reader.cpp
   live_frames.cpp
 )
-target_link_libraries(gs_render PUBLIC gs_core gs_image Threads::Threads PRIVATE PkgConfig::CAIRO PNG::PNG ${CMAKE_DL_LIBS})
+target_link_libraries(gs_render PUBLIC gs_core gs_image Threads::Threads PRIVATE PkgConfig::GS_CAIRO PNG::PNG ${CMAKE_DL_LIBS})
 
 # `globalswarm render` and the `run --frames` extension.
 add_library(gs_render_cli OBJECT cli/render_command.cpp cli/run_frames.cpp)
-target_link_libraries(gs_render_cli PRIVATE gs_render)
+target_link_libraries(gs_render_cli PRIVATE gs_render CLI11::CLI11)
 target_link_libraries(gs_render_cli INTERFACE gs_render)
 
 gs_add_test(render_cpu_test
-  SOURCES frame_png_test.cpp
+  SOURCES frame_png_test.cpp renderer_test.cpp
   LIBS gs_render)
 
-# GL tests: each exits 77 (skipped) when no GL context can be made.
+# GL tests (*_gl_test.cpp, label gl, main() from tests/gl_test_main.cpp): skipped without an
+# OpenGL context, failed then under GS_REQUIRE_ALL=1.
 gs_add_test(render_gl_test
-  SOURCES renderer_test.cpp
+  SOURCES renderer_gl_test.cpp
   LIBS gs_render
-  LABELS gl)
+  GL)
 
 gs_add_test(render_run_test
   SOURCES run_reader_test.cpp
   LIBS gs_render)
 gs_add_test(render_live_replay_test
-  SOURCES live_replay_test.cpp
+  SOURCES live_replay_gl_test.cpp
   LIBS gs_render
-  LABELS gl)
+  GL)
 
-# The command test runs the real binary.
+# The command tests run the real binary.
 gs_add_test(render_cli_test
   SOURCES cli/render_command_test.cpp
+  DEFINITIONS GS_GLOBALSWARM_EXE="$<TARGET_FILE:globalswarm>"
+  DEPENDS globalswarm)
+gs_add_test(render_cli_gl_test
+  SOURCES cli/render_command_gl_test.cpp
   LIBS gs_render
-  LABELS gl)
-target_compile_definitions(render_cli_test PRIVATE GS_GLOBALSWARM_EXE="$<TARGET_FILE:globalswarm>")
-add_dependencies(render_cli_test globalswarm)
+  DEFINITIONS GS_GLOBALSWARM_EXE="$<TARGET_FILE:globalswarm>"
+  DEPENDS globalswarm
+  GL)
 
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/render_bench.cpp)
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_render)

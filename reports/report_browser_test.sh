@@ -5,12 +5,14 @@
 #   usage: report_browser_test.sh REPORT_DIR
 # A copy of the page with a small script first records window errors, failed resource loads and
 # console.error calls; on load it checks img.complete && img.naturalWidth > 0 for every image
-# and writes the result into the DOM, which --dump-dom prints. Exit 77 (skipped) only when
-# Chromium is missing or cannot start.
+# and writes the result into the DOM, which --dump-dom prints. Chromium missing or unable to
+# start is the capability "browser" missing (tests/capability.sh): skipped (exit 77), or failed
+# under GS_REQUIRE_ALL=1.
 set -u
+. "$(dirname "$0")/../tests/capability.sh"
 dir=${1:?usage: report_browser_test.sh REPORT_DIR}
 chromium=${CHROMIUM:-/usr/bin/chromium}
-if [ ! -x "$chromium" ]; then echo "skipped: $chromium not found (Debian package chromium)"; exit 77; fi
+gs_require browser "$chromium not found (Debian package chromium)" test -x "$chromium"
 if [ ! -f "$dir/index.html" ]; then echo "FAIL: $dir/index.html does not exist"; exit 1; fi
 abs=$(cd "$dir" && pwd)
 work=$(mktemp -d)
@@ -22,7 +24,7 @@ run_chromium() {
     --enable-logging=stderr --v=0 "$@"
 }
 if ! run_chromium --dump-dom about:blank >"$work/probe.html" 2>"$work/probe.log"; then
-  echo "skipped: chromium cannot run:"; tail -n 5 "$work/probe.log"; exit 77
+  gs_capability_missing browser "$chromium cannot run: $(tail -n 5 "$work/probe.log" | tr '\n' ' ')"
 fi
 
 # The page's first line is <!DOCTYPE html>; the checking script goes right after it (a script

@@ -16,11 +16,27 @@
 #include "reports/figure_def.h"
 #include "reports/report.h"
 #include "render/image/image.h"
+#include "tests/capability.h"
 
 namespace fs = std::filesystem;
 using gs::reports::compute_claims;
 
 namespace {
+
+// Without an OpenGL context the report leaves out its contact sheets and videos, without the
+// ffmpeg command its videos, and says so on the page: accepted on a laptop, a failure under
+// GS_REQUIRE_ALL=1 (tests/capability.h).
+bool has_sheets(const std::string& html) {
+  if (html.find("no OpenGL context could be made") == std::string::npos) return true;
+  EXPECT_TRUE(gs::tests::missing_capability_tolerated("gl", "the report has no contact sheets: no OpenGL context"));
+  return false;
+}
+
+bool has_videos(const std::string& html) {
+  if (html.find("ffmpeg command is not available") == std::string::npos) return true;
+  EXPECT_TRUE(gs::tests::missing_capability_tolerated("ffmpeg", "the report has no videos: no ffmpeg command"));
+  return false;
+}
 
 const std::string& report_dir() {
   static const std::string dir = [] {
@@ -102,7 +118,7 @@ TEST(Report, HtmlRefersOnlyToFilesThatExist) {
   EXPECT_EQ(listed, defined) << "report_figure_names() must list every reports/figures/*.toml";
   EXPECT_TRUE(defined.count("rig_door"));
   EXPECT_TRUE(defined.count("fig6") && defined.count("fig7") && defined.count("fig9"));
-  const bool gl = html.find("no OpenGL context could be made") == std::string::npos;
+  const bool gl = has_sheets(html);
   for (const std::string& name : gs::reports::report_figure_names()) {
     if (is_sheet(name)) {
       // A contact sheet is one PNG, on the page when a GL context could be made.
@@ -124,7 +140,7 @@ TEST(Report, WritesEveryFigureAndTheSheetsOrSaysWhyNot) {
       EXPECT_GT(fs::file_size(p), 100u) << p;
     }
   const std::string html = gs::read_file(report_dir() + "/index.html");
-  const bool gl = html.find("no OpenGL context could be made") == std::string::npos;
+  const bool gl = has_sheets(html);
   for (const std::string& name : gs::reports::report_figure_names()) {
     if (!is_sheet(name)) continue;
     const fs::path p = fs::path(report_dir()) / "figures" / (name + ".png");
@@ -141,7 +157,7 @@ TEST(Report, WritesEveryFigureAndTheSheetsOrSaysWhyNot) {
         std::string::npos)
         << name;
   }
-  if (gl && html.find("ffmpeg command is not available") == std::string::npos)
+  if (gl && has_videos(html))
     for (const char* v :
          {"door_c0.625", "orientation", "translation_p30", "line", "pose-naive", "pose", "rig_door_c0.5_s1"}) {
       const fs::path p = fs::path(report_dir()) / "videos" / (std::string(v) + ".mp4");

@@ -1,20 +1,17 @@
 // SPDX-License-Identifier: MIT
 // Every contact-sheet definition renders (label gl): each built-in kind = "sheet" definition,
 // its runs shortened to 3 s, through render_sheet_figure() as `globalswarm figure NAME` runs it.
-// Exits 77 (skipped) when no OpenGL context can be made, before any test runs.
+// main() is tests/gl_test_main.cpp: skipped (exit 77) when no OpenGL context can be made, before
+// any test runs, or failed then under GS_REQUIRE_ALL=1.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <cstdio>
 #include <filesystem>
-#include <memory>
 #include <set>
 
-#include "core/error.h"
 #include "reports/figure_def.h"
 #include "reports/sheet_figure.h"
 #include "render/image/image.h"
-#include "render/renderer.h"
 
 namespace gs::reports {
 namespace {
@@ -113,14 +110,3 @@ label = "door"
 
 }  // namespace
 }  // namespace gs::reports
-
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  try {
-    gs::render::Renderer probe;
-  } catch (const gs::Error& e) {
-    std::fprintf(stderr, "skipped: no OpenGL context: %s\n", e.what());
-    return 77;
-  }
-  return RUN_ALL_TESTS();
-}

@@ -38,28 +38,31 @@ else()
   gs_add_test(sweep_nompi_test SOURCES sweep_nompi_test.cpp LIBS gs_sweep)
 endif()
 
-gs_add_test(sweep_test SOURCES sweep_test.cpp LIBS gs_sweep)
-target_compile_definitions(sweep_test PRIVATE GS_SOURCE_ROOT="${GS_SOURCE_DIR}")
+gs_add_test(sweep_test SOURCES sweep_test.cpp LIBS gs_sweep DEFINITIONS GS_SOURCE_ROOT="${GS_SOURCE_DIR}")
 
 # Tests that run the real binary (jobs 1 vs 2, kill + resume, failing runs, malformed files).
-gs_add_test(sweep_cli_test SOURCES sweep_cli_test.cpp LIBS gs_sweep)
-target_compile_definitions(sweep_cli_test PRIVATE
-  GS_GLOBALSWARM_BIN="$<TARGET_FILE:globalswarm>"
-  GS_SWEEP_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/cli_test"
-  GS_SOURCE_ROOT="${GS_SOURCE_DIR}")
-add_dependencies(sweep_cli_test globalswarm)
+gs_add_test(sweep_cli_test SOURCES sweep_cli_test.cpp LIBS gs_sweep
+  DEFINITIONS GS_GLOBALSWARM_BIN="$<TARGET_FILE:globalswarm>" GS_SWEEP_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/cli_test"
+              GS_SOURCE_ROOT="${GS_SOURCE_DIR}"
+  DEPENDS globalswarm)
 
-# The same sweep under `mpirun -n 3` gives the same runs.csv as --jobs 1 (skipped, 77, without mpirun).
+# The same sweep under `mpirun -n 3` gives the same runs.csv as --jobs 1 (capability mpi: skipped
+# without mpirun, or without MPI in the build; a failure then under GS_REQUIRE_ALL=1).
 if(GS_SWEEP_HAVE_MPI)
-  add_test(NAME sweep_mpi3
+  gs_add_command_test(sweep_mpi3
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sweep_mpi_test.sh $<TARGET_FILE:globalswarm>
-            ${CMAKE_CURRENT_SOURCE_DIR}/testdata/door_small.toml ${CMAKE_CURRENT_BINARY_DIR}/mpi_test)
-  set_tests_properties(sweep_mpi3 PROPERTIES LABELS mpi SKIP_RETURN_CODE 77 TIMEOUT 60 PROCESSORS 2 ENVIRONMENT
-    "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_hwloc_base_binding_policy=none;OMPI_MCA_pml=ob1;MPIEXEC_TIMEOUT=50;ASAN_OPTIONS=detect_leaks=0")
+            ${CMAKE_CURRENT_SOURCE_DIR}/testdata/door_small.toml ${CMAKE_CURRENT_BINARY_DIR}/mpi_test
+    LABELS mpi
+    ENVIRONMENT OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+                OMPI_MCA_hwloc_base_binding_policy=none OMPI_MCA_pml=ob1 MPIEXEC_TIMEOUT=50 ASAN_OPTIONS=detect_leaks=0
+    PROPERTIES TIMEOUT 60 PROCESSORS 2)
+else()
+  gs_add_missing_capability_test(sweep_mpi3 mpi
+    "globalswarm was built without MPI (GS_WITH_MPI=${GS_WITH_MPI}; Debian libopenmpi-dev openmpi-bin)" LABELS mpi)
 endif()
 
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sweep_bench.cpp)
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_sweep)
 
-# The bad-input catalogue of sweep files (issue 9).
+# The bad-input catalogue of sweep files.
 gs_add_test(sweep_bad_input_test SOURCES sweep_bad_input_test.cpp LIBS gs_sweep gs_test_support)

@@ -1,8 +1,10 @@
 # The light rig's firmware (ATmega328P, plain avr-libc) and its firmware-in-the-loop test.
 #
-# The ELF is built with avr-gcc directly (no Arduino core, no arduino-mk: see
-# shared/reference/firmware-notes.md §2), without a .mmcu section, so that the ELF simavr runs
-# is the one that is flashed: avrdude -p m328p -c arduino -P /dev/ttyACM0 -U flash:w:globalswarm-lights.hex
+# The ELF is built with avr-gcc directly against avr-libc (no Arduino core, and no arduino-mk,
+# whose Debian package pulls in the Java IDE: the sketch needs only the UART and eight pins),
+# without a .mmcu section, so that the ELF simavr runs is the one that is flashed:
+#   avrdude -p m328p -c arduino -P /dev/ttyACM0 -U flash:w:globalswarm-lights.hex
+# `cmake --install` puts the .hex in share/globalswarm/firmware/.
 
 # The protocol parser, for the host (fake firmware, tests, fuzzing later).
 add_library(gs_hardware_protocol STATIC protocol.c)
@@ -35,9 +37,10 @@ if(GS_AVR_GCC AND GS_AVR_OBJCOPY AND GS_AVR_LIBC_INCLUDE)
     COMMENT "Building the light rig firmware (avr-gcc, ATmega328P)"
     VERBATIM)
   add_custom_target(gs_firmware ALL DEPENDS ${GS_FIRMWARE_ELF} ${fw_hex})
+  install(FILES ${fw_hex} DESTINATION ${CMAKE_INSTALL_DATADIR}/globalswarm/firmware)
   set(GS_HAVE_FIRMWARE ON PARENT_SCOPE)
 else()
   message(STATUS "hardware: avr-gcc or avr-libc not found: the firmware target is skipped "
-                 "(apt-get install gcc-avr avr-libc) and the simavr tests will report 'skipped'")
+                 "(apt-get install gcc-avr avr-libc), and so is the simavr test (a failure under GS_REQUIRE_ALL=1)")
   set(GS_HAVE_FIRMWARE OFF PARENT_SCOPE)
 endif()

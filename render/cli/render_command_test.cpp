@@ -1,16 +1,13 @@
 // SPDX-License-Identifier: MIT
-// `globalswarm render` end to end, through the real binary: frames, video, sheet, and a clear
-// error for a missing run folder. Exits with 77 (skipped) when no GL context can be made.
+// `globalswarm render` through the real binary, where no OpenGL context is needed: a missing run
+// folder is a clear error (exit 2) and writes nothing. Drawing: render_command_gl_test.cpp.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <string>
-
-#include "render/image/image.h"
 
 namespace {
 
@@ -34,58 +31,14 @@ Result run(const std::string& args) {
   return r;
 }
 
-class RenderCommandTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = (fs::temp_directory_path() / ("gs_render_cli_" + std::to_string(getpid()) + "_" +
-                                         ::testing::UnitTest::GetInstance()->current_test_info()->name()))
-               .string();
-    fs::remove_all(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string dir_;
-};
-
-TEST_F(RenderCommandTest, MissingRunFolderIsAClearError) {
-  const Result r = run("render " + dir_ + "/nope --out " + dir_ + "/frames");
+TEST(RenderCommandTest, MissingRunFolderIsAClearError) {
+  const std::string dir = (fs::temp_directory_path() / ("gs_render_cli_" + std::to_string(getpid()))).string();
+  fs::remove_all(dir);
+  const Result r = run("render " + dir + "/nope --out " + dir + "/frames");
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("globalswarm: error: " + dir_ + "/nope: run folder not found"), std::string::npos)
-      << r.output;
-  EXPECT_FALSE(fs::exists(dir_ + "/frames"));
-}
-
-TEST_F(RenderCommandTest, FramesVideoAndSheet) {
-  const Result sim = run("run door --duration 1 --quiet --out " + dir_ + "/run");
-  ASSERT_EQ(sim.code, 0) << sim.output;
-  // robots.csv every 10 steps: snapshots at steps 0, 10, ..., 60 -> 7; every 2nd -> 4 frames.
-  const Result r = run("render " + dir_ + "/run --out " + dir_ + "/frames --every 2 --size 320x180 --video " + dir_ +
-                       "/door.mp4 --quiet");
-  if (r.code != 0 && r.output.find("no OpenGL context") != std::string::npos) {
-    std::fprintf(stderr, "SKIP: %s\n", r.output.c_str());
-    std::exit(77);
-  }
-  ASSERT_EQ(r.code, 0) << r.output;
-  for (int i = 0; i < 4; ++i) {
-    char name[32];
-    std::snprintf(name, sizeof name, "/frame_%06d.png", i);
-    const gs::render::Image img = gs::render::read_png(dir_ + "/frames" + name);
-    EXPECT_EQ(img.width, 320);
-    EXPECT_EQ(img.height, 180);
-  }
-  EXPECT_FALSE(fs::exists(dir_ + "/frames/frame_000004.png"));
-  ASSERT_TRUE(fs::exists(dir_ + "/door.mp4"));
-  EXPECT_GT(fs::file_size(dir_ + "/door.mp4"), 1000u);
-
-  const Result s = run("render " + dir_ + "/run --sheet 0,0.5,1 --size 200x120 --out " + dir_ + "/sheet.png --quiet");
-  ASSERT_EQ(s.code, 0) << s.output;
-  const gs::render::Image sheet = gs::render::read_png(dir_ + "/sheet.png");
-  EXPECT_EQ(sheet.width, 3 * 200 + 4 * 8);
-  EXPECT_EQ(sheet.height, 120 + 2 * 8);
-
-  const Result late = run("render " + dir_ + "/run --sheet 0,5 --out " + dir_ + "/late.png");
-  EXPECT_EQ(late.code, 2) << late.output;
-  EXPECT_NE(late.output.find("after the last saved frame"), std::string::npos) << late.output;
-  EXPECT_FALSE(fs::exists(dir_ + "/late.png"));
+  EXPECT_NE(r.output.find("globalswarm: error: " + dir + "/nope: run folder not found"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir + "/frames"));
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -17,7 +17,7 @@ target_link_libraries(gs_image PUBLIC gs_core PRIVATE PNG::PNG OpenSSL::Crypto)
 
 # `globalswarm compare-images`
 add_library(gs_image_cli OBJECT compare_images_command.cpp)
-target_link_libraries(gs_image_cli PRIVATE gs_image)
+target_link_libraries(gs_image_cli PRIVATE gs_image CLI11::CLI11)
 # The object library's users (the globalswarm binary) must also link gs_image.
 target_link_libraries(gs_image_cli INTERFACE gs_image)
 
@@ -34,18 +34,18 @@ gs_add_test(image_golden_test
 # The CLI test runs the real binary on PNGs it writes itself.
 gs_add_test(image_cli_test
   SOURCES compare_images_command_test.cpp
-  LIBS gs_image)
-target_compile_definitions(image_cli_test PRIVATE GS_GLOBALSWARM_EXE="$<TARGET_FILE:globalswarm>")
-add_dependencies(image_cli_test globalswarm)
+  LIBS gs_image
+  DEFINITIONS GS_GLOBALSWARM_EXE="$<TARGET_FILE:globalswarm>"
+  DEPENDS globalswarm)
 gs_add_test(image_diff_golden_test
   SOURCES diff_image_golden_test.cpp
   LIBS gs_image
-  LABELS golden)  # one label: gs_add_test passes LABELS unquoted, so a list would break
+  LABELS golden)
 
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/compare_bench.cpp)
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_image)
 
-# The bad-input catalogue of PNG files (issue 9).
+# The bad-input catalogue of PNG files.
 gs_add_test(image_png_bad_input_test
   SOURCES png_bad_input_test.cpp
   LIBS gs_image gs_test_support)

@@ -1,6 +1,5 @@
 # gs_plot: line plots on cairo (PNG, SVG, PDF, raster), with the CSV of what they show.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(GS_CAIRO REQUIRED IMPORTED_TARGET cairo cairo-ft cairo-pdf cairo-svg cairo-png freetype2)
+# PkgConfig::GS_CAIRO (cairo, its FreeType, PDF, SVG and PNG parts, freetype2): top-level CMakeLists.txt.
 
 add_library(gs_plot STATIC
   figure.cpp

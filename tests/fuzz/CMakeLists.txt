@@ -27,8 +27,8 @@ target_link_libraries(gs_fuzz_targets PUBLIC ${fuzz_libs})
 
 gs_add_test(fuzz_replay_test
   SOURCES fuzz_replay_test.cpp
-  LIBS gs_fuzz_targets)
-target_compile_definitions(fuzz_replay_test PRIVATE GS_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  LIBS gs_fuzz_targets
+  DEFINITIONS GS_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 if(GS_FUZZ)
   foreach(t ${GS_FUZZ_TARGETS})

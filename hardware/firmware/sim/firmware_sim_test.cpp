@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Firmware-in-the-loop: the built ELF in simavr. Exits 77 (skipped) when the firmware was not
-// built (no AVR toolchain). All times are simulated, so the results are deterministic.
+// Firmware-in-the-loop: the built ELF in simavr. When the firmware was not built (no AVR
+// toolchain), the capability "simavr" is missing (tests/capability.h): skipped (exit 77), or
+// failed under GS_REQUIRE_ALL=1. All times are simulated, so the results are deterministic.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -17,6 +18,7 @@
 
 #include "hardware/firmware/sim/avr_sim.h"
 #include "hardware/light_rig.h"
+#include "tests/capability.h"
 
 #ifndef GS_FIRMWARE_ELF
 #error "GS_FIRMWARE_ELF must name the built firmware"
@@ -262,10 +264,10 @@ TEST(FirmwareWithDriver, LightRigDrivesTheSimulatedFirmware) {
 }  // namespace gs::hardware::sim
 
 int main(int argc, char** argv) {
-  if (!std::filesystem::exists(gs::hardware::sim::kElf)) {
-    std::printf("firmware ELF %s not built (no AVR toolchain): skipped\n", gs::hardware::sim::kElf);
-    return 77;
-  }
   ::testing::InitGoogleTest(&argc, argv);
+  gs::tests::require_capability("simavr", [] {
+    if (std::filesystem::exists(gs::hardware::sim::kElf)) return std::string();
+    return std::string("firmware ELF ") + gs::hardware::sim::kElf + " not built (Debian gcc-avr avr-libc)";
+  });
   return RUN_ALL_TESTS();
 }

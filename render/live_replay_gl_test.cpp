@@ -1,35 +1,24 @@
 // SPDX-License-Identifier: MIT
-// A frame rendered live is identical to the same frame rendered from the saved run.
-// Exits with 77 (ctest: skipped) when no GL context can be made.
+// A frame rendered live is identical to the same frame rendered from the saved run (GL: main()
+// is tests/gl_test_main.cpp, which skips the binary, or fails it under GS_REQUIRE_ALL=1, without
+// an OpenGL context).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 
-#include "core/error.h"
 #include "core/run.h"
 #include "core/scenario.h"
 #include "render/live_frames.h"
 #include "render/run_reader.h"
+#include "tests/gl_test_main.h"
 
 namespace gs::render {
 namespace {
 
 namespace fs = std::filesystem;
 
-void skip_without_gl() {
-  try {
-    Renderer r;
-  } catch (const Error& e) {
-    std::fprintf(stderr, "SKIP: no GL context: %s\n", e.what());
-    std::exit(77);
-  }
-}
-
 void check_live_equals_replay(const std::string& scenario, double duration_s, long every_steps) {
-  skip_without_gl();
   const std::string dir =
       (fs::temp_directory_path() / ("gs_live_replay_" + std::to_string(getpid()) + "_" + scenario)).string();
   fs::remove_all(dir);
@@ -53,7 +42,7 @@ void check_live_equals_replay(const std::string& scenario, double duration_s, lo
   }
   const RunData run = load_run(dir);
   ASSERT_GE(live_frames, 3);
-  Renderer renderer;
+  Renderer& renderer = tests::test_renderer();
   ReplayCursor cursor(run);
   std::size_t i = 0;
   for (long f = 0; f < live_frames; ++f) {
