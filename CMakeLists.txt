@@ -175,8 +175,9 @@ endif()
 
 # `make package`: a Debian package (CPack's DEB generator) of what `cmake --install` installs. The
 # shared libraries' packages come from dpkg-shlibdeps; what the binary uses without linking it is
-# declared by hand: OSMesa, dlopen()ed for the off-screen frames (EGL surfaceless is the fallback),
-# the DejaVu fonts that the plots load, and the ffmpeg command that encodes the videos.
+# declared by hand: OSMesa, dlopen()ed for the off-screen frames (EGL surfaceless, the fallback,
+# is recommended), the DejaVu fonts that the plots load and the ffmpeg command that encodes the
+# videos; avrdude flashes the firmware, mpirun runs sweeps over MPI.
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME globalswarm)
 set(CPACK_PACKAGE_VENDOR "globalswarm")
@@ -192,7 +193,8 @@ string(CONCAT CPACK_PACKAGE_DESCRIPTION
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libosmesa6 | libegl-mesa0, libgl1-mesa-dri, fonts-dejavu-core, ffmpeg")
-set(CPACK_DEBIAN_PACKAGE_SUGGESTS "avrdude, openmpi-bin, chromium")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libosmesa6, fonts-dejavu-core, ffmpeg")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libegl1, libegl-mesa0, libgl1-mesa-dri")
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "avrdude, openmpi-bin")
 set(CPACK_STRIP_FILES ON)
 include(CPack)
