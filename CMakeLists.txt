@@ -128,6 +128,7 @@ endfunction()
 # (exit 77) saying WHY, or fails under GS_REQUIRE_ALL=1, through tests/capability.sh.
 function(gs_add_missing_capability_test name capability why)
   cmake_parse_arguments(T "" "" "LABELS" ${ARGN})
+  string(REPLACE ";" "," why "${why}")  # one argument: a ';' would split it
   gs_add_command_test(${name}
     COMMAND sh -c ". \"$0\" && gs_capability_missing \"$1\" \"$2\""
             ${PROJECT_SOURCE_DIR}/tests/capability.sh ${capability} "${why}"

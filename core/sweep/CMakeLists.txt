@@ -58,7 +58,7 @@ if(GS_SWEEP_HAVE_MPI)
     PROPERTIES TIMEOUT 60 PROCESSORS 2)
 else()
   gs_add_missing_capability_test(sweep_mpi3 mpi
-    "globalswarm was built without MPI (GS_WITH_MPI=${GS_WITH_MPI}; Debian libopenmpi-dev openmpi-bin)" LABELS mpi)
+    "globalswarm was built without MPI (GS_WITH_MPI=${GS_WITH_MPI}, or no Debian libopenmpi-dev)" LABELS mpi)
 endif()
 
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sweep_bench.cpp)
