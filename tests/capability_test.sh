@@ -36,7 +36,7 @@ expect "gl main, GS_TEST_WITHOUT=gl" 77 "$skipped 'gl' is missing: GS_TEST_WITHO
 expect "gl main, GS_TEST_WITHOUT=gl, GS_REQUIRE_ALL=1" 1 "$(failed gl)" \
   env GS_REQUIRE_ALL=1 GS_TEST_WITHOUT=gl "$gl_main"
 # ... and really missing: this Mesa then cannot make the core 3.3 context the renderer asks for.
-expect "gl main, Mesa limited to GL 2.1" 77 "$skipped 'gl' is missing: no OpenGL context" \
+expect "gl main, Mesa limited to GL 2.1" 77 "$skipped 'gl' is missing: auto backend: no OpenGL context" \
   env -u GS_REQUIRE_ALL -u GS_TEST_WITHOUT MESA_GL_VERSION_OVERRIDE=2.1 "$gl_main"
 expect "gl main, Mesa limited to GL 2.1, GS_REQUIRE_ALL=1" 1 "$(failed gl)" \
   env -u GS_TEST_WITHOUT GS_REQUIRE_ALL=1 MESA_GL_VERSION_OVERRIDE=2.1 "$gl_main"
