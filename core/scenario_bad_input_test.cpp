@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The bad-input catalogue for scenario TOML (issue 9): every malformed input below must be
+// The bad-input catalogue for scenario TOML: every malformed input below must be
 // refused with gs::Error whose message holds the file name, the line, the field and the reason.
 // A second table holds the bounds that keep Box2D in its working range.
 #include <gtest/gtest.h>
@@ -34,14 +34,16 @@ TEST(ScenarioBadInput, Catalogue) {
       {"truncated_in_string", "[scenario]\nname = \"do", {"@:2: field 'scenario.name': ", "string"}},
       {"truncated_after_equals", "[robots]\ncount = 12\nradius_m =", {"@:3: field 'robots.radius_m': "}},
       {"truncated_in_header", "[robots]\ncount = 12\n[contr", {"@:3: field 'contr': "}},
-      {"truncated_in_array", "[controller]\ntargets_rad = [1.0, 2.", {"@:2: field 'controller.targets_rad': "}},
+      {"truncated_in_array",
+       "[controller.orientation]\ntargets_rad = [1.0, 2.",
+       {"@:2: field 'controller.orientation.targets_rad': "}},
       {"truncated_before_equals", "[robots]\ncount = 12\nradius_m", {"@:3: field 'robots.radius_m': "}},
       // syntax errors name the key on the line, the key whose multi-line value the line
       // continues, or the table the line belongs to
       {"bad_number", "[robots]\n\ncount = 12x\n", {"@:3: field 'robots.count': "}},
       {"bad_in_multiline_array",
-       "[controller]\ntargets_rad = [\n  1.0, # first\n  2.0.5,\n]\n",
-       {"@:4: field 'controller.targets_rad': "}},
+       "[controller.orientation]\ntargets_rad = [\n  1.0, # first\n  2.0.5,\n]\n",
+       {"@:4: field 'controller.orientation.targets_rad': "}},
       {"dotted_key", "robots.count = 12\nrobots.radius_m = 0..2\n", {"@:2: field 'robots.radius_m': "}},
       {"quoted_key", "[physics]\n\"dt_s\" = 1e\n", {"@:2: field 'physics.dt_s': "}},
       {"no_key_on_line", "[robots]\ncount = 12\n= 0.2\n", {"@:3: field 'robots': "}},
@@ -62,8 +64,8 @@ TEST(ScenarioBadInput, Catalogue) {
        "[physics]\ncontinuous = \"yes\"\n",
        {"@:2:", "physics.continuous", "expected true or false"}},
       {"targets_not_numbers",
-       "[controller]\ntargets_rad = [\"a\"]\n",
-       {"@:2:", "controller.targets_rad", "expected an array of numbers"}},
+       "[controller.orientation]\ntargets_rad = [\"a\"]\n",
+       {"@:2:", "controller.orientation.targets_rad", "expected an array of numbers"}},
       {"section_is_value", "robots = 3\n", {"@:1:", "robots", "expected a table"}},
       {"unknown_key", "[robots]\ncount = 12\ncolour = \"red\"\n", {"@:3:", "robots.colour", "unknown key"}},
       {"date_for_number",
@@ -73,7 +75,9 @@ TEST(ScenarioBadInput, Catalogue) {
       {"radius_nan", "[robots]\nradius_m = nan\n", {"@:2:", "robots.radius_m", "must be finite"}},
       {"dt_inf", "[physics]\ndt_s = inf\n", {"@:2:", "physics.dt_s", "must be finite"}},
       {"length_minus_inf", "[object]\nlength_m = -inf\n", {"@:2:", "object.length_m", "must be finite"}},
-      {"target_nan", "[controller]\ntargets_rad = [1.0, nan]\n", {"@:2:", "controller.targets_rad", "must be finite"}},
+      {"target_nan",
+       "[controller.orientation]\ntargets_rad = [1.0, nan]\n",
+       {"@:2:", "controller.orientation.targets_rad", "must be finite"}},
       {"gain_nan", "[controller]\nkp_N_per_m = -nan\n", {"@:2:", "controller.kp_N_per_m", "must be finite"}},
       // negative sizes
       {"radius_negative",

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // gs::World: the mutable state of one simulation (MuJoCo's mjData), stepped from a Scenario.
 //
-// One call of step() does what one frame of the original simulations did (reference §3.4):
+// One call of step() does what one frame of the original simulations did, in their order:
 //   1. step the physics once (forces applied at the end of the previous step act now);
 //   2. measure: swarm statistics from the post-step positions and velocities, the object pose,
 //      the contact set rho_i (eq. 2) and the torque the robots' contacts delivered;
@@ -58,7 +58,6 @@ class World {
   int n_contact() const { return n_contact_; }
   const Measurement& measurement() const { return meas_; }
   const Command& command() const { return cmd_; }
-  const ControllerState& controller_state() const { return ctrl_; }
   /// Eq. (2) with the input u now applied, about the pivot (door) or the COM (free object), N m.
   double torque_input_Nm() const { return torque_input_; }
   /// Torque the robots' contact impulses delivered to the object in the last step, same point.

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Figure definitions: which runs a figure needs and how their columns become plot series.
 //
-// Why it exists: the paper's figures are data, not code (issue 4): a TOML file in
+// Why it exists: the paper's figures are data, not code: a TOML file in
 // reports/figures/ names the scenarios, parameter overrides and seeds to run, which trajectory
 // columns go on which axes, and the labels and colours (chosen as in the paper). This header
 // holds the parsed form; figure_build.h turns it plus run tables into a gs::plot::Figure.
@@ -25,7 +25,7 @@
 //   [[run]]
 //   id = "c58"                    # referenced by series and spans
 //   scenario = "door"             # built-in scenario name or TOML path
-//   overrides = ["controller.C=0.625", "run.duration_s=30"]
+//   overrides = ["controller.torque.C=0.625", "run.duration_s=30"]
 //   seeds = [1, 2, 3]             # or seed_count = 10 (seeds 1..10); default: the scenario's
 //
 //   [[panel]]
@@ -45,7 +45,7 @@
 //
 // Parameter sweeps: one run per value of a scenario field, plotted as one point per value.
 //   [[sweep]]
-//   id = "c"   scenario = "door"   parameter = "controller.C"   values = [0.3, 0.5, 1.0]
+//   id = "c"   scenario = "door"   parameter = "controller.torque.C"   values = [0.3, 0.5, 1.0]
 //   overrides = [...]   seeds / seed_count as for [[run]]
 //     [[panel.series]]
 //     sweep = "c"   y = "tilt_deg"   stat = "slope"   # x = the parameter value (x_scale, x_offset)

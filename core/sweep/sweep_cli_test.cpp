@@ -68,8 +68,9 @@ TEST(SweepCli, SameRunsCsvWithOneAndTwoJobs) {
   const std::string csv = gs::read_file((a / "runs.csv").string());
   EXPECT_EQ(csv, gs::read_file((b / "runs.csv").string()));
   EXPECT_EQ(gs::read_file((a / "aggregate.csv").string()), gs::read_file((b / "aggregate.csv").string()));
-  EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "run,controller.C,seed,status,error,outcome.rotation_deg,final_object.theta_rad,outcome.max_rotation_deg");
+  EXPECT_EQ(
+      csv.substr(0, csv.find('\n')),
+      "run,controller.torque.C,seed,status,error,outcome.rotation_deg,final_object.theta_rad,outcome.max_rotation_deg");
   EXPECT_EQ(count_lines(csv), 7);
   // Real outcomes: the door turned (clockwise, positive rotation_deg) in every run, by different
   // amounts for different seeds (Brownian noise).
@@ -86,7 +87,7 @@ TEST(SweepCli, SameRunsCsvWithOneAndTwoJobs) {
   }
   EXPECT_EQ(rotations.size(), 6u);
   const std::string agg = gs::read_file((a / "aggregate.csv").string());
-  EXPECT_NE(agg.find("point,controller.C,runs,failed,outcome.rotation_deg.n,outcome.rotation_deg.mean,"
+  EXPECT_NE(agg.find("point,controller.torque.C,runs,failed,outcome.rotation_deg.n,outcome.rotation_deg.mean,"
                      "outcome.rotation_deg.sd,outcome.rotation_deg.q10,outcome.rotation_deg.q50,"
                      "outcome.rotation_deg.q90,"),
             std::string::npos)
@@ -95,7 +96,36 @@ TEST(SweepCli, SameRunsCsvWithOneAndTwoJobs) {
   EXPECT_NE(agg.find("\n1,0.75,3,0,3,"), std::string::npos) << agg;
   // The plots (reports is linked into the binary).
   for (const char* ext : {".png", ".svg"})
-    EXPECT_GT(fs::file_size(a / ("plots/outcome_rotation_deg_vs_controller_C" + std::string(ext))), 1000u);
+    EXPECT_GT(fs::file_size(a / ("plots/outcome_rotation_deg_vs_controller_torque_C" + std::string(ext))), 1000u);
+}
+
+TEST(SweepCli, ResumesADirectoryBegunWithTheOlderScenarioKeys) {
+  // testdata/flat_keys_sweep: a sweep file with the flat key controller.C, and the directory
+  // globalswarm 0.1.0 left after its first run of two: a base_scenario.toml in the flat keys and
+  // a journal whose fingerprint is over that text.
+  const fs::path src = fs::path(GS_SOURCE_ROOT) / "core/sweep/testdata/flat_keys_sweep";
+  auto dir = fresh("older_keys");
+  fs::copy(src / "dir", dir, fs::copy_options::recursive);
+  Result r = run("sweep " + (src / "door_two.toml").string() + " --out " + dir.string() + " --resume --jobs 1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("2 runs (1 done before, 1 run now on 1 thread, 0 failed)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("globalswarm: warning: " + (src / "door_two.toml").string() +
+                       ":9: field 'controller.C': an old key, read as controller.torque.C\n"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 4) << r.out;  // warning, note, summary, coordinator
+  EXPECT_NE(r.out.find("was begun with the older scenario keys"), std::string::npos) << r.out;
+  // The run redone now is the run the older binary made.
+  EXPECT_EQ(gs::read_file((dir / "runs.csv").string()), gs::read_file((src / "expected_runs.csv").string()));
+  // A different base is still refused.
+  auto other = fresh("older_keys_other");
+  fs::copy(src / "dir", other, fs::copy_options::recursive);
+  std::string text = gs::read_file((src / "door_two.toml").string());
+  text.replace(text.find("run.duration_s=0.2"), 18, "run.duration_s=0.3");
+  const std::string changed = write(kWork / "door_two_changed.toml", text);
+  Result bad = run("sweep " + changed + " --out " + other.string() + " --resume --quiet");
+  EXPECT_EQ(bad.code, 2) << bad.out;
+  EXPECT_NE(bad.out.find("made by a different sweep"), std::string::npos) << bad.out;
 }
 
 TEST(SweepCli, KilledSweepResumesWithoutRedoingRuns) {
@@ -107,7 +137,7 @@ overrides = ["run.duration_s=1", "robots.count=64"]
 seed = 11
 seeds = 10
 [[parameter]]
-key = "controller.C"
+key = "controller.torque.C"
 values = [0.5, 0.625, 0.75, 1.0]
 [outputs]
 summary = ["outcome.rotation_deg", "final_object.x_m"]
@@ -223,7 +253,7 @@ TEST(SweepCli, MalformedSweepFilesGiveTheirMessages) {
     const char* text;
     const char* message;
   } cases[] = {
-      {"[sweep]\nscenario = 'door'\n[[parameter]]\nkey = 'controller.C'\nstart = 0.5\nstop = 1.0\n[outputs]\n"
+      {"[sweep]\nscenario = 'door'\n[[parameter]]\nkey = 'controller.torque.C'\nstart = 0.5\nstop = 1.0\n[outputs]\n"
        "summary = ['outcome.rotation_deg']\n",
        "bad1.toml:3: field 'parameter[0].step': missing"},
       {"[sweep]\nscenario = 'door'\n[outputs]\nsummary = ['outcome.rotation_dge']\n",
@@ -232,7 +262,8 @@ TEST(SweepCli, MalformedSweepFilesGiveTheirMessages) {
        "bad3.toml:2: field 'sweep.scenario': 'dor': unknown scenario"},
       {"[sweep]\nscenario = 'door'\noverrides = ['physics.dt_s=abc']\n[outputs]\nsummary = ['steps']\n",
        "bad4.toml:2: field 'sweep.scenario': 'door': "},
-      {"[sweep]\nscenario = 'door'\n[[parameter]]\nkey = 'controller.C'\nvalues = []\n[outputs]\nsummary = ['steps']\n",
+      {"[sweep]\nscenario = 'door'\n[[parameter]]\nkey = 'controller.torque.C'\nvalues = []\n[outputs]\nsummary = "
+       "['steps']\n",
        "bad5.toml:5: field 'parameter[0].values': is empty"},
       {"[sweep]\nscenario = 'door'\n[outputs]\nsummary = ['steps']\n[aggregate]\nquantiles = [0.5, 1.5]\n",
        "bad6.toml:6: field 'aggregate.quantiles[1]': 1.5 is not a probability"},

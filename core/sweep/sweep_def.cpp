@@ -89,8 +89,6 @@ std::uint64_t fnv1a64(std::string_view s) {
 
 namespace {
 
-constexpr std::size_t kMaxRuns = 100'000'000;
-
 long line_of(const toml::node& n) { return static_cast<long>(n.source().begin.line); }
 
 struct Ctx {
@@ -172,10 +170,10 @@ ParameterDef parse_parameter(const Ctx& c, const toml::table& t, std::size_t k, 
   ParameterDef p;
   p.line = line;
   const toml::node* key = t.get("key");
-  if (!key) c.fail(line, pre + "key", "missing: the scenario key to vary, e.g. \"controller.C\"");
+  if (!key) c.fail(line, pre + "key", "missing: the scenario key to vary, e.g. \"controller.torque.C\"");
   p.key = c.str(*key, pre + "key");
   if (p.key.empty() || p.key.find_first_of(" =\t") != std::string::npos || p.key.front() == '.' || p.key.back() == '.')
-    c.fail(*key, pre + "key", fmt::format("'{}' is not a scenario key like \"controller.C\"", p.key));
+    c.fail(*key, pre + "key", fmt::format("'{}' is not a scenario key like \"controller.torque.C\"", p.key));
   if (p.key == "run.seed")
     c.fail(*key, pre + "key", "the seed is set by [sweep] seed/seeds/seed_list, not a parameter");
   const toml::node* values = t.get("values");
@@ -211,7 +209,9 @@ ParameterDef parse_parameter(const Ctx& c, const toml::table& t, std::size_t k, 
   if (d == 0) c.fail(*step, pre + "step", "must not be 0");
   if ((b - a) * d < 0) c.fail(*step, pre + "step", fmt::format("goes away from stop ({} -> {} by {})", a, b, d));
   const double q = (b - a) / d;
-  if (q > 1e7) c.fail(*step, pre + "step", fmt::format("gives more than 1e7 values ({} -> {} by {})", a, b, d));
+  static_assert(kMaxSweepRangeValues == 1e7, "the message below states the limit");
+  if (q > kMaxSweepRangeValues)
+    c.fail(*step, pre + "step", fmt::format("gives more than 1e7 values ({} -> {} by {})", a, b, d));
   // Inclusive of stop, with a relative tolerance: 0.3 to 1.0 by 0.01 gives 71 values.
   const long n = static_cast<long>(std::floor(q + 1e-9)) + 1;
   const bool ints = start->is_integer() && stop->is_integer() && step->is_integer();
@@ -274,7 +274,9 @@ SweepDef parse_sweep(const std::string& text, const std::string& source) {
   if (seeds && seed_list) c.fail(*seed_list, "sweep.seed_list", "give either seeds (a count) or seed_list, not both");
   if (seeds) {
     long long n = c.integer(*seeds, "sweep.seeds");
-    if (n < 1 || n > 10'000'000) c.fail(*seeds, "sweep.seeds", fmt::format("{} runs per point: expected 1..1e7", n));
+    static_assert(kMaxSweepSeeds == 10'000'000, "the message below states the limit");
+    if (n < 1 || n > kMaxSweepSeeds)
+      c.fail(*seeds, "sweep.seeds", fmt::format("{} runs per point: expected 1..1e7", n));
     d.seeds = static_cast<int>(n);
   }
   if (seed_list) {
@@ -349,11 +351,11 @@ SweepDef parse_sweep(const std::string& text, const std::string& source) {
   else
     for (const auto& p : d.parameters) {
       const std::size_t n = p.values.size();
-      points = (n != 0 && points > kMaxRuns / n) ? kMaxRuns + 1 : points * n;
+      points = (n != 0 && points > kMaxSweepRuns / n) ? kMaxSweepRuns + 1 : points * n;
     }
   const std::size_t per = d.seeds_per_point();
-  if (points > kMaxRuns || (points > 0 && per > kMaxRuns / points))
-    c.fail(1, "parameter", fmt::format("more than {} runs", kMaxRuns));
+  if (points > kMaxSweepRuns || (points > 0 && per > kMaxSweepRuns / points))
+    c.fail(1, "parameter", fmt::format("more than {} runs", kMaxSweepRuns));
   return d;
 }
 
@@ -386,7 +388,7 @@ RunSpec run_spec(const SweepDef& d, std::size_t index) {
   return r;
 }
 
-std::string resolve_base_scenario(const SweepDef& d, const std::string& sweep_dir) {
+std::string resolve_base_scenario(const SweepDef& d, const std::string& sweep_dir, ScenarioWarnings* warnings) {
   std::string name = d.scenario;
   bool builtin = false;
   for (const auto& b : builtin_scenarios()) builtin = builtin || name == b.name;
@@ -395,16 +397,46 @@ std::string resolve_base_scenario(const SweepDef& d, const std::string& sweep_di
     if (std::filesystem::exists(p)) name = p.string();
   }
   try {
-    return to_toml(load_scenario(name, d.overrides));
+    return to_toml(load_scenario(name, d.overrides, warnings), TomlKeys::all);
   } catch (const Error& e) {
     input_error(d.source, d.scenario_line, "sweep.scenario", fmt::format("'{}': {}", d.scenario, e.what()));
   }
 }
 
+ScenarioWarnings parameter_warnings(const SweepDef& d, const std::string& base_toml) {
+  ScenarioWarnings out;
+  for (const auto& p : d.parameters) {
+    if (p.values.empty()) continue;
+    const std::string set = p.key + "=" + p.values.front().toml();
+    ScenarioWarnings w;
+    try {
+      load_scenario_text(base_toml, "sweep base scenario", {set}, &w);
+    } catch (const Error&) {
+      continue;  // a value that fails makes its run fail, with the message, when it runs
+    }
+    for (auto& x : w)
+      if (x.source == "--set " + set) out.push_back({d.source, p.line, x.field, std::move(x.message)});
+  }
+  return out;
+}
+
 Scenario run_scenario_of(const std::string& base_toml, const RunSpec& spec) {
-  Scenario s = load_scenario_text(base_toml, "sweep base scenario", spec.overrides);
+  ScenarioWarnings dropped;
+  Scenario s = load_scenario_text(base_toml, "sweep base scenario", spec.overrides, &dropped);
   s.run.seed = spec.seed;
   return s;
+}
+
+bool same_sweep_in_older_keys(const SweepDef& d, const std::string& base_toml, const std::string& stored_base_toml,
+                              const std::string& stored_fingerprint) {
+  if (fingerprint(d, stored_base_toml) != stored_fingerprint) return false;
+  try {
+    ScenarioWarnings dropped;
+    return to_toml(load_scenario_text(stored_base_toml, "base_scenario.toml", {}, &dropped), TomlKeys::all) ==
+           base_toml;
+  } catch (const Error&) {
+    return false;
+  }
 }
 
 std::string fingerprint(const SweepDef& d, const std::string& base_toml) {
