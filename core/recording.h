@@ -5,8 +5,8 @@
 //   robots.csv  t_s,id,x_m,y_m[,theta_rad][,frame]  one row per detected robot per camera frame; times
 //               never decrease; integer ids, unique within a frame; robots may be missing
 //   lights.csv  t_s,mask   one row per change of the lights; mask 0..255, bit 0 = N ... 7 = NW
-//   object.csv  t_s,x_m,y_m,theta_rad   (optional) the pushed object
-//   rig.toml    (optional) the rig; absent = the paper's rig (RigDef defaults)
+//   object.csv  t_s,x_m,y_m,theta_rad[,frame]   (optional) the pushed object
+//   rig.toml    (optional) the rig; absent = the paper's rig (RigDef defaults), [camera] the overhead camera
 // in table coordinates: metres, origin at the table's south-west corner, x east, y north.
 //
 // Why it lives in core: the hardware module writes recordings from the real rig and the fit reads

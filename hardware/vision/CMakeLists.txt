@@ -70,30 +70,37 @@ if(GS_OPENCV_INCLUDE AND lemon_FOUND)
   add_library(gs_vision_testing STATIC testing/footage.cpp)
   target_link_libraries(gs_vision_testing PUBLIC gs_vision gs_render)
 
+  # Every vision test's main() is testing/vision_test_main.cpp: the capability "opencv" (and
+  # "ffmpeg" for the tests that encode footage), skipped or failed under GS_REQUIRE_ALL=1.
   gs_add_test(vision_test
-    SOURCES table_camera_test.cpp robot_tracker_test.cpp
-    LIBS gs_vision gs_render
-    LABELS "cpu;vision")
+    SOURCES table_camera_test.cpp robot_tracker_test.cpp testing/vision_test_main.cpp
+    LIBS gs_vision gs_render gs_capability
+    LABELS vision)
   # Renders 10 s of 1080p footage (about a minute on two cores).
   gs_add_test(vision_accuracy_test
-    SOURCES tracking_accuracy_test.cpp
-    LIBS gs_vision_testing
-    LABELS "cpu;vision")
+    SOURCES tracking_accuracy_test.cpp testing/vision_test_main.cpp
+    LIBS gs_vision_testing gs_capability
+    LABELS vision
+    DEFINITIONS GS_VISION_TEST_NEEDS_FFMPEG)
 
   # `track` and `camera-calibrate` as processes: the round trip render -> track -> fit, bad input,
-  # the calibration on rendered chessboards.
+  # the calibration on rendered chessboards; the live loop virtual-rig --camera-url -> validate
+  # --tracker camera:URL.
   gs_add_test(vision_cli_test
-    SOURCES cli/track_command_test.cpp cli/camera_loop_test.cpp ../cli/test_process.cpp
-    LIBS gs_render gs_core
-    LABELS "cpu;vision")
-  target_compile_definitions(vision_cli_test PRIVATE GS_BINARY="$<TARGET_FILE:globalswarm>")
-  add_dependencies(vision_cli_test globalswarm)
+    SOURCES cli/track_command_test.cpp cli/camera_loop_test.cpp ../cli/test_process.cpp testing/vision_test_main.cpp
+    LIBS gs_vision gs_render gs_core gs_capability
+    LABELS vision
+    DEFINITIONS GS_BINARY="$<TARGET_FILE:globalswarm>" GS_VISION_TEST_NEEDS_FFMPEG
+    DEPENDS globalswarm)
 
   set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/vision_bench.cpp)
   set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_vision_testing)
 
 else()
   message(STATUS "hardware/vision: OpenCV (libopencv-{core,imgproc,imgcodecs,videoio,calib3d}-dev) or LEMON "
-                 "(liblemon-dev) not found: `track` and `camera-calibrate` are not built, their tests skip")
+                 "(liblemon-dev) not found: `track` and `camera-calibrate` are not built")
+  gs_add_missing_capability_test(vision_opencv opencv
+    "OpenCV 4 (libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev libopencv-calib3d-dev) or LEMON (liblemon-dev) was not found at configure time"
+    LABELS "cpu;vision")
   set(GS_HAVE_VISION OFF PARENT_SCOPE)
 endif()

@@ -19,6 +19,7 @@ struct Module {
   decltype(&gs_capture_read) read = nullptr;
   decltype(&gs_capture_get) get = nullptr;
   decltype(&gs_capture_close) close = nullptr;
+  decltype(&gs_capture_has_backend) has_backend = nullptr;
   decltype(&gs_image_read) imread = nullptr;
   decltype(&gs_image_write) imwrite = nullptr;
 };
@@ -40,9 +41,10 @@ const Module& module() {
       m.read = reinterpret_cast<decltype(m.read)>(::dlsym(h, "gs_capture_read"));
       m.get = reinterpret_cast<decltype(m.get)>(::dlsym(h, "gs_capture_get"));
       m.close = reinterpret_cast<decltype(m.close)>(::dlsym(h, "gs_capture_close"));
+      m.has_backend = reinterpret_cast<decltype(m.has_backend)>(::dlsym(h, "gs_capture_has_backend"));
       m.imread = reinterpret_cast<decltype(m.imread)>(::dlsym(h, "gs_image_read"));
       m.imwrite = reinterpret_cast<decltype(m.imwrite)>(::dlsym(h, "gs_image_write"));
-      if (m.open && m.read && m.get && m.close && m.imread && m.imwrite) return;
+      if (m.open && m.read && m.get && m.close && m.has_backend && m.imread && m.imwrite) return;
       m = Module{};
       tried += "; " + path + ": not a globalswarm capture module";
     }
@@ -85,6 +87,8 @@ bool Capture::open(const std::string& spec, int api, const std::vector<int>& par
 bool Capture::read(cv::Mat& out) { return c_ && module().read(c_, &out) == 1; }
 
 double Capture::get(int prop) const { return c_ ? module().get(c_, prop) : 0.0; }
+
+bool Capture::has_backend(int api) { return module().has_backend(api) == 1; }
 
 bool Capture::read_image(const std::string& path, int flags, cv::Mat& out) {
   return module().imread(path.c_str(), flags, &out) == 1;

@@ -23,6 +23,10 @@ class Capture {
   bool read(cv::Mat& out);
   double get(int prop) const;
 
+  /// True when OpenCV's videoio has backend `api` (cv::CAP_FFMPEG, cv::CAP_V4L2, ...); throws
+  /// gs::Error when the capture module cannot be loaded.
+  static bool has_backend(int api);
+
   /// cv::imread(path, flags) / cv::imwrite(path, image) through the module.
   static bool read_image(const std::string& path, int flags, cv::Mat& out);
   static bool write_image(const std::string& path, const cv::Mat& image);

@@ -3,6 +3,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
+#include <opencv2/videoio/registry.hpp>
 #include <vector>
 
 struct gs_capture {
@@ -42,6 +43,14 @@ double gs_capture_get(gs_capture* c, int prop) {
 }
 
 void gs_capture_close(gs_capture* c) { delete c; }
+
+int gs_capture_has_backend(int api) {
+  try {
+    return cv::videoio_registry::hasBackend(cv::VideoCaptureAPIs(api)) ? 1 : 0;
+  } catch (...) {
+    return 0;
+  }
+}
 
 int gs_image_read(const char* path, int flags, cv::Mat* out) {
   try {

@@ -24,6 +24,8 @@ int gs_capture_read(gs_capture* c, cv::Mat* out);
 /// cv::VideoCapture::get.
 double gs_capture_get(gs_capture* c, int prop);
 void gs_capture_close(gs_capture* c);
+/// 1 when OpenCV's videoio has the backend `api` (cv::CAP_FFMPEG, ...), else 0.
+int gs_capture_has_backend(int api);
 /// cv::imread / cv::imwrite (imgcodecs, which videoio links anyway): 1 on success.
 int gs_image_read(const char* path, int flags, cv::Mat* out);
 int gs_image_write(const char* path, const cv::Mat* image);

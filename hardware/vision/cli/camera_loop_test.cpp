@@ -7,6 +7,7 @@
 // each frame, lights were commanded and acknowledged, and the latency was measured.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <regex>
 #include <set>
@@ -41,7 +42,13 @@ TEST(CameraLoop, VirtualRigFilmedTrackedAndLit) {
           d + "/rec", "--duration", "6", "--tracker-timeout", "10"});
   EXPECT_EQ(v.wait(180), 0) << v.output();
   EXPECT_NE(v.output().find("stopped duration"), std::string::npos) << v.output();
-  EXPECT_NE(v.output().find("latency frame->ack mean_ms="), std::string::npos) << v.output();
+  std::smatch lat;
+  const std::string vout = v.output();
+  ASSERT_TRUE(std::regex_search(vout, lat, std::regex("latency frame->ack mean_ms=([0-9.]+) max_ms=([0-9.]+)")))
+      << vout;
+  std::printf("camera loop: latency from a decoded frame to its light acknowledged: mean %s ms, max %s ms\n",
+              lat[1].str().c_str(), lat[2].str().c_str());
+  EXPECT_GT(std::stod(lat[1]), 0.0);
   EXPECT_NE(v.output().find("97 tracks started"), std::string::npos) << v.output();
   EXPECT_EQ(rig.wait(120), 0) << rig.output();
   EXPECT_NE(rig.output().find("camera_frames="), std::string::npos) << rig.output();

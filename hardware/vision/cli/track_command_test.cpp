@@ -177,6 +177,34 @@ const Small& small() {
   return s;
 }
 
+// --preview DIR: every N-th tracked frame, with a green ring around each detection, its id and
+// the table's outline drawn on it, for a person to check; the recording is the same.
+TEST(TrackCommand, PreviewDrawsTheDetectionsOnEveryNthFrame) {
+  const Small& s = small();
+  const std::string d = dir("preview");
+  Proc t({"track", s.frames + "/frame_%06d.png", "--rig", s.rig, "--out", d + "/rec", "--preview", d + "/pv",
+          "--preview-every", "5", "--quiet"});
+  ASSERT_EQ(t.wait(60), 0) << t.output();
+  std::set<std::string> files;
+  for (const auto& e : fs::directory_iterator(d + "/pv")) files.insert(e.path().filename().string());
+  EXPECT_EQ(files, (std::set<std::string>{"preview_000000.png", "preview_000005.png", "preview_000010.png",
+                                          "preview_000015.png"}));
+  EXPECT_EQ(frames_of(d + "/rec/robots.csv").size(), 20u);
+  const render::Image pv = render::read_png(d + "/pv/preview_000005.png");
+  const render::Image raw = render::read_png(s.frames + "/frame_000005.png");
+  ASSERT_EQ(pv.width, raw.width);
+  ASSERT_EQ(pv.height, raw.height);
+  // The rings: pixels that became pure green. 6 robots of about 5 px radius make over 150.
+  long green = 0;
+  for (int y = 0; y < pv.height; ++y)
+    for (int x = 0; x < pv.width; ++x) {
+      const auto* p = pv.row(y) + pv.channels * x;
+      const auto* r = raw.row(y) + raw.channels * x;
+      if (p[1] > 200 && p[0] < 80 && p[2] < 80 && !(r[1] > 200 && r[0] < 80 && r[2] < 80)) ++green;
+    }
+  EXPECT_GE(green, 100) << "no detection drawn";
+}
+
 TEST(TrackBadInput, MissingOrCorruptVideo) {
   const Small& s = small();
   const std::string d = dir("corrupt");
