@@ -6,6 +6,7 @@
 // RMS <= 2 mm, at most 1 id switch per 10,000 robot-frames, the door within 3 mm and 0.5 deg in
 // every frame. The measured figures are printed.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -20,7 +21,7 @@ namespace gs::hardware::vision {
 namespace {
 
 std::string temp_dir(const std::string& name) {
-  const auto d = std::filesystem::path(::testing::TempDir()) / ("gs_vision_" + name);
+  const auto d = std::filesystem::path(::testing::TempDir()) / ("gs_vision_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(d);
   return d.string();
 }
@@ -97,6 +98,7 @@ TEST(TrackingAccuracy, RigDoorPackedAt1080p) {
   EXPECT_EQ(s.object_frames, t.frames);
   EXPECT_LE(s.object_max_pos_m, 0.003);
   EXPECT_LE(s.object_max_deg, 0.5);
+  if (!::testing::Test::HasFailure()) std::filesystem::remove_all(std::filesystem::path(f.video).parent_path());
 }
 
 }  // namespace

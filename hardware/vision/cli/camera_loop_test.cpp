@@ -6,9 +6,11 @@
 // every tracked frame is recorded with its video frame index, nearly all 97 robots are tracked in
 // each frame, lights were commanded and acknowledged, and the latency was measured.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
+#include <string>
 #include <regex>
 #include <set>
 
@@ -26,7 +28,7 @@ struct Proc : TestProcess {
 };
 
 TEST(CameraLoop, VirtualRigFilmedTrackedAndLit) {
-  const auto d = (fs::path(::testing::TempDir()) / "gs_camera_loop").string();
+  const auto d = (fs::path(::testing::TempDir()) / ("gs_camera_loop_" + std::to_string(::getpid()))).string();
   fs::remove_all(d);
   fs::create_directories(d);
   Proc rig({"virtual-rig", "rig-door", "--duration", "12", "--camera-url", "tcp://127.0.0.1:0", "--camera-rig",
@@ -71,6 +73,7 @@ TEST(CameraLoop, VirtualRigFilmedTrackedAndLit) {
     ++rows;
   }
   EXPECT_EQ(rows, long(frames.size()));
+  if (!::testing::Test::HasFailure()) fs::remove_all(d);
 }
 
 }  // namespace

@@ -11,6 +11,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -48,10 +50,20 @@ std::set<long> frames_of(const std::string& robots_csv) {
   return out;
 }
 
+// A fresh folder of this process (ctest runs cases as processes, several at once, and other
+// checkouts' suites may run beside), removed when the process ends.
 std::string dir(const std::string& name) {
-  const auto d = fs::path(::testing::TempDir()) / ("gs_track_" + name);
+  static struct Removed {
+    std::vector<fs::path> dirs;
+    ~Removed() {
+      std::error_code ec;
+      for (const auto& d : dirs) fs::remove_all(d, ec);
+    }
+  } removed;
+  const auto d = fs::path(::testing::TempDir()) / ("gs_track_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
+  removed.dirs.push_back(d);
   return d.string();
 }
 
@@ -187,9 +199,10 @@ TEST(TrackCommand, PreviewDrawsTheDetectionsOnEveryNthFrame) {
   ASSERT_EQ(t.wait(60), 0) << t.output();
   std::set<std::string> files;
   for (const auto& e : fs::directory_iterator(d + "/pv")) files.insert(e.path().filename().string());
+  // 21 frames (0 .. 2 s at 10 frames/s): every 5th
   EXPECT_EQ(files, (std::set<std::string>{"preview_000000.png", "preview_000005.png", "preview_000010.png",
-                                          "preview_000015.png"}));
-  EXPECT_EQ(frames_of(d + "/rec/robots.csv").size(), 20u);
+                                          "preview_000015.png", "preview_000020.png"}));
+  EXPECT_EQ(frames_of(d + "/rec/robots.csv").size(), 21u);
   const render::Image pv = render::read_png(d + "/pv/preview_000005.png");
   const render::Image raw = render::read_png(s.frames + "/frame_000005.png");
   ASSERT_EQ(pv.width, raw.width);
@@ -281,17 +294,47 @@ int free_port() {
   return port;
 }
 
+// True once something listens on 127.0.0.1:port (read from /proc/net/tcp, so that the check
+// takes no connection from a server that accepts only one); false after timeout_s.
+bool listening(int port, double timeout_s) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  char want[32];
+  std::snprintf(want, sizeof want, "0100007F:%04X", port);
+  do {
+    std::ifstream f("/proc/net/tcp");
+    for (std::string l; std::getline(f, l);) {
+      std::istringstream in(l);
+      std::string sl, local, remote, state;
+      in >> sl >> local >> remote >> state;
+      if (local == want && state == "0A") return true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  } while (std::chrono::steady_clock::now() < until);
+  return false;
+}
+
+// The frames ffmpeg has sent so far, from its -progress lines (frame=N).
+long sent_frames(const std::string& out) {
+  const auto p = out.rfind("frame=");
+  return p == std::string::npos ? 0 : std::atol(out.c_str() + p + 6);
+}
+
 TEST(TrackBadInput, AStreamThatStopsMidRun) {
-  // ffmpeg serves the video as MPEG-TS over TCP in real time and is killed after about 1 s of
-  // its 2 s: the camera vanished. The recording keeps the frames that came and says where the
-  // stream stopped.
+  // ffmpeg serves the video as MPEG-TS over TCP in real time and is killed once it has sent 8
+  // of its 21 frames: the camera vanished. The recording keeps the frames that came and says
+  // where the stream stopped. (Waits are on events, not on time: the machine may be loaded.)
   const Small& s = small();
   const std::string d = dir("stream");
-  const std::string url = "tcp://127.0.0.1:" + std::to_string(free_port());
-  Ffmpeg server({"-loglevel", "error", "-re", "-i", s.d + "/v.mp4", "-c", "copy", "-f", "mpegts", url + "?listen=1"});
-  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  const int port = free_port();
+  const std::string url = "tcp://127.0.0.1:" + std::to_string(port);
+  Ffmpeg server({"-loglevel", "error", "-progress", "pipe:1", "-stats_period", "0.1", "-re", "-i", s.d + "/v.mp4", "-c",
+                 "copy", "-f", "mpegts", url + "?listen=1"});
+  ASSERT_TRUE(listening(port, 60)) << server.output();
   Proc t({"track", url, "--rig", s.rig, "--out", d + "/rec"});
-  std::this_thread::sleep_for(std::chrono::milliseconds(1400));
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  for (int lines = 1; sent_frames(server.output()) < 8 && std::chrono::steady_clock::now() < until; ++lines)
+    server.wait_lines(lines, 0.1);
+  ASSERT_GE(sent_frames(server.output()), 8) << server.output();
   server.signal(SIGKILL);
   server.wait(10);
   const int code = t.wait(60);
@@ -300,7 +343,7 @@ TEST(TrackBadInput, AStreamThatStopsMidRun) {
   EXPECT_TRUE(has(t.output(), " frames (last at t = ")) << t.output();
   const auto frames = frames_of(d + "/rec/robots.csv");
   EXPECT_GE(frames.size(), 3u);
-  EXPECT_LT(frames.size(), 20u);
+  EXPECT_LT(frames.size(), 21u);
 }
 
 TEST(TrackBadInput, TheRigDoesNotFitTheVideo) {
