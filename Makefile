@@ -67,9 +67,10 @@ golden-update: build
 	cd $(BUILD_DIR) && GLOBALSWARM_UPDATE_GOLDEN=1 $(CTEST) -L golden --output-on-failure
 
 # AddressSanitizer + UndefinedBehaviorSanitizer (-fno-sanitize-recover=all, -O1 -g) in
-# $(ASAN_DIR), then every test except the labels gl and browser: GL tests run Mesa's llvmpipe,
-# which under ASan is very slow and reports leaks inside the uninstrumented driver; the browser
-# test runs chromium. Tests that start the globalswarm binary use the ASan one of $(ASAN_DIR).
+# $(ASAN_DIR), then every test except the labels gl, browser and package: GL tests run Mesa's
+# llvmpipe, which under ASan is very slow and reports leaks inside the uninstrumented driver; the
+# browser test runs chromium; a .deb (package) is made from the Release build. Tests that start
+# the globalswarm binary use the ASan one of $(ASAN_DIR).
 ASAN_DIR     ?= build-asan
 SAN_ENV      := ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0:print_stacktrace=1:strict_string_checks=1:detect_stack_use_after_return=1 \
                 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
@@ -77,7 +78,7 @@ SAN_ENV      := ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0:pri
 sanitize: deps
 	@[ -f $(ASAN_DIR)/CMakeCache.txt ] || $(CMAKE) -S . -B $(ASAN_DIR) -DCMAKE_BUILD_TYPE=Debug -DGS_SANITIZE=ON $(CMAKE_FLAGS)
 	$(CMAKE) --build $(ASAN_DIR) -j $(JOBS)
-	cd $(ASAN_DIR) && $(SAN_ENV) $(CTEST) --output-on-failure -j $(JOBS) -LE 'gl|browser' $(CTEST_ARGS)
+	cd $(ASAN_DIR) && $(SAN_ENV) $(CTEST) --output-on-failure -j $(JOBS) -LE 'gl|browser|package' $(CTEST_ARGS)
 
 # libFuzzer (clang, -fsanitize=fuzzer,address,undefined) in $(FUZZ_DIR): builds every target of
 # tests/fuzz/ and runs each for FUZZ_SECONDS from a copy of its seed corpus (tests/fuzz/corpus/,

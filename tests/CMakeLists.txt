@@ -79,3 +79,11 @@ gs_add_test(golden_plots_test
   SOURCES plot_golden_test.cpp
   LIBS gs_reports gs_image PkgConfig::GS_CAIRO
   LABELS golden)
+
+# `make install` and `make package` as a user meets them (tests/install_test.sh). Label package:
+# `make sanitize` leaves it out, since a .deb is made from the Release build.
+gs_add_command_test(install_and_package
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/install_test
+  LABELS cpu package
+  PROPERTIES TIMEOUT 600)

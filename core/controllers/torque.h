@@ -11,7 +11,7 @@
 // The original simulation measured from the door's centre of mass instead, with length
 // l = C - L/2 and a small lateral angle a = atan2(0.5 m, L/2) that puts the goal just ahead of the
 // door's pushed face: goal = COM + l (cos(O_theta - a), sin(O_theta - a)). That is
-// torque_goal_original(), the named option torque_law = "original".
+// torque_goal_original(), the named option controller.torque.law = "original".
 #pragma once
 
 #include <cmath>
