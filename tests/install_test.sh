@@ -18,6 +18,10 @@ if [ -f "$build/hardware/firmware/globalswarm-lights.hex" ]; then
   test -s "$work/prefix/share/globalswarm/firmware/globalswarm-lights.hex" ||
     { echo "FAILED: the firmware .hex was built but not installed"; exit 1; }
 fi
+if [ -f "$build/libgs_vision_capture.so" ]; then
+  test -s "$work/prefix/lib/globalswarm/libgs_vision_capture.so" ||
+    { echo "FAILED: the camera tracker's capture module was built but not installed"; exit 1; }
+fi
 cd "$work/elsewhere"
 "$work/prefix/bin/globalswarm" run door --duration 1 --out door --quiet
 lines=$(wc -l <door/trajectory.csv)
@@ -33,6 +37,11 @@ done
 apt-get install -s "$deb" >"$work/apt.log" 2>&1 ||
   { cat "$work/apt.log"; echo "FAILED: apt-get cannot resolve the .deb's dependencies"; exit 1; }
 dpkg-deb -x "$deb" "$work/unpacked"
+if [ -f "$build/libgs_vision_capture.so" ]; then
+  test -s "$work/unpacked/usr/lib/globalswarm/libgs_vision_capture.so" ||
+    { echo "FAILED: the .deb has no lib/globalswarm/libgs_vision_capture.so"; exit 1; }
+  case "$depends" in *libopencv-videoio*) ;; *) echo "FAILED: the .deb does not depend on libopencv-videoio: $depends"; exit 1 ;; esac
+fi
 "$work/unpacked/usr/bin/globalswarm" report --quick --quiet --out report
 for f in report/index.html report/claims.json; do
   test -s "$f" || { echo "FAILED: the packaged binary's report has no $f"; exit 1; }

@@ -61,15 +61,15 @@ const Module& module() {
 std::vector<std::string> Capture::module_paths() {
   std::vector<std::string> out;
   if (const char* env = std::getenv("GS_CAPTURE_MODULE")) out.push_back(env);
-#ifdef GS_CAPTURE_MODULE_PATH
-  out.push_back(GS_CAPTURE_MODULE_PATH);
-#endif
   std::error_code ec;
   const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (!ec) {
     out.push_back((exe.parent_path() / "libgs_vision_capture.so").string());
     out.push_back((exe.parent_path() / ".." / "lib" / "globalswarm" / "libgs_vision_capture.so").string());
   }
+#ifdef GS_CAPTURE_MODULE_PATH
+  out.push_back(GS_CAPTURE_MODULE_PATH);  // the build tree's, for the tests' binaries
+#endif
   return out;
 }
 

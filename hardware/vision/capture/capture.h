@@ -31,8 +31,8 @@ class Capture {
   static bool read_image(const std::string& path, int flags, cv::Mat& out);
   static bool write_image(const std::string& path, const cv::Mat& image);
 
-  /// Where the module is looked for: $GS_CAPTURE_MODULE, the build tree's copy, beside the
-  /// executable, then ../lib/globalswarm/ from it.
+  /// Where the module is looked for: $GS_CAPTURE_MODULE, beside the executable, ../lib/globalswarm/
+  /// from it (installed), then the build tree's copy (the tests' binaries).
   static std::vector<std::string> module_paths();
 
  private:
