@@ -174,6 +174,34 @@ if(GS_BUILD_BENCHMARKS AND bench_sources)
   endif()
 endif()
 
+# The Python package (python/): a pybind11 module, built wherever pybind11 (pybind11-dev) and the
+# Python headers (python3-dev) are found, for Debian's /usr/bin/python3 by default (see
+# python/CMakeLists.txt). Not in sanitizer or fuzz builds: an instrumented module cannot load
+# into a plain interpreter.
+if(GS_SANITIZE OR GS_FUZZ)
+  set(gs_python_default OFF)
+else()
+  set(gs_python_default ON)
+endif()
+option(GS_BUILD_PYTHON "Build the globalswarm Python package (needs pybind11-dev, python3-dev)" ${gs_python_default})
+set(GS_PYTHON_BUILT OFF)
+if(GS_BUILD_PYTHON)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the globalswarm module is built and tested for")
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.10 CONFIG QUIET)
+  if(Python3_FOUND AND pybind11_FOUND)
+    message(STATUS "globalswarm Python package: ${Python3_EXECUTABLE} (${Python3_VERSION}), pybind11 ${pybind11_VERSION}")
+    add_subdirectory(python)
+    set(GS_PYTHON_BUILT ON)
+  else()
+    message(STATUS "globalswarm Python package: not built (pybind11-dev and python3-dev are needed)")
+    gs_add_missing_capability_test(python_module python
+      "the Python package was not built: pybind11-dev or python3-dev was missing at configure time" LABELS python)
+  endif()
+endif()
+
 # `make package`: a Debian package (CPack's DEB generator) of what `cmake --install` installs. The
 # shared libraries' packages come from dpkg-shlibdeps; what the binary uses without linking it is
 # declared by hand: OSMesa, dlopen()ed for the off-screen frames (EGL surfaceless, the fallback,
@@ -195,7 +223,17 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libosmesa6, fonts-dejavu-core, ffmpeg")
+if(GS_PYTHON_BUILT)
+  # The module is for this one Python version (its ABI), and the package imports numpy and pandas.
+  math(EXPR gs_py_next "${Python3_VERSION_MINOR} + 1")
+  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS
+         ", python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), python3 (<< ${Python3_VERSION_MAJOR}.${gs_py_next})"
+         ", python3-numpy, python3-pandas")
+  set(CPACK_DEBIAN_PACKAGE_SUGGESTS "avrdude, openmpi-bin, python3-matplotlib")
+endif()
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libegl1, libegl-mesa0, libgl1-mesa-dri")
-set(CPACK_DEBIAN_PACKAGE_SUGGESTS "avrdude, openmpi-bin")
+if(NOT GS_PYTHON_BUILT)
+  set(CPACK_DEBIAN_PACKAGE_SUGGESTS "avrdude, openmpi-bin")
+endif()
 set(CPACK_STRIP_FILES ON)
 include(CPack)

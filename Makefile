@@ -3,7 +3,8 @@
 #   make test    build, then run the whole ctest suite (CTEST_ARGS='-L golden' selects)
 #   make report  build, then render the figure report into report/
 #   make bench   build, then run the benchmarks
-#   make install PREFIX=/usr/local   build, then install bin/globalswarm (and the firmware .hex)
+#   make install PREFIX=/usr/local   build, then install bin/globalswarm (and the firmware .hex),
+#                and the Python package in PREFIX/lib/python3/dist-packages
 #   make package build, then a Debian package (CPack): $(BUILD_DIR)/globalswarm_<version>_<arch>.deb
 #   make golden-update  rewrite the golden baselines (review before committing)
 #   make sanitize  ASan+UBSan build (build-asan/) and the CPU test suite under it
@@ -67,9 +68,10 @@ golden-update: build
 	cd $(BUILD_DIR) && GLOBALSWARM_UPDATE_GOLDEN=1 $(CTEST) -L golden --output-on-failure
 
 # AddressSanitizer + UndefinedBehaviorSanitizer (-fno-sanitize-recover=all, -O1 -g) in
-# $(ASAN_DIR), then every test except the labels gl and browser: GL tests run Mesa's llvmpipe,
-# which under ASan is very slow and reports leaks inside the uninstrumented driver; the browser
-# test runs chromium. Tests that start the globalswarm binary use the ASan one of $(ASAN_DIR).
+# $(ASAN_DIR), then every test except the labels gl, browser and python: GL tests run Mesa's
+# llvmpipe, which under ASan is very slow and reports leaks inside the uninstrumented driver; the
+# browser test runs chromium; an ASan-built Python module cannot load into a plain interpreter
+# (the sanitizer build does not build it). Tests that start the globalswarm binary use the ASan one of $(ASAN_DIR).
 ASAN_DIR     ?= build-asan
 SAN_ENV      := ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0:print_stacktrace=1:strict_string_checks=1:detect_stack_use_after_return=1 \
                 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
@@ -77,7 +79,7 @@ SAN_ENV      := ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0:pri
 sanitize: deps
 	@[ -f $(ASAN_DIR)/CMakeCache.txt ] || $(CMAKE) -S . -B $(ASAN_DIR) -DCMAKE_BUILD_TYPE=Debug -DGS_SANITIZE=ON $(CMAKE_FLAGS)
 	$(CMAKE) --build $(ASAN_DIR) -j $(JOBS)
-	cd $(ASAN_DIR) && $(SAN_ENV) $(CTEST) --output-on-failure -j $(JOBS) -LE 'gl|browser' $(CTEST_ARGS)
+	cd $(ASAN_DIR) && $(SAN_ENV) $(CTEST) --output-on-failure -j $(JOBS) -LE 'gl|browser|python' $(CTEST_ARGS)
 
 # libFuzzer (clang, -fsanitize=fuzzer,address,undefined) in $(FUZZ_DIR): builds every target of
 # tests/fuzz/ and runs each for FUZZ_SECONDS from a copy of its seed corpus (tests/fuzz/corpus/,

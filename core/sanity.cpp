@@ -28,10 +28,10 @@ double object_escape_margin_m(const Scenario& s) { return 0.5 * s.object.width_m
 
 void check_bodies(const Scenario& s, const BodyStates& b) {
   auto fail = [&](const std::string& body, const std::string& what) {
-    throw Error(
-        fmt::format("step {} (t = {} s): {}: {}; the simulation is unstable, stopped before writing "
-                    "anything (try a smaller physics.dt_s, smaller gains or fewer robots)",
-                    b.step, b.t_s, body, what));
+    throw SimulationError(fmt::format("step {} (t = {} s): {}: {}; the simulation is unstable, stopped before writing "
+                                      "anything (try a smaller physics.dt_s, smaller gains or fewer robots)",
+                                      b.step, b.t_s, body, what),
+                          b.step, body);
   };
   const double rm = robot_escape_margin_m(s);
   for (std::size_t i = 0; i < b.robot_positions_m.size(); ++i) {

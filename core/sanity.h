@@ -17,13 +17,30 @@
 
 #include <span>
 #include <string>
+#include <utility>
 
+#include "core/error.h"
 #include "core/geometry.h"
 #include "core/scenario.h"
 
 namespace gs {
 
 class World;
+
+/// What check_bodies() throws: a gs::Error whose step and body are also fields, so that a library
+/// caller (the Python binding's gs.SimulationError) need not parse the message.
+class SimulationError : public Error {
+ public:
+  SimulationError(const std::string& what, long step, std::string body)
+      : Error(what), step_(step), body_(std::move(body)) {}
+  long step() const { return step_; }
+  /// "robot 12", "object", "swarm" or "controller".
+  const std::string& body() const { return body_; }
+
+ private:
+  long step_;
+  std::string body_;
+};
 
 /// One moment of a simulation, as plain numbers, so that tests can inject bad values.
 struct BodyStates {
@@ -41,7 +58,7 @@ double robot_escape_margin_m(const Scenario& s);
 /// The same for the object's centre, m.
 double object_escape_margin_m(const Scenario& s);
 
-/// Throws gs::Error "step N (t = T s): BODY: WHAT" for the first NaN/infinite value or escaped
+/// Throws gs::SimulationError "step N (t = T s): BODY: WHAT" for the first NaN/infinite value or escaped
 /// body found; returns normally otherwise.
 void check_bodies(const Scenario& s, const BodyStates& b);
 /// check_bodies() on the world's current state.

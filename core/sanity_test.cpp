@@ -73,6 +73,25 @@ TEST(Sanity, InjectedNaNAndInfinityAreCaught) {
   expect_has(message(s, b), {"controller", "input u is not finite"});
 }
 
+// The step and the body are fields too (a library caller reads them without parsing).
+TEST(Sanity, ErrorCarriesStepAndBody) {
+  try {
+    check_bodies(door(), states({{2.0, 16.0}, {kNaN, 3.0}}));
+    FAIL() << "no error";
+  } catch (const SimulationError& e) {
+    EXPECT_EQ(e.step(), 42);
+    EXPECT_EQ(e.body(), "robot 1");
+  }
+  BodyStates b = states({{2.0, 16.0}});
+  b.object = {18.0, 25.0, 0.0};
+  try {
+    check_bodies(door(), b);
+    FAIL() << "no error";
+  } catch (const SimulationError& e) {
+    EXPECT_EQ(e.body(), "object");
+  }
+}
+
 TEST(Sanity, EscapedBodiesAreCaught) {
   const Scenario s = door();  // free region [0.2, 37.13] x [0.2, 20.8] m, robot radius 0.2 m
   EXPECT_DOUBLE_EQ(robot_escape_margin_m(s), 0.4);

@@ -78,7 +78,7 @@ World::World(const Scenario& s, const std::vector<Vec2>& starts, const std::vect
   pos_.resize(starts.size());
   vel_.resize(starts.size());
   measure();
-  control_and_apply();
+  control();
   check_world(*this);
 }
 
@@ -87,11 +87,36 @@ Vec2 World::torque_origin() const {
   return meas_.object.position();
 }
 
-void World::step() {
+void World::step() { advance(nullptr, -1); }
+
+void World::step_with_force(Vec2 u_N) {
+  if (sc_.physics.input == RobotInput::lights)
+    throw Error(
+        "a global force was given, but this scenario is in lights mode (physics.input = \"lights\"): give "
+        "a light mask instead");
+  if (!std::isfinite(u_N.x) || !std::isfinite(u_N.y))
+    throw Error(fmt::format("the global force is not finite ({}, {}) N", u_N.x, u_N.y));
+  advance(&u_N, -1);
+}
+
+void World::step_with_lights(int mask) {
+  if (sc_.physics.input != RobotInput::lights)
+    throw Error(
+        "a light mask was given, but this scenario is in force mode (physics.input = \"force\"): give a "
+        "global force instead");
+  if (mask < 0 || mask > 255) throw Error(fmt::format("light mask {} is outside 0..255", mask));
+  advance(nullptr, mask);
+}
+
+// Applies the input of this step (the controller's, decided at the end of the last one, or the
+// override), then steps, measures and lets the controller decide the next one.
+void World::advance(const Vec2* force_override, int mask_override) {
+  if (sc_.physics.input == RobotInput::lights) apply_lights(unsigned(mask_override >= 0 ? mask_override : light_mask_));
+  else apply_force(force_override ? *force_override : cmd_.u_N);
   phys_.step();
   ++step_;
   measure();
-  control_and_apply();
+  control();
   check_world(*this);  // NaN or escaped bodies stop every user of World (core/sanity.h)
 }
 
@@ -114,28 +139,10 @@ void World::measure() {
   torque_contact_ = meas_.has_object ? phys_.robot_contact_torque(torque_origin()) : 0.0;
 }
 
-void World::control_and_apply() {
-  cmd_ = control(sc_, meas_, ctrl_);
+void World::control() {
+  cmd_ = gs::control(sc_, meas_, ctrl_);
   torque_input_ = meas_.has_object ? input_torque(pos_, rho_, cmd_.u_N, torque_origin()) : 0.0;
-  if (sc_.physics.input == RobotInput::lights) {
-    apply_lights();
-    return;
-  }
-  const bool overdamped = sc_.physics.robot_dynamics == RobotDynamics::overdamped;
-  const double noise = sc_.noise.brownian_force_N;
-  const int n = phys_.robot_count();
-  for (int i = 0; i < n; ++i) {
-    if (overdamped) phys_.set_robot_velocity(i, {0.0, 0.0});
-    Vec2 f = cmd_.u_N;
-    if (noise > 0) {
-      const double a = 2 * std::numbers::pi * uniform01(rng_), m = noise * uniform01(rng_);
-      f = f + m * dir(a);
-    }
-    phys_.apply_robot_force(i, f);
-  }
-}
-
-void World::apply_lights() {
+  if (sc_.physics.input != RobotInput::lights) return;
   const auto& prog = sc_.kilobot.program_masks;
   unsigned mask;
   if (light_override_ >= 0) {
@@ -148,6 +155,24 @@ void World::apply_lights() {
     mask = cmd_.force_on ? kilobot::choose_lights(sc_.kilobot, cmd_.u_N, time_s()) : 0u;
   }
   light_mask_ = int(mask);
+}
+
+void World::apply_force(Vec2 u_N) {
+  const bool overdamped = sc_.physics.robot_dynamics == RobotDynamics::overdamped;
+  const double noise = sc_.noise.brownian_force_N;
+  const int n = phys_.robot_count();
+  for (int i = 0; i < n; ++i) {
+    if (overdamped) phys_.set_robot_velocity(i, {0.0, 0.0});
+    Vec2 f = u_N;
+    if (noise > 0) {
+      const double a = 2 * std::numbers::pi * uniform01(rng_), m = noise * uniform01(rng_);
+      f = f + m * dir(a);
+    }
+    phys_.apply_robot_force(i, f);
+  }
+}
+
+void World::apply_lights(unsigned mask) {
   const double sigma = sc_.kilobot.heading_noise_rad;
   const int n = phys_.robot_count();
   for (int i = 0; i < n; ++i) {

@@ -10,7 +10,11 @@
 //      optional Brownian noise) on every robot. In lights mode (physics.input = "lights") u's
 //      direction selects the lit lights instead, and every robot gets its own drive force toward
 //      them (core/kilobot.h) with damped dynamics and heading noise.
-// The constructor performs 2-4 on the start state, so the first step is already pushed.
+// The constructor performs 2-3 on the start state, so the first step is already decided. The
+// input chosen in 3 is applied (4) when the next step begins, which changes nothing for step() and
+// lets step_with_force() / step_with_lights() put another input in its place (a controller that
+// lives outside the World: a Python one, a test's). The scenario's controller still runs after
+// every step either way, so command() is always its decision for the current state.
 //
 // Reproducible: the same binary, scenario and seed give bit-identical states. The world watches
 // itself: a NaN or a body outside the workspace stops it with gs::Error.
@@ -47,12 +51,22 @@ class World {
 
   /// Advances one step of scenario.physics.dt_s (see the file comment).
   void step();
+  /// Advances one step like step(), but with the global force `u_N` (N, the same on every robot,
+  /// Brownian noise added as usual) in place of the one the controller chose (force mode only).
+  /// Throws gs::Error, without stepping, in lights mode or for a non-finite force.
+  void step_with_force(Vec2 u_N);
+  /// Lights mode: advances one step like step(), with light mask `mask` (0..255, bit 0 = N ...
+  /// bit 7 = NW) lit during it in place of the controller's or the program's choice. Throws
+  /// gs::Error, without stepping, in force mode or for a mask outside 0..255.
+  void step_with_lights(int mask);
 
   const Scenario& scenario() const { return sc_; }
   long step_index() const { return step_; }
   double time_s() const { return double(step_) * sc_.physics.dt_s; }
 
   std::span<const Vec2> robot_positions() const { return pos_; }
+  /// The robots' velocities after the last step, m/s (what the swarm's mean velocity averages).
+  std::span<const Vec2> robot_velocities() const { return vel_; }
   /// rho_i of eq. (2) for every robot, 0 or 1.
   std::span<const std::uint8_t> contact_set() const { return rho_; }
   int n_contact() const { return n_contact_; }
@@ -70,8 +84,10 @@ class World {
 
  private:
   void measure();
-  void control_and_apply();
-  void apply_lights();
+  void control();
+  void advance(const Vec2* force_override, int mask_override);
+  void apply_force(Vec2 u_N);
+  void apply_lights(unsigned mask);
 
   Scenario sc_;
   Physics phys_;

@@ -197,3 +197,88 @@ TEST(World, RandomLayoutIsSeededAndNonOverlapping) {
 
 }  // namespace
 }  // namespace gs
+
+namespace gs {
+namespace {
+
+bool same_positions(const World& a, const World& b) {
+  auto pa = a.robot_positions(), pb = b.robot_positions();
+  if (pa.size() != pb.size()) return false;
+  for (std::size_t i = 0; i < pa.size(); ++i)
+    if (pa[i].x != pb[i].x || pa[i].y != pb[i].y) return false;
+  const Pose oa = a.measurement().object, ob = b.measurement().object;
+  return oa.x_m == ob.x_m && oa.y_m == ob.y_m && oa.theta_rad == ob.theta_rad;
+}
+
+// An outside controller that repeats the scenario's own decision each step reproduces step()
+// bit for bit, Brownian noise included (its draws stay in order).
+TEST(WorldInput, ForceOverrideWithTheControllersForceIsStep) {
+  const Scenario s = load_scenario("door", {"noise.brownian_force_N=0.5"});
+  World a(s), b(s);
+  for (int k = 0; k < 120; ++k) {
+    a.step();
+    b.step_with_force(b.command().u_N);
+    ASSERT_TRUE(same_positions(a, b)) << "step " << k + 1;
+  }
+  EXPECT_EQ(b.step_index(), 120);
+  EXPECT_EQ(b.command().u_N.x, a.command().u_N.x);
+}
+
+// Another force moves the swarm by it: with u = (0, 0) and overdamped robots nothing moves but
+// what the noise does (none here), while step() moves them.
+TEST(WorldInput, ForceOverrideReplacesTheControllersForce) {
+  const Scenario s = load_scenario("door");
+  World a(s), b(s);
+  const std::vector<Vec2> start(b.robot_positions().begin(), b.robot_positions().end());
+  for (int k = 0; k < 30; ++k) {
+    a.step();
+    b.step_with_force({0.0, 0.0});
+  }
+  EXPECT_EQ(b.robot_positions()[0].x, start[0].x);
+  EXPECT_EQ(b.robot_positions()[0].y, start[0].y);
+  EXPECT_NE(a.robot_positions()[0].x, start[0].x);
+  // A steady push to +x of 2 N on robots of 0.1257 kg, velocity reset every step: each step moves
+  // a free robot by dt^2 F / m (semi-implicit Euler) less Box2D's damping v / (1 + dt c), 30 steps
+  // by 30 times that.
+  World c(s);
+  const double x0 = c.robot_positions()[0].x;
+  for (int k = 0; k < 30; ++k) c.step_with_force({2.0, 0.0});
+  const double m = s.robots.density_kg_m2 * std::numbers::pi * s.robots.radius_m * s.robots.radius_m;
+  const double dt = s.physics.dt_s;
+  EXPECT_NEAR(c.robot_positions()[0].x - x0, 30 * dt * dt * 2.0 / m / (1 + dt * s.physics.robot_damping_per_s),
+              1e-5);  // Box2D keeps float32 positions
+}
+
+TEST(WorldInput, WrongInputKindOrNonFiniteForceThrowsWithoutStepping) {
+  World f(load_scenario("door"));
+  EXPECT_THROW(f.step_with_lights(5), Error);
+  EXPECT_THROW(f.step_with_force({std::nan(""), 0.0}), Error);
+  EXPECT_THROW(f.step_with_force({0.0, INFINITY}), Error);
+  EXPECT_EQ(f.step_index(), 0);
+  World l(load_scenario("kilobot"));
+  EXPECT_THROW(l.step_with_force({1.0, 0.0}), Error);
+  EXPECT_THROW(l.step_with_lights(256), Error);
+  EXPECT_THROW(l.step_with_lights(-1), Error);
+  EXPECT_EQ(l.step_index(), 0);
+}
+
+// Lights mode: the controller's own mask given back is step() bit for bit (heading noise on);
+// another mask drives the robots toward other lights.
+TEST(WorldInput, LightsOverride) {
+  const Scenario s = load_scenario("kilobot", {"kilobot.heading_noise_rad=0.2"});
+  World a(s), b(s), c(s);
+  for (int k = 0; k < 60; ++k) {
+    a.step();
+    b.step_with_lights(b.light_mask());
+    c.step_with_lights(0x04);  // E
+    ASSERT_TRUE(same_positions(a, b)) << "step " << k + 1;
+  }
+  double dx = 0;
+  auto p0 = World(s).robot_positions();
+  std::vector<Vec2> start(p0.begin(), p0.end());
+  for (std::size_t i = 0; i < start.size(); ++i) dx += c.robot_positions()[i].x - start[i].x;
+  EXPECT_GT(dx / double(start.size()), 0.0);  // toward the east light
+}
+
+}  // namespace
+}  // namespace gs
