@@ -55,6 +55,8 @@ class Scenario:
         """set("controller.torque.C", 0.5) or set("KEY=VALUE"); ScenarioError leaves it unchanged."""
     def update(self, settings: Mapping[str, TomlValue]) -> Scenario:
         """Several keys at once, checked together."""
+    def apply_calibration(self, path: PathLike) -> str:
+        """Applies a calibration.toml as `run --calibration` does; returns the log."""
     def copy(self) -> Scenario:
         """An independent copy."""
     def to_toml(self, all_keys: bool = ...) -> str:

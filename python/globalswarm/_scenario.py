@@ -128,6 +128,15 @@ class Scenario:
         _emit(handle.warnings, set(self._handle.warnings), 3)
         self._handle = handle
 
+    def apply_calibration(self, path):
+        """Sets kilobot.speed_mps, kilobot.response_time_s and physics.object_ground_friction from a
+        calibration.toml (gs.fit(...).save(path) or `globalswarm fit --out`), each that the fit
+        identified, as `globalswarm run --calibration` does. Returns the log, one line per value
+        applied. Raises Error naming the file, line and key for a bad file."""
+        handle, log = _core.apply_calibration(self._handle, os.fspath(path))
+        self._replace(handle)
+        return log
+
     def copy(self):
         """An independent copy (set() on it leaves this one unchanged)."""
         return Scenario(self._handle)

@@ -29,6 +29,11 @@ def test_fit_recovers_the_speed_as_the_cli_does(cli, scratch):
     assert cal.ground_friction is None and cal.recording == str(rec)
     cal.save(scratch / "py.toml")
     assert (scratch / "py.toml").read_text() == cal.to_toml()
+    sc = gs.Scenario.builtin("kilobot")
+    log = sc.apply_calibration(scratch / "py.toml")
+    assert "speed_mps" in log
+    assert sc.get("kilobot.speed_mps") == cal.speed_mps  # bit for bit
+    assert sc.get("kilobot.response_time_s") == cal.response_time_s
 
 
 def test_fit_errors(scratch):
