@@ -46,4 +46,14 @@ fi
 for f in report/index.html report/claims.json; do
   test -s "$f" || { echo "FAILED: the packaged binary's report has no $f"; exit 1; }
 done
+# The Python package, when the build made it: in the .deb's dist-packages, importable from there.
+if [ -d "$build/python/globalswarm" ]; then
+  site="$work/unpacked/usr/lib/python3/dist-packages"
+  ls "$site"/globalswarm/_core*.so >/dev/null 2>&1 ||
+    { echo "FAILED: the .deb has no globalswarm module in /usr/lib/python3/dist-packages"; exit 1; }
+  case "$depends" in *python3-numpy*python3-pandas*) ;; *) echo "FAILED: the .deb does not depend on numpy and pandas: $depends"; exit 1 ;; esac
+  py=$(sed -n 's/^Python3_EXECUTABLE:[A-Z]*=//p' "$build/CMakeCache.txt")
+  PYTHONPATH="$site" "$py" -c 'import globalswarm as gs; w = gs.World("door"); w.step(u=(1.0, 0.0)); assert w.step_index == 1' ||
+    { echo "FAILED: the packaged Python module does not import"; exit 1; }
+fi
 echo "installed and packaged: $(basename "$deb"), report of $(ls report | wc -l) entries"
