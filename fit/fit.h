@@ -3,15 +3,18 @@
 // non-smooth in every parameter that acts through them, so the robots' own parameters come first
 // from free motion (a smooth problem), and the object's friction second, alone, with them fixed.
 //
-// Stage 1 (robots, smooth): free-motion segments, i.e. windows around each light change in which
-// a robot stays away from the walls, the other robots and the object. Within a segment the model
-// is the simulator's discrete response (core/kilobot.h; Box2D steps of dt, semi-implicit Euler),
-// in closed form between the recorded times with each interval's heading toward the lit lights
-// taken at its start: over a time L with heading h, v / s relaxes to h by exp(-L / tau) and the
-// transient's amplitude is dt / (exp(dt / tau) - 1) (about tau - dt / 2). The segment's unknown
-// start position is projected out (residuals are centred per segment), leaving speed s and
-// response time tau for Ceres (autodiff, Huber loss, bounds).
-// Covariance: DENSE_SVD, scaled by 2 final_cost / (N - P) with P counting the projected offsets.
+// Stage 1 (robots, smooth): free-motion segments, i.e. stretches (at most window_s long) in which
+// a robot stays away from the walls, the other robots and the object, whatever the lights do in
+// them: a closed loop's lights switch every second or so. Within a segment the model is the
+// simulator's discrete response (core/kilobot.h; Box2D steps of dt, semi-implicit Euler), in
+// closed form between the knots (the recorded times and every light change) with each interval's
+// heading toward the lit lights taken at its start: over a time L with heading h, v / s relaxes to
+// h by exp(-L / tau) and the transient's amplitude is dt / (exp(dt / tau) - 1) (about tau - dt / 2).
+// The segment's unknown start position and start velocity are projected out (the dynamics are
+// linear in the velocity), leaving speed s and response time tau for Ceres (autodiff, Huber loss,
+// bounds). sd: the larger of the DENSE_SVD covariance scaled by 2 final_cost / (N - P) (P counts
+// the projected offsets) and a cluster-robust (sandwich) covariance with the segments as clusters
+// (the heading noise makes a segment's residuals a correlated random walk).
 //
 // Stage 2 (object, non-smooth): pushing segments are replayed in the Box2D simulator from the
 // recorded robot and object states with the recorded lights, robot parameters fixed; the
@@ -32,9 +35,19 @@ namespace gs::fit {
 
 struct FitOptions {
   // stage 1: segment selection
-  double window_s = 4.0;            ///< after each light change
-  double pre_s = 1.0;               ///< steady motion before the change included in the segment
-  double min_prev_phase_s = 2.5;    ///< the previous light phase must last this long (steady state)
+  // light-change segments (used when the recording has enough of them)
+  double window_s = 4.0;          ///< after each light change
+  double pre_s = 1.0;             ///< steady motion before the change included in the segment
+  double min_prev_phase_s = 2.5;  ///< the previous light phase must last this long (steady state)
+  // free stretches through any light history (otherwise)
+  double free_window_s = 10.0;  ///< a free stretch is cut into segments of at most this long, s
+  double min_free_s = 1.5;      ///< shorter free stretches are left out, s
+  double max_gap_s = 0.5;       ///< a robot undetected for longer ends its free stretch, s
+  /// Least gap to the walls and between robots' rims in a free stretch, m: checked at every
+  /// sample, and at 1 cm/s two robots 1 cm apart cannot touch between two frames (the closed
+  /// loop gathers the swarm, so 3 cm leaves few free stretches).
+  double free_clearance_m = 0.01;
+  // both
   double wall_clearance_m = 0.03;   ///< beyond the robot's radius
   double robot_clearance_m = 0.03;  ///< between robots' rims
   double object_clearance_m = 0.05;

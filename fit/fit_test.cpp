@@ -302,7 +302,8 @@ TEST(Fit, CalibrationDoesNotDependOnTheJobCount) {
 }
 
 TEST(Fit, TooFewFreeMotionSamplesIsAnError) {
-  Scenario s = free_motion(0.01, 0.5, 4.5);  // no light change
+  // No light change, and shorter than a free stretch (FitOptions::min_free_s, 1.5 s).
+  Scenario s = free_motion(0.01, 0.5, 1.2);
   Recording rec = simulate(s, "short", 0.002, 0, 0);
   try {
     fit_recording(rec, load_scenario("kilobot"));

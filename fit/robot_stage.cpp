@@ -16,7 +16,9 @@
 namespace gs::fit::detail {
 namespace {
 
-// One segment's centred residuals (the start offset projected out), templated for autodiff.
+// One segment's residuals (its start position and start velocity projected out), templated for
+// autodiff. A segment is a stretch of one robot's free motion (away from walls, robots and the
+// object), at most FitOptions::window_s long, through any number of light changes.
 //
 // The model is the simulator's own discrete dynamics (core/kilobot.h, Box2D's semi-implicit Euler
 // with the kilobot damping): per step of dt, v_{k+1} = a v_k + (1 - a) s h_k with a = exp(-dt/tau)
@@ -24,16 +26,27 @@ namespace {
 // Over m steps with a constant heading h, v / s goes from u to h + (u - h) a^m and the position
 // moves s [h m dt + (u - h) c (1 - a^m)], c = dt a / (1 - a) = dt / (exp(dt / tau) - 1): that is
 // tau - dt / 2 + O(dt^2 / tau), so the continuous first-order response (c = tau) reads tau about
-// half a step short. The segment is integrated over its knots (the recorded times and the light
+// half a step short. The segment is integrated over its knots (the recorded times and every light
 // change), a^m = exp(-L / tau) for an interval of length L, with the heading of each interval
-// taken at the recorded position at its start: a robot's heading turns as it moves (the lights
-// are a few metres away), which a single heading per phase would leave as a bias of ~0.8 % in tau.
+// taken at the recorded position at its start (a robot's heading turns as it moves: the lights
+// are a few metres away) under the mask in force in it.
+//
+// The velocity at the segment's first sample is unknown (the robot may just have left a wall or
+// another robot, and a closed loop switches the lights every second or so, so no light phase is
+// long enough to reach steady motion). The dynamics are linear in v, so a start velocity v0 adds
+// v0 c (1 - exp(-t / tau)) to the position at time t from the start, whatever the headings: the
+// model is integrated from rest, and the start position and start velocity are projected out per
+// axis by least squares on {1, c (1 - exp(-t / tau))}. No minimum light phase is needed.
 struct SegmentCost {
-  std::vector<double> t, ox, oy;  // t from the change; observations centred on their mean
-  Vec2 dpp, d0;                   // headings of the phase before the previous one and the previous one
-  double T0 = 0;                  // duration of the previous phase, s
+  std::vector<double> t, ox, oy;  // t from the first sample; observations centred on their mean
   double dt = 0;                  // simulator step, s (0: the continuous first-order response)
-  // knots after the first sample: interval length, its heading, the sample ending it (-1: the change)
+  // A light-change segment (select_change_segments) starts from the previous phase's transient
+  // instead of a projected start velocity: that phase started from steady motion along dpp and
+  // lasted T0; the first sample is t_first from the change.
+  bool steady_start = false;
+  Vec2 dpp, d0;
+  double T0 = 0, t_first = 0;
+  // knots after the first sample: interval length, its heading, the sample ending it (-1: a change)
   std::vector<double> L;
   std::vector<Vec2> h;
   std::vector<int> sample;
@@ -50,11 +63,12 @@ struct SegmentCost {
     using std::exp;
     const std::size_t n = t.size();
     const T c = amplitude(tau[0]);
-    // Velocity / s at the first sample: the previous phase started from steady motion along dpp
-    // (its own transient is modelled, so the steady-state assumption is pushed back one phase).
-    const T e0 = exp(-(t[0] + T0) / tau[0]);
-    T ux = d0.x + (dpp.x - d0.x) * e0, uy = d0.y + (dpp.y - d0.y) * e0;
-    T gx(0.0), gy(0.0);
+    T ux(0.0), uy(0.0), gx(0.0), gy(0.0);  // from rest: the start velocity is projected out below
+    if (steady_start) {
+      const T e0 = exp(-(t_first + T0) / tau[0]);
+      ux = d0.x + (dpp.x - d0.x) * e0;
+      uy = d0.y + (dpp.y - d0.y) * e0;
+    }
     r[0] = gx;
     r[1] = gy;
     for (std::size_t j = 0; j < L.size(); ++j) {
@@ -69,6 +83,39 @@ struct SegmentCost {
         r[2 * sample[j] + 1] = gy;
       }
     }
+    // Centre the model and the start-velocity response g_k = c (1 - exp(-t_k / tau)).
+    if (steady_start) return centre(r);
+    T mx(0.0), my(0.0), mg(0.0);
+    for (std::size_t k = 0; k < n; ++k) {
+      mx += r[2 * k];
+      my += r[2 * k + 1];
+      mg += c * (1.0 - exp(-t[k] / tau[0]));
+    }
+    mx /= double(n);
+    my /= double(n);
+    mg /= double(n);
+    T sgg(0.0), sxg(0.0), syg(0.0);
+    for (std::size_t k = 0; k < n; ++k) {
+      const T g = c * (1.0 - exp(-t[k] / tau[0])) - mg;
+      r[2 * k] = ox[k] - (r[2 * k] - mx);
+      r[2 * k + 1] = oy[k] - (r[2 * k + 1] - my);
+      sgg += g * g;
+      sxg += r[2 * k] * g;
+      syg += r[2 * k + 1] * g;
+    }
+    const T bx = sxg / sgg, by = syg / sgg;
+    for (std::size_t k = 0; k < n; ++k) {
+      const T g = c * (1.0 - exp(-t[k] / tau[0])) - mg;
+      r[2 * k] -= bx * g;
+      r[2 * k + 1] -= by * g;
+    }
+    return true;
+  }
+
+  // Residuals with only the start position projected out (the model centred on the observations).
+  template <class T>
+  bool centre(T* r) const {
+    const std::size_t n = t.size();
     T mx(0.0), my(0.0);
     for (std::size_t k = 0; k < n; ++k) {
       mx += r[2 * k];
@@ -82,18 +129,31 @@ struct SegmentCost {
     }
     return true;
   }
+  /// Offsets projected out: start position (2), and start velocity (2) unless steady_start.
+  double projected() const { return steady_start ? 2.0 : 4.0; }
 };
 
 struct Stage1Data {
   std::vector<SegmentCost> costs;
   std::vector<Segment> segs;
-  std::vector<double> mean_x, mean_y;
   long samples = 0;
+  double projected = 0;  // offsets projected out, over all segments
 };
 
-Stage1Data select_segments(const Recording& rec, const Scenario& base, const std::map<int, Track>& tracks,
-                           const FitOptions& opt) {
+// The parts selected on threads, joined in order.
+Stage1Data join(std::vector<Stage1Data>& parts) {
   Stage1Data d;
+  for (auto& q : parts) {
+    d.samples += q.samples;
+    d.projected += q.projected;
+    for (auto& x : q.costs) d.costs.push_back(std::move(x));
+    for (auto& x : q.segs) d.segs.push_back(std::move(x));
+  }
+  return d;
+}
+
+Stage1Data select_change_segments(const Recording& rec, const Scenario& base, const std::map<int, Track>& tracks,
+                                  const FitOptions& opt) {
   const auto& rig = rec.rig;
   const auto lights = kilobot::light_positions(rig.rig);
   const double r = rig.robot_radius_m, W = rig.rig.table_width_m, H = rig.rig.table_height_m;
@@ -147,6 +207,7 @@ Stage1Data select_segments(const Recording& rec, const Scenario& base, const std
       if (!free) continue;
       const Vec2 pref{tr.x[a], tr.y[a]};
       SegmentCost sc;
+      sc.steady_start = true;
       sc.dt = opt.sim_dt_s > 0 ? opt.sim_dt_s : base.physics.dt_s;
       sc.dpp = c >= 2 ? kilobot::light_direction(lights, pref, rec.lights[c - 2].mask) : Vec2{};
       sc.T0 = ch.t_s - rec.lights[c - 1].t_s;
@@ -184,8 +245,9 @@ Stage1Data select_segments(const Recording& rec, const Scenario& base, const std
       sg.t_change_s = ch.t_s;
       sg.mask_before = m0;
       sg.mask_after = m1;
+      sc.t_first = tr.t[a] - ch.t_s;
       for (std::size_t k = a; k < b; ++k) {
-        sc.t.push_back(tr.t[k] - ch.t_s);
+        sc.t.push_back(tr.t[k] - tr.t[a]);
         sc.ox.push_back(tr.x[k] - mx);
         sc.oy.push_back(tr.y[k] - my);
         sg.t_s.push_back(tr.t[k]);
@@ -193,20 +255,139 @@ Stage1Data select_segments(const Recording& rec, const Scenario& base, const std
         sg.y_m.push_back(tr.y[k]);
       }
       d.samples += long(b - a);
+      d.projected += sc.projected();
       d.costs.push_back(std::move(sc));
       d.segs.push_back(std::move(sg));
-      d.mean_x.push_back(mx);
-      d.mean_y.push_back(my);
     }
   });
-  for (auto& q : parts) {
-    d.samples += q.samples;
-    for (auto& x : q.costs) d.costs.push_back(std::move(x));
-    for (auto& x : q.segs) d.segs.push_back(std::move(x));
-    d.mean_x.insert(d.mean_x.end(), q.mean_x.begin(), q.mean_x.end());
-    d.mean_y.insert(d.mean_y.end(), q.mean_y.begin(), q.mean_y.end());
-  }
-  return d;
+  return join(parts);
+}
+
+Stage1Data select_free_segments(const Recording& rec, const Scenario& base, const std::map<int, Track>& tracks,
+                                const FitOptions& opt) {
+  const auto& rig = rec.rig;
+  const auto lights = kilobot::light_positions(rig.rig);
+  const double r = rig.robot_radius_m, W = rig.rig.table_width_m, H = rig.rig.table_height_m;
+  const bool has_obj = !rec.object.empty();
+  const double half_l = (rig.object_length_m > 0 ? rig.object_length_m : base.object.length_m) / 2;
+  const double half_w = (rig.object_width_m > 0 ? rig.object_width_m : base.object.width_m) / 2;
+  const double dt = opt.sim_dt_s > 0 ? opt.sim_dt_s : base.physics.dt_s;
+  std::vector<double> change_t;  // the times at which the mask changes
+  for (std::size_t c = 1; c < rec.lights.size(); ++c)
+    if (rec.lights[c].mask != rec.lights[c - 1].mask) change_t.push_back(rec.lights[c].t_s);
+
+  // Spatial check of one sample: walls, other robots (interpolated), object.
+  auto is_free = [&](int id, double t, Vec2 p) {
+    const double wc = r + opt.free_clearance_m;
+    if (p.x < wc || p.y < wc || p.x > W - wc || p.y > H - wc) return false;
+    const double rc = 2 * r + opt.free_clearance_m;
+    for (const auto& [j, tj] : tracks) {
+      if (j == id) continue;
+      Vec2 q;
+      if (track_at(tj, t, 1.0, q) && std::hypot(q.x - p.x, q.y - p.y) < rc) return false;
+    }
+    if (has_obj) {
+      Pose o;
+      if (object_at(rec.object, t, o) && rect_distance(o, half_l, half_w, p) < r + opt.object_clearance_m) return false;
+    }
+    return true;
+  };
+
+  // One segment from samples [a, b) of a track.
+  auto make_segment = [&](int id, const Track& tr, std::size_t a, std::size_t b, Stage1Data& d) {
+    const double t0 = tr.t[a];
+    SegmentCost sc;
+    sc.dt = dt;
+    Segment sg;
+    sg.id = id;
+    sg.mask_before = mask_at(rec.lights, t0);
+    sg.mask_after = mask_at(rec.lights, tr.t[b - 1]);
+    sg.t_change_s = t0;
+    bool lit = false;
+    auto ci = std::upper_bound(change_t.begin(), change_t.end(), t0);
+    if (ci != change_t.end() && *ci < tr.t[b - 1]) sg.t_change_s = *ci;
+    double tp = 0;
+    Vec2 pp{tr.x[a], tr.y[a]};
+    auto knot = [&](double tk, Vec2 pk, int sample) {
+      const unsigned m = mask_at(rec.lights, t0 + 0.5 * (tp + tk));  // every change is a knot
+      lit = lit || m != 0;
+      sc.L.push_back(tk - tp);
+      sc.h.push_back(kilobot::light_direction(lights, pp, m));
+      sc.sample.push_back(sample);
+      tp = tk;
+      pp = pk;
+    };
+    for (std::size_t k = a + 1; k < b; ++k) {
+      const double tk = tr.t[k] - t0;
+      const Vec2 pk{tr.x[k], tr.y[k]};
+      for (; ci != change_t.end() && *ci - t0 < tk; ++ci) {  // changes inside (tp, tk)
+        const double tc = *ci - t0;
+        if (tc <= tp) continue;
+        knot(tc, pp + ((tc - tp) / (tk - tp)) * (pk - pp), -1);
+      }
+      knot(tk, pk, int(k - a));
+    }
+    if (!lit) return;  // lights off throughout: the robot only stops, nothing to fit
+    double mx = 0, my = 0;
+    for (std::size_t k = a; k < b; ++k) {
+      mx += tr.x[k];
+      my += tr.y[k];
+    }
+    mx /= double(b - a);
+    my /= double(b - a);
+    for (std::size_t k = a; k < b; ++k) {
+      sc.t.push_back(tr.t[k] - t0);
+      sc.ox.push_back(tr.x[k] - mx);
+      sc.oy.push_back(tr.y[k] - my);
+      sg.t_s.push_back(tr.t[k]);
+      sg.x_m.push_back(tr.x[k]);
+      sg.y_m.push_back(tr.y[k]);
+    }
+    d.samples += long(b - a);
+    d.projected += sc.projected();
+    d.costs.push_back(std::move(sc));
+    d.segs.push_back(std::move(sg));
+  };
+
+  // The robots are independent: selected on `jobs` threads, each into its own part, the parts
+  // joined in id order (the same segments in the same order for any thread count).
+  std::vector<const std::pair<const int, Track>*> order;
+  for (const auto& kv : tracks) order.push_back(&kv);
+  std::vector<Stage1Data> parts(order.size());
+  parallel_for(order.size(), opt.jobs > 0 ? opt.jobs : default_jobs(), [&](std::size_t i) {
+    const int id = order[i]->first;
+    const Track& tr = order[i]->second;
+    Stage1Data& d = parts[i];
+    const std::size_t n = tr.t.size();
+    // Free stretches: consecutive free samples, no gap longer than max_gap_s.
+    std::size_t k = 0;
+    while (k < n) {
+      if (!is_free(id, tr.t[k], {tr.x[k], tr.y[k]})) {
+        ++k;
+        continue;
+      }
+      std::size_t e = k + 1;
+      while (e < n && tr.t[e] - tr.t[e - 1] <= opt.max_gap_s && is_free(id, tr.t[e], {tr.x[e], tr.y[e]})) ++e;
+      // [k, e) is free: cut into segments of at most window_s, of about equal length.
+      const double len = tr.t[e - 1] - tr.t[k];
+      const int pieces = std::max(1, int(std::ceil(len / opt.free_window_s - 1e-9)));
+      const double piece_s = len / pieces;
+      std::size_t a = k;
+      for (int p = 1; p <= pieces; ++p) {
+        std::size_t b = a;
+        const double t_end = tr.t[k] + p * piece_s + 1e-9;
+        while (b < e && tr.t[b] <= t_end) ++b;
+        if (p == pieces) b = e;
+        const double span = b > a ? tr.t[b - 1] - tr.t[a] : 0;
+        const double expected = span * rig.camera_hz + 1;
+        if (span >= opt.min_free_s && b - a >= 8 && double(b - a) >= opt.min_coverage * expected)
+          make_segment(id, tr, a, b, d);
+        a = b;
+      }
+      k = e;
+    }
+  });
+  return join(parts);
 }
 
 struct Stage1Fit {
@@ -216,6 +397,53 @@ struct Stage1Fit {
   double jtj_s = 0, jtj_tau = 0;
 };
 
+// Cluster-robust (sandwich) sds of (s, tau) with the segments as clusters: A^-1 B A^-1 C / (C - 1),
+// A = sum_c w_c J_c^T J_c, B = sum_c w_c^2 g_c g_c^T, g_c = J_c^T r_c, w_c the Huber weight of the
+// segment (1 inside, a / |r_c| beyond; none when huber_a_per_res = 0). Within a segment the
+// residuals are far from independent: the heading noise makes the position a random walk about
+// the model, and the projected start velocity ties them together.
+std::pair<double, double> sandwich_sd(const std::vector<const ceres::CostFunction*>& fns, double s, double tau,
+                                      double huber_a_per_res) {
+  double a00 = 0, a01 = 0, a11 = 0, b00 = 0, b01 = 0, b11 = 0;
+  const double p[2] = {s, tau};
+  const double* pp[2] = {&p[0], &p[1]};
+  std::vector<double> r, j0, j1;
+  for (const auto* cf : fns) {
+    const std::size_t n = std::size_t(cf->num_residuals());
+    r.assign(n, 0);
+    j0.assign(n, 0);
+    j1.assign(n, 0);
+    double* jac[2] = {j0.data(), j1.data()};
+    if (!cf->Evaluate(pp, r.data(), jac)) return {NAN, NAN};
+    double rr = 0, g0 = 0, g1 = 0, q00 = 0, q01 = 0, q11 = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      rr += r[k] * r[k];
+      g0 += j0[k] * r[k];
+      g1 += j1[k] * r[k];
+      q00 += j0[k] * j0[k];
+      q01 += j0[k] * j1[k];
+      q11 += j1[k] * j1[k];
+    }
+    const double a = huber_a_per_res * std::sqrt(double(n));
+    const double w = huber_a_per_res > 0 && rr > a * a ? a / std::sqrt(rr) : 1.0;
+    a00 += w * q00;
+    a01 += w * q01;
+    a11 += w * q11;
+    b00 += w * w * g0 * g0;
+    b01 += w * w * g0 * g1;
+    b11 += w * w * g1 * g1;
+  }
+  const double C = double(fns.size()), det = a00 * a11 - a01 * a01;
+  if (C < 2 || !(det > 0)) return {NAN, NAN};
+  // A^-1 = [a11 -a01; -a01 a00] / det; V = A^-1 B A^-1.
+  const double i00 = a11 / det, i01 = -a01 / det, i11 = a00 / det;
+  const double m00 = i00 * b00 + i01 * b01, m01 = i00 * b01 + i01 * b11;  // row 0 of A^-1 B
+  const double m10 = i01 * b00 + i11 * b01, m11 = i01 * b01 + i11 * b11;  // row 1
+  const double v00 = m00 * i00 + m01 * i01, v11 = m10 * i01 + m11 * i11;
+  const double f = C / (C - 1);
+  return {std::sqrt(v00 * f), std::sqrt(v11 * f)};
+}
+
 Stage1Fit solve_stage1(const Stage1Data& d, double s0, double tau0, double huber_a_per_res, bool covariance) {
   Stage1Fit f;
   f.s = s0;
@@ -223,12 +451,14 @@ Stage1Fit solve_stage1(const Stage1Data& d, double s0, double tau0, double huber
   ceres::Problem::Options po;
   po.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   ceres::Problem problem(po);
+  std::vector<const ceres::CostFunction*> fns;
   for (const auto& c : d.costs) {
     const int nres = int(2 * c.t.size());
     auto* cf = new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, 1, 1>(new SegmentCost(c), nres);
     ceres::LossFunction* loss =
         huber_a_per_res > 0 ? new ceres::HuberLoss(huber_a_per_res * std::sqrt(double(nres))) : nullptr;
     problem.AddResidualBlock(cf, loss, &f.s, &f.tau);
+    fns.push_back(cf);
   }
   problem.SetParameterLowerBound(&f.s, 0, 1e-5);
   problem.SetParameterUpperBound(&f.s, 0, 1.0);
@@ -256,11 +486,18 @@ Stage1Fit solve_stage1(const Stage1Data& d, double s0, double tau0, double huber
     double vs, vt;
     cov.GetCovarianceBlock(&f.s, &f.s, &vs);
     cov.GetCovarianceBlock(&f.tau, &f.tau, &vt);
-    const double N = double(sum.num_residuals), P = 2.0 + 2.0 * double(d.costs.size());
+    const double N = double(sum.num_residuals), P = 2.0 + d.projected;
     const double scale = N > P ? 2.0 * sum.final_cost / (N - P) : NAN;
     f.sd_s = std::sqrt(vs * scale);
     f.sd_tau = std::sqrt(vt * scale);
     f.cov_ok = std::isfinite(f.sd_s) && std::isfinite(f.sd_tau);
+  }
+  if (f.cov_ok && !d.costs.empty() && !d.costs.front().steady_start) {
+    const auto [sw_s, sw_tau] = sandwich_sd(fns, f.s, f.tau, huber_a_per_res);
+    if (std::isfinite(sw_s) && std::isfinite(sw_tau)) {
+      f.sd_s = std::max(f.sd_s, sw_s);
+      f.sd_tau = std::max(f.sd_tau, sw_tau);
+    }
   }
   return f;
 }
@@ -270,15 +507,20 @@ Stage1Fit solve_stage1(const Stage1Data& d, double s0, double tau0, double huber
 void fit_robots(const Recording& rec, const Scenario& base, const std::map<int, Track>& tracks, const FitOptions& opt,
                 FitResult& res) {
   auto& cal = res.calibration;
-  Stage1Data d = select_segments(rec, base, tracks, opt);
+  // Light-change segments when the recording has enough of them (a slow calibration program: the
+  // steady motion before each change pins the start velocity), free stretches otherwise.
+  Stage1Data d = select_change_segments(rec, base, tracks, opt);
+  if (d.samples < opt.min_samples || long(d.costs.size()) < opt.min_segments)
+    d = select_free_segments(rec, base, tracks, opt);
   cal.samples = d.samples;
   cal.segments = long(d.costs.size());
   if (d.samples < opt.min_samples || long(d.costs.size()) < opt.min_segments)
     throw Error(fmt::format(
         "too few free-motion samples to identify speed_mps and response_time_s: {} samples in {} segments (need at "
-        "least {} samples in {} segments). Free motion is a robot away from the walls, the other robots and the "
-        "object, from {} s before to {} s after a light change that follows a light phase of at least {} s.",
-        d.samples, d.costs.size(), opt.min_samples, opt.min_segments, opt.pre_s, opt.window_s, opt.min_prev_phase_s));
+        "least {} samples in {} segments). Free motion is a robot under lit lights, at least {} m from the walls and "
+        "the other robots and {} m from the object, for at least {} s.",
+        d.samples, d.costs.size(), opt.min_samples, opt.min_segments, opt.free_clearance_m, opt.object_clearance_m,
+        opt.min_free_s));
 
   // Multi-start over tau, no loss; then Huber at huber_k residual sds.
   Stage1Fit best;
@@ -287,7 +529,7 @@ void fit_robots(const Recording& rec, const Scenario& base, const std::map<int, 
     Stage1Fit f = solve_stage1(d, 0.01, tau0, 0, false);
     if (f.cost < best.cost) best = f;
   }
-  const double N = 2.0 * double(d.samples), P = 2.0 + 2.0 * double(d.costs.size());
+  const double N = 2.0 * double(d.samples), P = 2.0 + d.projected;
   const double sigma = std::sqrt(2 * best.cost / std::max(1.0, N - P));
   Stage1Fit f = solve_stage1(d, best.s, best.tau, opt.huber_k * sigma, true);
   const double jmax = std::max(f.jtj_s, f.jtj_tau);

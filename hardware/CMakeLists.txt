@@ -12,7 +12,10 @@ add_library(gs_hardware STATIC
   tracker_server.cpp
   tracker_fifo.cpp
   virtual_table.cpp
-  validate.cpp)
+  lockstep.cpp
+  light_program.cpp
+  validate.cpp
+  validate_summary.cpp)
 target_include_directories(gs_hardware PUBLIC ${GS_SOURCE_DIR})
 target_link_libraries(gs_hardware PUBLIC gs_core gs_hardware_protocol Threads::Threads PRIVATE util)
 
@@ -23,7 +26,7 @@ target_link_libraries(gs_hardware_cli PRIVATE gs_hardware gs_core CLI11::CLI11)
 target_link_libraries(gs_hardware_cli INTERFACE gs_hardware)
 
 gs_add_test(hardware_test
-  SOURCES light_mask_test.cpp light_rig_test.cpp tracker_test.cpp tracker_server_test.cpp tracker_fifo_test.cpp
+  SOURCES light_mask_test.cpp light_program_test.cpp light_rig_test.cpp tracker_test.cpp tracker_server_test.cpp tracker_fifo_test.cpp
           signal_guard_test.cpp
           virtual_table_test.cpp
   LIBS gs_hardware)

@@ -198,6 +198,8 @@ void FakeFirmware::run() {
         if (cmd.kind == GSL_CMD_LIGHTS && ignore_lights_.load()) continue;
         std::uint8_t m = mask_.load();
         std::size_t len = gsl_respond(&cmd, &m, out, sizeof out);
+        // The mask first, then the count: a lock-step rig that sees the count go up reads the new mask.
+        if (cmd.kind == GSL_CMD_LIGHTS) set_mask_locked(m);
         if (cmd.kind == GSL_CMD_INVALID) {
           ++invalid_;
         } else {
@@ -205,7 +207,6 @@ void FakeFirmware::run() {
           last_valid = since(t0_);
           timed_out = false;
         }
-        if (cmd.kind == GSL_CMD_LIGHTS) set_mask_locked(m);
         if (drop_replies_.load() > 0) {
           --drop_replies_;
           continue;

@@ -16,6 +16,7 @@
 #include "core/kilobot.h"
 #include "core/recording.h"
 #include "core/stats.h"
+#include "hardware/light_program.h"
 #include "hardware/light_rig.h"
 #include "hardware/signal_guard.h"
 #include "hardware/tracker.h"
@@ -121,7 +122,8 @@ std::string loop_csv(const std::vector<LoopRow>& rows) {
 // controller's state, the mask in force, and what the run records.
 class ClosedLoop {
  public:
-  ClosedLoop(const Scenario& sc, double camera_hz, double duration_s) : sc_(sc), duration_s_(duration_s) {
+  ClosedLoop(const Scenario& sc, double camera_hz, double duration_s, LightProgram program)
+      : sc_(sc), duration_s_(std::min(duration_s, program.length_s())), program_(std::move(program)) {
     rec_.rig.rig = sc.rig;
     rec_.rig.robot_radius_m = sc.robots.radius_m;
     rec_.rig.camera_hz = camera_hz;
@@ -167,6 +169,7 @@ class ClosedLoop {
 
   const Recording& recording() const { return rec_; }
   const std::vector<LoopRow>& rows() const { return rows_; }
+  double span_s() const { return first_ ? 0.0 : t_last_ - t_first_; }
 
  private:
   // The frame's robots and object into the recording, the object's first and last angle into res.
@@ -216,6 +219,7 @@ class ClosedLoop {
   // gs::control() and kilobot::choose_lights(): the mask for this frame, and the controller's
   // mode in `mode`. All off without robots, or without the object when the scenario has one.
   unsigned control_mask(const Measurement& m, Mode& mode) {
+    if (!program_.empty()) return program_.mask_at(m.t_s);
     if (pos_.empty() || !(m.has_object || sc_.object.kind == ObjectKind::none)) return 0u;
     const Command cmd = control(sc_, m, state_);
     mode = cmd.mode;
@@ -224,6 +228,7 @@ class ClosedLoop {
 
   const Scenario& sc_;
   const double duration_s_;
+  const LightProgram program_;
   Recording rec_;
   std::vector<LoopRow> rows_;
   ControllerState state_;
@@ -274,6 +279,9 @@ void run_frames(TrackerSource& tracker, LightRig& rig, const SignalGuard& guard,
 
 ValidateResult run_validate(const Scenario& sc, const ValidateOptions& o, const SignalGuard& guard) {
   const double duration_s = checked_duration_s(sc, o);
+  LightProgram program =
+      o.program.empty() ? scenario_light_program(sc.kilobot) : parse_light_program(o.program, o.program_repeat);
+  if (o.program.empty() && o.program_repeat != 0) throw Error("validate: --repeat needs --program");
   const auto t0 = Clock::now();
   const std::function<double()> clock_s = [t0] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
 
@@ -292,8 +300,9 @@ ValidateResult run_validate(const Scenario& sc, const ValidateOptions& o, const 
   LightRig rig(o.port, ropt);
   make_dirs(o.out);
 
-  ClosedLoop loop(sc, o.camera_hz, duration_s);
   ValidateResult res;
+  res.open_loop = !program.empty();
+  ClosedLoop loop(sc, o.camera_hz, duration_s, std::move(program));
   try {
     run_frames(tracker, rig, guard, loop, o.tracker_timeout_s, clock_s, res);
   } catch (const Error& e) {
@@ -306,6 +315,9 @@ ValidateResult run_validate(const Scenario& sc, const ValidateOptions& o, const 
   const auto& ts = tracker.stats();
   res.malformed = ts.malformed;
   res.late = ts.late;
+  res.gaps = ts.gaps;
+  res.tracker_span_s = loop.span_s();
+  add_summary_warnings(sc, res);
 
   write_recording(o.out, loop.recording());
   res.commands = log.acks();

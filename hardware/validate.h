@@ -38,6 +38,12 @@ struct ValidateOptions {
   double ready_wait_s = 3.0;       // LightRig: wait for READY after opening
   double camera_hz = 10.0;         // written to rig.toml
   bool verbose = false;            // every rig event on stderr
+  /// An open-loop light program in place of the scenario's controller (hardware/light_program.h
+  /// text form, e.g. "E:10 N:5 W:5 S:5"); "" = the scenario's kilobot.program_masks if it has
+  /// any, else its controller. The run ends with the program (program_repeat passes) or at
+  /// duration_s, whichever comes first.
+  std::string program;
+  int program_repeat = 0;  // passes of `program`; 0 = until the run ends
 };
 
 enum class StopReason { kDuration, kEndOfStream, kSignal, kTrackerSilent, kRigError };
@@ -55,11 +61,27 @@ struct ValidateResult {
   bool has_object = false;
   double latency_mean_s = 0, latency_max_s = 0;  // frame complete -> L acknowledged
   double wall_s = 0;
-  std::string error;  // kRigError: the driver's message
+  std::string error;          // kRigError: the driver's message
+  bool open_loop = false;     // a light program drove the lights, not the controller
+  double tracker_span_s = 0;  // tracker time from the first frame to the last
+  long gaps = 0;              // camera frames missing (by camera_hz)
+  /// Warnings for the summary: e.g. the lights never changed although the controller ran.
+  std::vector<std::string> warnings;
 };
 
 /// Runs the loop; `guard` must have been constructed before any other thread. Throws gs::Error
 /// for bad options and when the port or tracker cannot be opened (nothing is written then).
 ValidateResult run_validate(const Scenario& scenario, const ValidateOptions& options, const SignalGuard& guard);
+
+/// Adds the summary's warnings to a finished run's result: the lights never changed (at most the
+/// first mask) in 10 s or more of tracker time while the scenario's controller drove them, and the
+/// scenario simulated for as long (same seed, the simulator's own loop) switches them. Without a
+/// change the loop most likely hardly saw the swarm: frames lost to a rig faster than the host, a
+/// frozen tracker. (hardware/validate_summary.cpp)
+void add_summary_warnings(const Scenario& scenario, ValidateResult& result);
+
+/// Light changes of the scenario's own closed loop simulated for span_s (core's World, lights
+/// mode, the scenario's seed). For the summary's warning.
+long simulated_light_changes(const Scenario& scenario, double span_s);
 
 }  // namespace gs::hardware

@@ -29,6 +29,11 @@ void setup_fit(CLI::App& app) {
   cmd->add_option("--scenario", a->scenario,
                   "Scenario giving robot and object masses and contacts for stage 2 (default: kilobot)");
   cmd->add_option("--window", a->opt.window_s, "Free-motion window after each light change, s (default 4)");
+  cmd->add_option("--free-window", a->opt.free_window_s,
+                  "Longest free-motion stretch of one robot, when there are too few light-change windows, s (default "
+                  "10)");
+  cmd->add_option("--free-clearance", a->opt.free_clearance_m,
+                  "Free stretches: least gap to the walls and between robots' rims, m (default 0.01)");
   cmd->add_option("--jobs,-j", a->opt.jobs,
                   "Threads for stage 1's segment selection and stage 2's window replays (default 0 = one per "
                   "core); the result does not depend on it")

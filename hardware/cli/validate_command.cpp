@@ -38,6 +38,7 @@ void run(const Args& a) {
                (r.last_theta_rad - r.first_theta_rad) * 180.0 / 3.14159265358979323846);
   fmt::print("latency frame->ack mean_ms={:.3f} max_ms={:.3f}\n", 1e3 * r.latency_mean_s, 1e3 * r.latency_max_s);
   fmt::print("lights off; recording {}\n", a.opt.out);
+  for (const auto& w : r.warnings) fmt::print("warning: {}\n", w);
   std::fflush(stdout);
   using R = gs::hardware::StopReason;
   switch (r.reason) {
@@ -72,6 +73,10 @@ void setup(CLI::App& app) {
   cmd->add_option("--camera-hz", o.camera_hz, "Nominal camera rate for rig.toml and gap counting (default 10)");
   cmd->add_option("--set", args->sets,
                   "Override a scenario field: KEY=VALUE, e.g. controller.torque.C=0.5 (repeatable)");
+  cmd->add_option("--program", o.program,
+                  "Open-loop light program in place of the controller: steps LIGHTS:SECONDS, e.g. \"E:10 N+NE:5 "
+                  "0x05:5\"");
+  cmd->add_option("--repeat", o.program_repeat, "Passes of --program (default 0: until --duration ends the run)");
   cmd->add_flag("--verbose", o.verbose, "Print every line sent and received, timestamped, on stderr");
   cmd->callback([args] { run(*args); });
 }

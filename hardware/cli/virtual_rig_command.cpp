@@ -27,6 +27,7 @@
 #include "core/error.h"
 #include "core/scenario.h"
 #include "hardware/fake_firmware.h"
+#include "hardware/lockstep.h"
 #include "hardware/signal_guard.h"
 #include "hardware/tracker_fifo.h"
 #include "hardware/tracker_server.h"
@@ -46,6 +47,8 @@ struct Args {
   std::string fifo;
   std::string link;
   long seed = -1;
+  bool lockstep = false;
+  double lockstep_timeout_s = 10.0;
 };
 
 using Clock = std::chrono::steady_clock;
@@ -89,9 +92,24 @@ void run(const Args& a) {
   const long frame_every = std::max(1L, std::lround(1.0 / (a.camera_hz * dt)));
   const auto t0 = Clock::now();
   long lit_steps = 0;
-  server.publish(table.frame());
-  for (long k = 1; k <= steps && !guard.stop_requested(); ++k) {
-    if (a.speed > 0) {
+  gs::hardware::LockstepGate gate(firmware, a.lockstep_timeout_s);
+  bool timed_out = false;
+  if (a.lockstep && gate.wait_for_host(guard) == gs::hardware::LockstepGate::Wait::kTimeout) {
+    fmt::print(stderr, "globalswarm: {}\n", gate.timeout_message(0));
+    timed_out = true;
+  }
+  if (!timed_out) server.publish(table.frame());
+  gate.published();
+  for (long k = 1; k <= steps && !guard.stop_requested() && !timed_out; ++k) {
+    if (a.lockstep && (k - 1) % frame_every == 0) {  // a frame was published: its answer first
+      const auto w = gate.wait_for_answer(guard);
+      if (w == gs::hardware::LockstepGate::Wait::kStopped) break;
+      if (w == gs::hardware::LockstepGate::Wait::kTimeout) {
+        fmt::print(stderr, "globalswarm: {}\n", gate.timeout_message(table.time_s()));
+        timed_out = true;
+        break;
+      }
+    } else if (a.speed > 0 && !a.lockstep) {
       const auto due =
           t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(double(k) * dt / a.speed));
       const auto now = Clock::now();
@@ -100,7 +118,10 @@ void run(const Args& a) {
     const std::uint8_t m = lit.load();
     if (m != 0) ++lit_steps;
     table.step(m);
-    if (k % frame_every == 0) server.publish(table.frame());
+    if (k % frame_every == 0) {
+      server.publish(table.frame());
+      gate.published();
+    }
   }
   // End of the stream: close the tracker, so a host sees its end, then give the host a bounded
   // time to switch the lights off and let go of the port (the firmware keeps answering).
@@ -126,6 +147,7 @@ void run(const Args& a) {
              firmware.valid_commands(), firmware.timeouts());
   std::fflush(stdout);
   if (guard.stop_requested()) gs::cli::set_exit_code(128 + guard.signal_number());
+  else if (timed_out) gs::cli::set_exit_code(3);
 }
 
 void setup(CLI::App& app) {
@@ -146,6 +168,10 @@ void setup(CLI::App& app) {
   cmd->add_option("--link", args->link, "Also reach the pty through this symlink (like /dev/serial/by-id/...)");
   cmd->add_option("--seed", args->seed, "Random seed (overrides run.seed)");
   cmd->add_option("--set", args->sets, "Override a scenario field: KEY=VALUE (repeatable)");
+  cmd->add_flag("--lockstep", args->lockstep,
+                "Advance one camera frame only once the host answered the last one (deterministic; ignores --speed)");
+  cmd->add_option("--lockstep-timeout", args->lockstep_timeout_s,
+                  "With --lockstep: seconds to wait for the host's answer before stopping with exit 3 (default 10)");
   cmd->callback([args] { run(*args); });
 }
 

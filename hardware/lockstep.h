@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: MIT
+// LockstepGate: the virtual rig's lock-step mode (`virtual-rig --lockstep`).
+//
+// Why it exists: paced by the wall clock, the virtual rig and its host run on separate clocks, so
+// a closed loop's light changes land wherever the host's latency puts them, and the recording
+// depends on the machine's load and on --speed. In lock-step the rig advances one camera frame
+// only once the host has answered the frame it published last: with any valid firmware command
+// received after it (its light command, or the driver's keep-alive). A host that answers every
+// frame gets the same recording for the same seed, as fast as the CPUs allow. The gate counts the
+// fake firmware's valid commands (FakeFirmware applies a command's mask before it counts it), so
+// it works with whatever frame source the rig publishes to.
+//
+// Determinism holds while the host answers each frame before its driver's keep-alive fires (an
+// idle 0.1 s with LightRig's defaults): a keep-alive answers the frame with the previous mask.
+#pragma once
+
+#include <string>
+
+namespace gs::hardware {
+
+class FakeFirmware;
+class SignalGuard;
+
+class LockstepGate {
+ public:
+  /// `timeout_s`: how long to wait for an answer (and for the host's first command) before giving up.
+  LockstepGate(const FakeFirmware& firmware, double timeout_s);
+
+  enum class Wait { kAnswered, kStopped, kTimeout };
+
+  /// Waits for the host's first valid command: its port is open and in sync, so the first frame's
+  /// answer cannot be taken for its start-up traffic.
+  Wait wait_for_host(const SignalGuard& guard);
+  /// Marks a frame as published: the next wait_for_answer() needs a command received after it.
+  void published();
+  /// Waits for a valid command received since the last published().
+  Wait wait_for_answer(const SignalGuard& guard);
+  /// The error line for a timeout, naming the frame's time (s, simulated).
+  std::string timeout_message(double frame_t_s) const;
+
+ private:
+  Wait wait_beyond(long count, const SignalGuard& guard);
+
+  const FakeFirmware& firmware_;
+  double timeout_s_;
+  long published_at_ = 0;  // valid commands counted when the last frame was published
+  bool host_seen_ = false;
+};
+
+}  // namespace gs::hardware
