@@ -71,6 +71,13 @@ gs_add_test(hardware_validate_test
   DEFINITIONS GS_BINARY="$<TARGET_FILE:globalswarm>"
   DEPENDS globalswarm)
 
+# The lock-step closed loop and light programs as processes, and `globalswarm fit` on their recordings.
+gs_add_test(hardware_lockstep_test
+  SOURCES cli/lockstep_test.cpp cli/test_process.cpp
+  LIBS gs_hardware
+  DEFINITIONS GS_BINARY="$<TARGET_FILE:globalswarm>"
+  DEPENDS globalswarm)
+
 # The bad-input catalogues of the tracker stream and of the firmware's replies.
 gs_add_test(hardware_bad_input_test
   SOURCES tracker_bad_input_test.cpp light_rig_bad_input_test.cpp

@@ -151,11 +151,13 @@ void FakeFirmware::run() {
     const bool hup = (p.revents & POLLHUP) && !(p.revents & POLLIN);
     if (hup) {
       host_open = false;
+      host_open_ = false;
     } else if (!host_open) {
       pollfd q{fd, 0, 0};
       ::poll(&q, 1, 0);
       if (!(q.revents & POLLHUP)) {  // the host opened the slave
         host_open = true;
+        host_open_ = true;
         ++opens_;
         if (opt_.reset_on_open) {
           ::tcflush(fd, TCIOFLUSH);

@@ -71,6 +71,8 @@ class FakeFirmware {
   long valid_commands() const { return valid_.load(); }
   long invalid_commands() const { return invalid_.load(); }
   long opens() const { return opens_.load(); }
+  /// Whether a host holds the port open now (after its first open; false after it closed it).
+  bool host_open() const { return host_open_.load(); }
 
  private:
   void open_pty();   // with mu_ held
@@ -91,6 +93,7 @@ class FakeFirmware {
   std::atomic<bool> mute_{false};
   std::atomic<bool> ignore_lights_{false};
   std::atomic<bool> reset_requested_{false};
+  std::atomic<bool> host_open_{false};
   std::atomic<long> reply_delay_us_{0};
   std::atomic<long> timeouts_{0}, valid_{0}, invalid_{0}, opens_{0};
   std::vector<Change> history_;

@@ -25,6 +25,7 @@ LockstepGate::Wait LockstepGate::wait_beyond(long count, const SignalGuard& guar
     if (firmware_.valid_commands() > count) return Wait::kAnswered;
   while (firmware_.valid_commands() <= count) {
     if (guard.stop_requested()) return Wait::kStopped;
+    if (host_seen_ && !firmware_.host_open()) return Wait::kHostLeft;
     if (Clock::now() >= until) return Wait::kTimeout;
     if (guard.wait_for(std::chrono::microseconds(200))) return Wait::kStopped;
   }

@@ -26,7 +26,8 @@ class LockstepGate {
   /// `timeout_s`: how long to wait for an answer (and for the host's first command) before giving up.
   LockstepGate(const FakeFirmware& firmware, double timeout_s);
 
-  enum class Wait { kAnswered, kStopped, kTimeout };
+  /// kHostLeft: the host closed the serial port after it had answered (its run ended first).
+  enum class Wait { kAnswered, kStopped, kTimeout, kHostLeft };
 
   /// Waits for the host's first valid command: its port is open and in sync, so the first frame's
   /// answer cannot be taken for its start-up traffic.

@@ -104,6 +104,10 @@ void run(const Args& a) {
     if (a.lockstep && (k - 1) % frame_every == 0) {  // a frame was published: its answer first
       const auto w = gate.wait_for_answer(guard);
       if (w == gs::hardware::LockstepGate::Wait::kStopped) break;
+      if (w == gs::hardware::LockstepGate::Wait::kHostLeft) {  // its run ended first (--duration, --program)
+        fmt::print(stderr, "virtual-rig: lock-step: the host closed the serial port at t_s={:.3f}\n", table.time_s());
+        break;
+      }
       if (w == gs::hardware::LockstepGate::Wait::kTimeout) {
         fmt::print(stderr, "globalswarm: {}\n", gate.timeout_message(table.time_s()));
         timed_out = true;
