@@ -32,12 +32,18 @@ Scenario rig_scenario(const Recording& rec, const Scenario& base, const Calibrat
   return s;
 }
 
-void replay_recording(const Recording& rec, const Scenario& base, const std::map<int, Track>& tracks, double replay_s,
-                      FitResult& res) {
-  Replay& out = res.replay;
-  if (rec.robots.empty() || rec.lights.empty()) return;
-  Scenario s = rig_scenario(rec, base, res.calibration);
-  const double t0 = rec.robots.front().t_s;
+Replay replay_tracks(const Recording& rec, const Scenario& base, const std::map<int, Track>& tracks,
+                     const Calibration& cal, double t_start_s, double replay_s) {
+  Replay out;
+  if (rec.robots.empty() || rec.lights.empty()) return out;
+  Scenario s = rig_scenario(rec, base, cal);
+  // The first recorded frame at or after t_start_s.
+  double t0 = rec.robots.back().t_s;
+  for (const auto& d : rec.robots)
+    if (d.t_s >= t_start_s - 1e-9) {
+      t0 = d.t_s;
+      break;
+    }
   const bool with_object = !rec.object.empty() && base.object.kind == ObjectKind::rectangle;
   if (with_object) {
     Pose o;
@@ -46,6 +52,7 @@ void replay_recording(const Recording& rec, const Scenario& base, const std::map
     s.object.y_m = o.y_m;
     s.object.theta_rad = o.theta_rad;
     s.physics.object_contact = ObjectContact::coulomb;
+    out.has_object = true;
   } else {
     s.object.kind = ObjectKind::none;
   }
@@ -58,7 +65,7 @@ void replay_recording(const Recording& rec, const Scenario& base, const std::map
     starts.push_back(p);
     trs.push_back(&tr);
   }
-  if (starts.empty()) return;
+  if (starts.empty()) return out;
   for (const auto& d : rec.robots)
     if (d.t_s <= t0 + replay_s + 1e-9 && (out.t_s.empty() || d.t_s > out.t_s.back())) out.t_s.push_back(d.t_s);
   const std::size_t nr = starts.size(), nf = out.t_s.size();
@@ -68,6 +75,14 @@ void replay_recording(const Recording& rec, const Scenario& base, const std::map
   out.sim_x_m = nan_grid();
   out.sim_y_m = nan_grid();
   out.rms_m.assign(nf, NAN);
+  if (out.has_object) {
+    out.rec_obj_x_m.assign(nf, NAN);
+    out.rec_obj_y_m.assign(nf, NAN);
+    out.rec_obj_theta_rad.assign(nf, NAN);
+    out.sim_obj_x_m.assign(nf, NAN);
+    out.sim_obj_y_m.assign(nf, NAN);
+    out.sim_obj_theta_rad.assign(nf, NAN);
+  }
   for (std::size_t i = 0; i < nr; ++i)
     for (std::size_t k = 0; k < nf; ++k) {
       const auto& tr = *trs[i];
@@ -100,6 +115,17 @@ void replay_recording(const Recording& rec, const Scenario& base, const std::map
           }
         }
         if (n > 0) out.rms_m[k] = std::sqrt(ss / double(n));
+        if (out.has_object) {
+          Pose o;
+          object_at(rec.object, out.t_s[k], o);
+          const Pose so = world.measurement().object;
+          out.rec_obj_x_m[k] = o.x_m;
+          out.rec_obj_y_m[k] = o.y_m;
+          out.rec_obj_theta_rad[k] = o.theta_rad;
+          out.sim_obj_x_m[k] = so.x_m;
+          out.sim_obj_y_m[k] = so.y_m;
+          out.sim_obj_theta_rad[k] = so.theta_rad;
+        }
         ++k;
         continue;
       }
@@ -111,11 +137,26 @@ void replay_recording(const Recording& rec, const Scenario& base, const std::map
   } catch (const Error& e) {
     out.error = e.what();
   }
+  return out;
 }
 
 }  // namespace
 
-FitResult fit_recording(const Recording& rec, const Scenario& base, const FitOptions& opt) {
+Replay replay_recording(const Recording& rec, const Scenario& base, const Calibration& cal, double t_start_s,
+                        double replay_s) {
+  return replay_tracks(rec, base, detail::clean_tracks(rec, FitOptions{}.outlier_m), cal, t_start_s, replay_s);
+}
+
+FitResult fit_recording(const Recording& recorded, const Scenario& base, const FitOptions& opt) {
+  if (opt.light_delay_s != 0 && !(std::abs(opt.light_delay_s) < 1.0))
+    throw Error("fit: --light-delay must be within (-1, 1) s");
+  Recording delayed;
+  if (opt.light_delay_s != 0) {  // the robots feel each recorded change light_delay_s later
+    delayed = recorded;
+    for (auto& l : delayed.lights) l.t_s += opt.light_delay_s;
+  }
+  const Recording& rec = opt.light_delay_s != 0 ? delayed : recorded;
+  detail::check_light_log(recorded);
   FitResult res;
   auto& cal = res.calibration;
   const auto tracks = detail::clean_tracks(rec, opt.outlier_m);
@@ -125,7 +166,9 @@ FitResult fit_recording(const Recording& rec, const Scenario& base, const FitOpt
   cal.has_object = !rec.object.empty();
   if (cal.has_object && opt.fit_object) detail::fit_object(rec, base, tracks, opt, res);
   else if (cal.has_object) cal.ground_friction.status = "not fitted";
-  if (opt.replay_s > 0) replay_recording(rec, base, tracks, opt.replay_s, res);
+  if (opt.replay_s > 0)
+    res.replay = replay_tracks(rec, base, tracks, res.calibration, rec.robots.empty() ? 0 : rec.robots.front().t_s,
+                               opt.replay_s);
   return res;
 }
 

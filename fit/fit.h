@@ -58,6 +58,9 @@ struct FitOptions {
   /// The simulator step the calibration is for, s (0 = the base scenario's physics.dt_s): stage 1
   /// models the simulator's discrete response (see SegmentCost in robot_stage.cpp), not the continuous one.
   double sim_dt_s = 0;
+  /// Time from a change's row in lights.csv to the robots feeling it, s (0 = none): a rig's relay
+  /// and host latency; the virtual rig lights a mask one physics step (1/60 s) after its frame.
+  double light_delay_s = 0;
   double huber_k = 3.0;      ///< Huber threshold, in residual sds (stage 1 and stage 2)
   double max_rel_sd = 0.25;  ///< larger relative sd: "not identifiable"
   // stage 2
@@ -84,6 +87,9 @@ struct Replay {
   std::vector<std::vector<double>> sim_x_m, sim_y_m;  ///< [robot][frame]
   std::vector<double> rms_m;                          ///< [frame] RMS of sim - rec over robots
   std::string error;                                  ///< why it stopped early, if it did
+  /// The object's recorded (interpolated) and simulated pose per frame, when one was replayed.
+  bool has_object = false;
+  std::vector<double> rec_obj_x_m, rec_obj_y_m, rec_obj_theta_rad, sim_obj_x_m, sim_obj_y_m, sim_obj_theta_rad;
 };
 
 /// One stage-1 segment, for reports.
@@ -112,6 +118,32 @@ struct FitResult {
 /// contact coefficients and the object's kind (the built-in "kilobot" scenario by default).
 /// Throws gs::Error when stage 1 has too few free-motion samples.
 FitResult fit_recording(const Recording& rec, const Scenario& base, const FitOptions& opt = {});
+
+/// Replays a recording with a calibration: the simulator set up as the recording's rig with the
+/// calibrated values and no heading noise, from the recorded positions (and object pose) at the
+/// first frame at or after t_start_s, under the recorded lights, for replay_s seconds. The object
+/// is replayed when the recording has one and `base`'s object is a free rectangle.
+Replay replay_recording(const Recording& rec, const Scenario& base, const Calibration& cal, double t_start_s,
+                        double replay_s);
+
+/// A predictive check (`globalswarm fit-check`): a replay compared with the recording over time.
+struct PredictionCheck {
+  Replay replay;
+  std::vector<double> t_s;             ///< from the replay's first frame
+  std::vector<double> mean_error_m;    ///< |simulated - recorded swarm mean| (robots detected in the frame)
+  std::vector<double> spread_error_m;  ///< simulated - recorded spread (RMS distance to the mean)
+  std::vector<double> object_error_m;  ///< |simulated - recorded object position| (with an object)
+  std::vector<double> object_angle_error_rad;
+  /// Largest mean error within each horizon of `horizons_s`, m.
+  std::vector<double> horizons_s, max_mean_error_m;
+};
+
+/// Replays `rec` with `cal` from its first frame for its whole length and measures the prediction
+/// errors; throws gs::Error for a recording the replay cannot use (no robots, no lights).
+PredictionCheck check_prediction(const Recording& rec, const Scenario& base, const Calibration& cal);
+
+/// Writes check.csv (t_s and the errors) and index.html (their plots) into dir.
+void write_check_report(const std::string& dir, const PredictionCheck& c, const std::string& recording_name);
 
 /// Writes plots (SVG in an HTML page) and CSVs of recorded vs fitted motion and residuals.
 void write_report(const std::string& dir, const FitResult& r, const std::string& recording_name);

@@ -194,4 +194,30 @@ void write_report(const std::string& dir, const FitResult& r, const std::string&
   write_file_atomic(dir + "/index.html", h);
 }
 
+void write_check_report(const std::string& dir, const PredictionCheck& c, const std::string& recording_name) {
+  make_dirs(dir);
+  std::string csv = "t_s,mean_error_m,spread_error_m,object_error_m,object_angle_error_rad\n";
+  for (std::size_t k = 0; k < c.t_s.size(); ++k)
+    csv += fmt::format("{},{},{},{},{}\n", c.t_s[k], c.mean_error_m[k], c.spread_error_m[k],
+                       k < c.object_error_m.size() ? num(c.object_error_m[k]) : "",
+                       k < c.object_angle_error_rad.size() ? num(c.object_angle_error_rad[k]) : "");
+  write_file_atomic(dir + "/check.csv", csv);
+  std::string h = "<!doctype html><html><head><meta charset='utf-8'><title>fit-check " + html_escape(recording_name) +
+                  "</title><style>body{font-family:sans-serif;max-width:1000px;margin:2em auto}svg{margin:4px}"
+                  "</style></head><body><h1>Predictive check: " +
+                  html_escape(recording_name) +
+                  "</h1><p>The calibrated simulator from the recording's first frame under its recorded lights, "
+                  "no heading noise, against the recording.</p>";
+  h += svg_plot({{c.t_s, c.mean_error_m, "#1f77b4"}}, "swarm mean: |simulated - recorded|", "t (s)", "error (m)");
+  h += svg_plot({{c.t_s, c.spread_error_m, "#ff7f0e"}}, "swarm spread: simulated - recorded", "t (s)", "error (m)");
+  if (!c.object_error_m.empty())
+    h += svg_plot({{c.t_s, c.object_error_m, "#d62728"}}, "object position: |simulated - recorded|", "t (s)",
+                  "error (m)");
+  h += "<table><tr><th>horizon (s)</th><th>largest mean error (m)</th></tr>";
+  for (std::size_t i = 0; i < c.horizons_s.size(); ++i)
+    h += fmt::format("<tr><td>{}</td><td>{:.4f}</td></tr>", c.horizons_s[i], c.max_mean_error_m[i]);
+  h += "</table></body></html>\n";
+  write_file_atomic(dir + "/index.html", h);
+}
+
 }  // namespace gs::fit

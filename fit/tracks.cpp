@@ -4,6 +4,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
+#include "core/error.h"
+
 namespace gs::fit::detail {
 
 // The simulator set up as the recording's rig: its table as the workspace (no inset), its lights,
@@ -105,6 +109,18 @@ double rect_distance(Pose o, double half_l, double half_w, Vec2 p) {
   const double c = std::cos(o.theta_rad), s = std::sin(o.theta_rad);
   const double u = std::abs(c * d.x + s * d.y) - half_l, v = std::abs(-s * d.x + c * d.y) - half_w;
   return std::hypot(std::max(u, 0.0), std::max(v, 0.0)) + std::min(std::max(u, v), 0.0);
+}
+
+void check_light_log(const Recording& rec) {
+  if (rec.robots.empty()) return;
+  const double t_last = rec.robots.back().t_s;
+  const double slack = 1.5 / (rec.rig.camera_hz > 0 ? rec.rig.camera_hz : 10.0);
+  for (std::size_t i = 0; i < rec.lights.size(); ++i)
+    if (rec.lights[i].t_s > t_last + slack)
+      throw Error(fmt::format(
+          "lights.csv: the change at t_s={} (row {}) is after the tracker's last frame (robots.csv, t_s={}): the "
+          "light log and the tracker do not cover the same run",
+          rec.lights[i].t_s, i + 1, t_last));
 }
 
 unsigned mask_at(const std::vector<LightChange>& l, double t) {

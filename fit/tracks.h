@@ -40,6 +40,11 @@ bool object_at(const std::vector<ObjectSample>& ob, double t, Pose& p);
 /// Signed distance (m) from p to a rectangle of half sizes half_l x half_w at pose o.
 double rect_distance(Pose o, double half_l, double half_w, Vec2 p);
 
+/// Throws gs::Error when a light change lies after the tracker's last frame (by more than 1.5
+/// camera periods: a simulated recording logs the lights every step, the robots every frame).
+/// Times that go backwards are refused by read_recording().
+void check_light_log(const Recording& rec);
+
 /// The light mask in force at time t (0 before the first change).
 unsigned mask_at(const std::vector<LightChange>& l, double t);
 

@@ -32,6 +32,8 @@ void setup_fit(CLI::App& app) {
   cmd->add_option("--free-window", a->opt.free_window_s,
                   "Longest free-motion stretch of one robot, when there are too few light-change windows, s (default "
                   "10)");
+  cmd->add_option("--light-delay", a->opt.light_delay_s,
+                  "Time from a lights.csv row to the robots feeling it, s (default 0; the virtual rig: 1/60)");
   cmd->add_option("--free-clearance", a->opt.free_clearance_m,
                   "Free stretches: least gap to the walls and between robots' rims, m (default 0.01)");
   cmd->add_option("--jobs,-j", a->opt.jobs,

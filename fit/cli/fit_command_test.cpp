@@ -77,7 +77,13 @@ const Case kCases[] = {
     {"unknown_bits", kRobots, "t_s,mask\n0,1\n1,256\n", nullptr, {"lights.csv:3: field 'mask'", "unknown light bits"}},
     {"negative_bits", kRobots, "t_s,mask\n0,-1\n", nullptr, {"lights.csv:2: field 'mask'", "unknown light bits"}},
     // Well formed, but one light phase and three detections: nothing to identify speed from.
-    {"too_few_samples", kRobots, kLights, kObject, {"too few free-motion samples to identify speed_mps"}},
+    {"too_few_samples", kRobots, "t_s,mask\n0,1\n", kObject, {"too few free-motion samples to identify speed_mps"}},
+    // A light log that runs 4.9 s past the tracker's last frame is not of the same run.
+    {"lights_past_tracker",
+     kRobots,
+     kLights,
+     kObject,
+     {"lights.csv: the change at t_s=5 (row 2) is after the tracker's last frame"}},
 };
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `globalswarm validate --port DEV --tracker SOURCE SCENARIO --out RECORDING [--duration S]`:
 // the closed loop on the rig (hardware/validate.h), or on `globalswarm virtual-rig`.
+// With --program "E:10 N:5 ..." [--repeat K] an open-loop light program replaces the controller.
 //
 // Exit codes: 0 at the end of the duration or of the tracker's stream; 3 when the tracker went
 // silent for --tracker-timeout; 128 + N on signal N (Ctrl-C: 130); 2 for usage errors, a port or

@@ -12,6 +12,8 @@
 // starts when the first tracker reader connects (or after --wait s) and steps at the wall-clock
 // rate times --speed (0 = as fast as it can). At the end it closes the tracker stream, waits
 // (at most --linger s) for the host to switch the lights off and go quiet, and prints `done t_s=.. door_theta_rad=..`.
+// With --lockstep it advances one camera frame only once the host answered the last one
+// (hardware/lockstep.h): deterministic, unpaced; exit 3 when no answer came for --lockstep-timeout.
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
