@@ -209,6 +209,8 @@ TEST(LightRig, AHostThatDiesLeavesTheLightsToTheFirmwareTimeout) {
   rig.abandon();  // no more keep-alives, no L 0
   const double t = wait_until([&] { return fw.mask() == 0; }, 20.0);
   ASSERT_GE(t, 0);
+  // The fake counts the timeout just after it switched off: on a loaded machine the count may lag.
+  wait_until([&] { return fw.timeouts() >= 1; }, 5.0);
   EXPECT_EQ(fw.timeouts(), 1);  // off by the firmware's timeout ...
   const auto lines = fw.received_lines();
   ASSERT_FALSE(lines.empty());
