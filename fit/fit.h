@@ -3,15 +3,18 @@
 // non-smooth in every parameter that acts through them, so the robots' own parameters come first
 // from free motion (a smooth problem), and the object's friction second, alone, with them fixed.
 //
-// Stage 1 (robots, smooth): free-motion segments, i.e. windows around each light change in which
-// a robot stays away from the walls, the other robots and the object. Within a segment the model
-// is the simulator's discrete response (core/kilobot.h; Box2D steps of dt, semi-implicit Euler),
-// in closed form between the recorded times with each interval's heading toward the lit lights
-// taken at its start: over a time L with heading h, v / s relaxes to h by exp(-L / tau) and the
-// transient's amplitude is dt / (exp(dt / tau) - 1) (about tau - dt / 2). The segment's unknown
-// start position is projected out (residuals are centred per segment), leaving speed s and
-// response time tau for Ceres (autodiff, Huber loss, bounds).
-// Covariance: DENSE_SVD, scaled by 2 final_cost / (N - P) with P counting the projected offsets.
+// Stage 1 (robots, smooth): free-motion segments, i.e. stretches (at most window_s long) in which
+// a robot stays away from the walls, the other robots and the object, whatever the lights do in
+// them: a closed loop's lights switch every second or so. Within a segment the model is the
+// simulator's discrete response (core/kilobot.h; Box2D steps of dt, semi-implicit Euler), in
+// closed form between the knots (the recorded times and every light change) with each interval's
+// heading toward the lit lights taken at its start: over a time L with heading h, v / s relaxes to
+// h by exp(-L / tau) and the transient's amplitude is dt / (exp(dt / tau) - 1) (about tau - dt / 2).
+// The segment's unknown start position and start velocity are projected out (the dynamics are
+// linear in the velocity), leaving speed s and response time tau for Ceres (autodiff, Huber loss,
+// bounds). sd: the larger of the DENSE_SVD covariance scaled by 2 final_cost / (N - P) (P counts
+// the projected offsets) and a cluster-robust (sandwich) covariance with the segments as clusters
+// (the heading noise makes a segment's residuals a correlated random walk).
 //
 // Stage 2 (object, non-smooth): pushing segments are replayed in the Box2D simulator from the
 // recorded robot and object states with the recorded lights, robot parameters fixed; the
@@ -32,9 +35,19 @@ namespace gs::fit {
 
 struct FitOptions {
   // stage 1: segment selection
-  double window_s = 4.0;            ///< after each light change
-  double pre_s = 1.0;               ///< steady motion before the change included in the segment
-  double min_prev_phase_s = 2.5;    ///< the previous light phase must last this long (steady state)
+  // light-change segments (used when the recording has enough of them)
+  double window_s = 4.0;          ///< after each light change
+  double pre_s = 1.0;             ///< steady motion before the change included in the segment
+  double min_prev_phase_s = 2.5;  ///< the previous light phase must last this long (steady state)
+  // free stretches through any light history (otherwise)
+  double free_window_s = 10.0;  ///< a free stretch is cut into segments of at most this long, s
+  double min_free_s = 1.5;      ///< shorter free stretches are left out, s
+  double max_gap_s = 0.5;       ///< a robot undetected for longer ends its free stretch, s
+  /// Least gap to the walls and between robots' rims in a free stretch, m: checked at every
+  /// sample, and at 1 cm/s two robots 1 cm apart cannot touch between two frames (the closed
+  /// loop gathers the swarm, so 3 cm leaves few free stretches).
+  double free_clearance_m = 0.01;
+  // both
   double wall_clearance_m = 0.03;   ///< beyond the robot's radius
   double robot_clearance_m = 0.03;  ///< between robots' rims
   double object_clearance_m = 0.05;
@@ -45,6 +58,9 @@ struct FitOptions {
   /// The simulator step the calibration is for, s (0 = the base scenario's physics.dt_s): stage 1
   /// models the simulator's discrete response (see SegmentCost in robot_stage.cpp), not the continuous one.
   double sim_dt_s = 0;
+  /// Time from a change's row in lights.csv to the robots feeling it, s (0 = none): a rig's relay
+  /// and host latency; the virtual rig lights a mask one physics step (1/60 s) after its frame.
+  double light_delay_s = 0;
   double huber_k = 3.0;      ///< Huber threshold, in residual sds (stage 1 and stage 2)
   double max_rel_sd = 0.25;  ///< larger relative sd: "not identifiable"
   // stage 2
@@ -71,6 +87,9 @@ struct Replay {
   std::vector<std::vector<double>> sim_x_m, sim_y_m;  ///< [robot][frame]
   std::vector<double> rms_m;                          ///< [frame] RMS of sim - rec over robots
   std::string error;                                  ///< why it stopped early, if it did
+  /// The object's recorded (interpolated) and simulated pose per frame, when one was replayed.
+  bool has_object = false;
+  std::vector<double> rec_obj_x_m, rec_obj_y_m, rec_obj_theta_rad, sim_obj_x_m, sim_obj_y_m, sim_obj_theta_rad;
 };
 
 /// One stage-1 segment, for reports.
@@ -99,6 +118,32 @@ struct FitResult {
 /// contact coefficients and the object's kind (the built-in "kilobot" scenario by default).
 /// Throws gs::Error when stage 1 has too few free-motion samples.
 FitResult fit_recording(const Recording& rec, const Scenario& base, const FitOptions& opt = {});
+
+/// Replays a recording with a calibration: the simulator set up as the recording's rig with the
+/// calibrated values and no heading noise, from the recorded positions (and object pose) at the
+/// first frame at or after t_start_s, under the recorded lights, for replay_s seconds. The object
+/// is replayed when the recording has one and `base`'s object is a free rectangle.
+Replay replay_recording(const Recording& rec, const Scenario& base, const Calibration& cal, double t_start_s,
+                        double replay_s);
+
+/// A predictive check (`globalswarm fit-check`): a replay compared with the recording over time.
+struct PredictionCheck {
+  Replay replay;
+  std::vector<double> t_s;             ///< from the replay's first frame
+  std::vector<double> mean_error_m;    ///< |simulated - recorded swarm mean| (robots detected in the frame)
+  std::vector<double> spread_error_m;  ///< simulated - recorded spread (RMS distance to the mean)
+  std::vector<double> object_error_m;  ///< |simulated - recorded object position| (with an object)
+  std::vector<double> object_angle_error_rad;
+  /// Largest mean error within each horizon of `horizons_s`, m.
+  std::vector<double> horizons_s, max_mean_error_m;
+};
+
+/// Replays `rec` with `cal` from its first frame for its whole length and measures the prediction
+/// errors; throws gs::Error for a recording the replay cannot use (no robots, no lights).
+PredictionCheck check_prediction(const Recording& rec, const Scenario& base, const Calibration& cal);
+
+/// Writes check.csv (t_s and the errors) and index.html (their plots) into dir.
+void write_check_report(const std::string& dir, const PredictionCheck& c, const std::string& recording_name);
 
 /// Writes plots (SVG in an HTML page) and CSVs of recorded vs fitted motion and residuals.
 void write_report(const std::string& dir, const FitResult& r, const std::string& recording_name);

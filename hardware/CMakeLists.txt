@@ -14,7 +14,10 @@ add_library(gs_hardware STATIC
   tracker_fifo.cpp
   virtual_table.cpp
   camera_stream.cpp
-  validate.cpp)
+  lockstep.cpp
+  light_program.cpp
+  validate.cpp
+  validate_summary.cpp)
 target_include_directories(gs_hardware PUBLIC ${GS_SOURCE_DIR})
 target_link_libraries(gs_hardware PUBLIC gs_core gs_hardware_protocol Threads::Threads PRIVATE gs_render util)
 
@@ -25,7 +28,7 @@ target_link_libraries(gs_hardware_cli PRIVATE gs_hardware gs_core CLI11::CLI11)
 target_link_libraries(gs_hardware_cli INTERFACE gs_hardware)
 
 gs_add_test(hardware_test
-  SOURCES light_mask_test.cpp light_rig_test.cpp tracker_test.cpp tracker_server_test.cpp tracker_fifo_test.cpp
+  SOURCES light_mask_test.cpp light_program_test.cpp light_rig_test.cpp tracker_test.cpp tracker_server_test.cpp tracker_fifo_test.cpp
           signal_guard_test.cpp
           virtual_table_test.cpp
   LIBS gs_hardware)
@@ -66,6 +69,13 @@ endif()
 # `globalswarm validate` and `globalswarm virtual-rig` as processes (the closed loop end to end).
 gs_add_test(hardware_validate_test
   SOURCES cli/validate_command_test.cpp cli/test_process.cpp
+  LIBS gs_hardware
+  DEFINITIONS GS_BINARY="$<TARGET_FILE:globalswarm>"
+  DEPENDS globalswarm)
+
+# The lock-step closed loop and light programs as processes, and `globalswarm fit` on their recordings.
+gs_add_test(hardware_lockstep_test
+  SOURCES cli/lockstep_test.cpp cli/test_process.cpp
   LIBS gs_hardware
   DEFINITIONS GS_BINARY="$<TARGET_FILE:globalswarm>"
   DEPENDS globalswarm)

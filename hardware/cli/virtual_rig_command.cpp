@@ -14,6 +14,8 @@
 // starts when the first tracker reader connects (or after --wait s) and steps at the wall-clock
 // rate times --speed (0 = as fast as it can). At the end it closes the tracker stream, waits
 // (at most --linger s) for the host to switch the lights off and go quiet, and prints `done t_s=.. door_theta_rad=..`.
+// With --lockstep it advances one camera frame only once the host answered the last one
+// (hardware/lockstep.h): deterministic, unpaced; exit 3 when no answer came for --lockstep-timeout.
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
@@ -30,6 +32,7 @@
 #include "core/scenario.h"
 #include "hardware/camera_stream.h"
 #include "hardware/fake_firmware.h"
+#include "hardware/lockstep.h"
 #include "hardware/signal_guard.h"
 #include "hardware/tracker_fifo.h"
 #include "hardware/tracker_server.h"
@@ -50,6 +53,8 @@ struct Args {
   std::string link;
   long seed = -1;
   std::string camera_url, camera_rig, camera_size = "1280x720";  // the filmed table (hardware/camera_stream.h)
+  bool lockstep = false;
+  double lockstep_timeout_s = 10.0;
 };
 
 using Clock = std::chrono::steady_clock;
@@ -109,9 +114,28 @@ void run(const Args& a) {
   const long frame_every = std::max(1L, std::lround(1.0 / (a.camera_hz * dt)));
   const auto t0 = Clock::now();
   long lit_steps = 0;
-  server.publish(table.frame());
-  for (long k = 1; k <= steps && !guard.stop_requested(); ++k) {
-    if (a.speed > 0) {
+  gs::hardware::LockstepGate gate(firmware, a.lockstep_timeout_s);
+  bool timed_out = false;
+  if (a.lockstep && gate.wait_for_host(guard) == gs::hardware::LockstepGate::Wait::kTimeout) {
+    fmt::print(stderr, "globalswarm: {}\n", gate.timeout_message(0));
+    timed_out = true;
+  }
+  if (!timed_out) server.publish(table.frame());
+  gate.published();
+  for (long k = 1; k <= steps && !guard.stop_requested() && !timed_out; ++k) {
+    if (a.lockstep && (k - 1) % frame_every == 0) {  // a frame was published: its answer first
+      const auto w = gate.wait_for_answer(guard);
+      if (w == gs::hardware::LockstepGate::Wait::kStopped) break;
+      if (w == gs::hardware::LockstepGate::Wait::kHostLeft) {  // its run ended first (--duration, --program)
+        fmt::print(stderr, "virtual-rig: lock-step: the host closed the serial port at t_s={:.3f}\n", table.time_s());
+        break;
+      }
+      if (w == gs::hardware::LockstepGate::Wait::kTimeout) {
+        fmt::print(stderr, "globalswarm: {}\n", gate.timeout_message(table.time_s()));
+        timed_out = true;
+        break;
+      }
+    } else if (a.speed > 0 && !a.lockstep) {
       const auto due =
           t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(double(k) * dt / a.speed));
       const auto now = Clock::now();
@@ -123,6 +147,7 @@ void run(const Args& a) {
     if (k % frame_every == 0) {
       server.publish(table.frame());
       if (camera) camera->submit(table);
+      gate.published();
     }
   }
   const long camera_frames = camera ? camera->finish() : 0;
@@ -151,6 +176,7 @@ void run(const Args& a) {
              camera ? fmt::format(" camera_frames={}", camera_frames) : std::string());
   std::fflush(stdout);
   if (guard.stop_requested()) gs::cli::set_exit_code(128 + guard.signal_number());
+  else if (timed_out) gs::cli::set_exit_code(3);
 }
 
 void setup(CLI::App& app) {
@@ -177,6 +203,10 @@ void setup(CLI::App& app) {
                   "The camera's rig.toml ([camera]): read if it exists, else the default camera is written there");
   cmd->add_option("--camera-size", args->camera_size, "The camera's image size WxH (default 1280x720)");
   cmd->add_option("--set", args->sets, "Override a scenario field: KEY=VALUE (repeatable)");
+  cmd->add_flag("--lockstep", args->lockstep,
+                "Advance one camera frame only once the host answered the last one (deterministic; ignores --speed)");
+  cmd->add_option("--lockstep-timeout", args->lockstep_timeout_s,
+                  "With --lockstep: seconds to wait for the host's answer before stopping with exit 3 (default 10)");
   cmd->callback([args] { run(*args); });
 }
 
