@@ -45,8 +45,12 @@ target_link_libraries(gs_reports PUBLIC gs_plot gs_core gs_sweep)
 
 # The report (`globalswarm report`): all figures, the claims table, contact sheets, videos and
 # index.html.
+# Boost.Math (header-only, Debian libboost-dev): the t and normal quantiles of claim_stats.cpp.
+find_package(Boost 1.74 REQUIRED)
+
 add_library(gs_report STATIC
   claims.cpp
+  claim_stats.cpp
   original_comparison.cpp
   run_readback.cpp
   report.cpp
@@ -55,7 +59,7 @@ add_library(gs_report STATIC
   report_html.cpp
   sheet_figure.cpp
 )
-target_link_libraries(gs_report PUBLIC gs_reports gs_render PRIVATE PkgConfig::GS_CAIRO)
+target_link_libraries(gs_report PUBLIC gs_reports gs_render PRIVATE PkgConfig::GS_CAIRO Boost::headers)
 
 # The `figure`, `figures` and `report` commands of the globalswarm binary.
 # sweep_plots.cpp: the plots of `globalswarm sweep` (a core/sweep ResultWriter).
@@ -67,6 +71,12 @@ target_link_libraries(gs_reports_cli PUBLIC gs_reports gs_report PRIVATE CLI11::
 gs_add_test(reports_test
   SOURCES figure_def_test.cpp figure_build_test.cpp figure_run_test.cpp run_table_test.cpp discrepancies_test.cpp
   LIBS gs_reports gs_image)
+
+# The claims' statistics (intervals, verdict rules, the bootstrap of an optimum) against values
+# worked out by hand.
+gs_add_test(reports_claim_stats_test
+  SOURCES claim_stats_test.cpp
+  LIBS gs_report)
 
 # The reference values of the claims (and the claim runs they give: gs_report).
 gs_add_test(reports_reference_values_test
