@@ -50,6 +50,7 @@ find_package(Boost 1.74 REQUIRED)
 
 add_library(gs_report STATIC
   claims.cpp
+  claim_figures.cpp
   claim_stats.cpp
   original_comparison.cpp
   run_readback.cpp

@@ -158,7 +158,9 @@ ArgmaxBootstrap bootstrap_argmax(const std::vector<double>& x, const std::vector
 }
 
 nlohmann::json to_json(const Interval& i, const char* key) {
-  return {{key, i.value}, {"lo", i.lo}, {"hi", i.hi}, {"n", i.n}, {"sd", i.sd}};
+  // Not a number (too few samples) is written as null, as it reads back.
+  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  return {{key, num(i.value)}, {"lo", num(i.lo)}, {"hi", num(i.hi)}, {"n", i.n}, {"sd", num(i.sd)}};
 }
 
 nlohmann::json to_json(const Interval& i, const std::vector<double>& samples) {

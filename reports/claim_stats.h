@@ -68,7 +68,8 @@ struct ArgmaxBootstrap {
 ArgmaxBootstrap bootstrap_argmax(const std::vector<double>& x, const std::vector<std::vector<double>>& groups,
                                  std::size_t resamples, std::uint64_t seed, double level = 0.95);
 
-/// {"mean" (or "value"), "lo", "hi", "n", "sd", "samples"?}: `key` names the estimate.
+/// {"mean" (or "value"), "lo", "hi", "n", "sd", "samples"?}: `key` names the estimate; a NaN is
+/// written as null.
 nlohmann::json to_json(const Interval& i, const char* key = "mean");
 nlohmann::json to_json(const Interval& i, const std::vector<double>& samples);
 

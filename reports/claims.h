@@ -29,7 +29,13 @@ namespace gs::reports {
 
 struct ClaimOptions {
   bool quick = false;  ///< fewer seeds and shorter runs (the verdicts may then differ)
+  /// Noisy runs per claim (per pushing point, controller, ...); 0: the reference values'
+  /// statistics.seeds, or statistics.quick_seeds with quick. At least 2 (an interval needs two).
+  int seeds = 0;
 };
+
+/// The seed count `o` gives (its seeds, or the default of its mode). Throws gs::Error below 2.
+int claim_seed_count(const ClaimOptions& o);
 
 /// One run the claims need: written to RUNS_DIR/name/.
 struct ClaimRun {
@@ -47,9 +53,12 @@ std::vector<ClaimRun> claim_runs(const ClaimOptions& options);
 /// The claims and the reference comparisons, computed from the run folders under runs_dir
 /// (trajectory.csv and summary.json of each ClaimRun). Throws gs::Error naming the file when a
 /// run is missing or malformed. Layout:
-///   {"quick": bool,
-///    "claims": [{"id", "section", "claim", "measured", "values": {...}, "seeds": [...],
-///                "runs": [...], "verdict": "agree" | "disagree"}],
+///   {"quick": bool, "seeds": N, "statistics": {"level", "method", ...},
+///    "claims": [{"id", "section", "claim", "rule", "measured", "values": {...}, "seeds": [...],
+///                "runs": [...], "verdict": "agree" | "disagree" | "inconclusive"}],
+///    "door": {"points": [{"c", "label", "rate_deg_per_s": interval, "engaged": interval}],
+///             "sweep": {"c": [...], "mean", "lo", "hi": [...], "optimum_c", "optimum_lo",
+///                       "optimum_hi", "optimum_share": [...], ...}},
 ///    "reference": [{"id", "quantity", "original", "original_min", "original_max", "band",
 ///                   "source", "measured", "run", "verdict": "within" | "outside"}]}
 nlohmann::json compute_claims(const std::string& runs_dir, const ClaimOptions& options);

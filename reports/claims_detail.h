@@ -20,10 +20,13 @@ std::string label_key(const std::string& label);
 std::string tilt_key(int tilt_deg);
 
 /// The claim runs' folder names, under RUNS_DIR.
-std::string door_noise_run(const PushingPoint& c, int seed);  ///< "door_noise_c0.625_s1"
-std::string door_run(const PushingPoint& c);                  ///< "door_c0.625"
-std::string translation_run(int tilt_deg);                    ///< "translation_p30", "_z0", "_n15"
-std::string rig_door_run(const PushingPoint& c, int seed);    ///< "rig_door_c1_s2"
+std::string door_noise_run(double c, int seed);             ///< "door_noise_c0.625_s1"
+std::string door_run(const PushingPoint& c);                ///< "door_c0.625"
+std::string translation_run(int tilt_deg);                  ///< "translation_p30", "_z0", "_n15"
+std::string rig_door_run(const PushingPoint& c, int seed);  ///< "rig_door_c1_s2"
+/// "translation_noise_p30_s7", "line_noise_s3", "pose_noise_s3", "pose_naive_noise_s3".
+std::string translation_noise_run(int tilt_deg, int seed);
+std::string task_noise_run(const char* task, int seed);
 
 /// The rows of the comparison table (claims.h), appended to `rows`, one function per group of
 /// ReferenceValues::original: the translation's x (one row per start angle), the orientation's

@@ -4,6 +4,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <optional>
 #include <set>
 #include <toml++/toml.h>
 
@@ -70,12 +71,42 @@ void check_band(const TomlReader& r, const toml::table& t, const std::string& p,
     r.fail(t.get(value_key), p + value_key, fmt::format("{} is outside its band [{}, {}]", value, lo, hi));
 }
 
+/// key = [c, ...]: non-empty, each in (0, 1], strictly increasing.
+std::vector<double> c_list(const TomlReader& r, const toml::table& t, const char* key, const std::string& p) {
+  const toml::node* n = t.get(key);
+  const toml::array* a = n ? n->as_array() : nullptr;
+  if (!a || a->empty()) r.fail(n ? n : &t, p + key, "must be a non-empty array of numbers in (0, 1]");
+  std::vector<double> out;
+  for (const toml::node& e : *a) {
+    const std::optional<double> c = e.value<double>();
+    if (!c || !(*c > 0 && *c <= 1)) r.fail(&e, p + key, "must be numbers in (0, 1] (fractions of the door length)");
+    if (!out.empty() && *c <= out.back()) r.fail(&e, p + key, "must be strictly increasing");
+    out.push_back(*c);
+  }
+  return out;
+}
+
+void parse_statistics(const TomlReader& r, const toml::table& doc, ReferenceValues& v) {
+  const toml::table& t = r.table(doc, "statistics", "");
+  const std::string p = "statistics.";
+  r.known(t, {"seeds", "quick_seeds", "level", "bootstrap_resamples", "bootstrap_seed", "min_reached_fraction"}, p);
+  auto& s = v.statistics;
+  s.seeds = static_cast<int>(r.integer_in(t, "seeds", p, 2, 100000));
+  s.quick_seeds = static_cast<int>(r.integer_in(t, "quick_seeds", p, 2, 100000));
+  s.level = r.num_in(t, "level", p, 0.5, 0.999);
+  s.bootstrap_resamples = static_cast<long>(r.integer_in(t, "bootstrap_resamples", p, 100, 10000000));
+  s.bootstrap_seed = static_cast<unsigned long long>(r.integer_in(t, "bootstrap_seed", p, 0, 1LL << 62));
+  s.min_reached_fraction = r.num_in(t, "min_reached_fraction", p, 0, 1);
+}
+
 void parse_runs(const TomlReader& r, const toml::table& doc, ReferenceValues& v) {
   {
     const toml::table& t = r.table(doc, "door", "");
     const std::string p = "door.";
-    r.known(t, {"pushing_points", "brownian_force_N", "rate_from_s", "rate_to_s"}, p);
+    r.known(t, {"pushing_points", "sweep_c", "quick_sweep_c", "brownian_force_N", "rate_from_s", "rate_to_s"}, p);
     v.door.pushing_points = pushing_points(r, t, p);
+    v.door.sweep_c = c_list(r, t, "sweep_c", p);
+    v.door.quick_sweep_c = c_list(r, t, "quick_sweep_c", p);
     v.door.brownian_force_N = r.num_in(t, "brownian_force_N", p, 0, kMaxForce_N);
     v.door.rate_from_s = r.num_in(t, "rate_from_s", p, 0, kMaxTime_s);
     v.door.rate_to_s = r.num_in(t, "rate_to_s", p, 0, kMaxTime_s);
@@ -85,7 +116,8 @@ void parse_runs(const TomlReader& r, const toml::table& doc, ReferenceValues& v)
   {
     const toml::table& t = r.table(doc, "translation", "");
     const std::string p = "translation.";
-    r.known(t, {"start_tilts_deg"}, p);
+    r.known(t, {"start_tilts_deg", "duration_s"}, p);
+    v.translation.duration_s = r.num_in(t, "duration_s", p, 1, kMaxTime_s);
     const toml::node* n = t.get("start_tilts_deg");
     const toml::array* a = n ? n->as_array() : nullptr;
     if (!a || a->empty()) r.fail(n ? n : &t, p + "start_tilts_deg", "must be a non-empty array of integers (degrees)");
@@ -99,30 +131,58 @@ void parse_runs(const TomlReader& r, const toml::table& doc, ReferenceValues& v)
     }
   }
   {
+    const toml::table& t = r.table(doc, "tasks", "");
+    const std::string p = "tasks.";
+    r.known(
+        t,
+        {"brownian_force_N", "line_s", "quick_line_s", "pose_s", "quick_pose_s", "pose_naive_s", "quick_pose_naive_s"},
+        p);
+    auto& k = v.tasks;
+    k.brownian_force_N = r.num_in(t, "brownian_force_N", p, 0, kMaxForce_N);
+    k.line_s = r.num_in(t, "line_s", p, 1, kMaxTime_s);
+    k.quick_line_s = r.num_in(t, "quick_line_s", p, 1, kMaxTime_s);
+    k.pose_s = r.num_in(t, "pose_s", p, 1, kMaxTime_s);
+    k.quick_pose_s = r.num_in(t, "quick_pose_s", p, 1, kMaxTime_s);
+    k.pose_naive_s = r.num_in(t, "pose_naive_s", p, 1, kMaxTime_s);
+    k.quick_pose_naive_s = r.num_in(t, "quick_pose_naive_s", p, 1, kMaxTime_s);
+  }
+  {
     const toml::table& t = r.table(doc, "rig_door", "");
     const std::string p = "rig_door.";
-    r.known(t, {"pushing_points", "duration_s"}, p);
+    r.known(t, {"pushing_points", "duration_s", "quick_duration_s"}, p);
     v.rig_door.pushing_points = pushing_points(r, t, p);
     v.rig_door.duration_s = r.num_in(t, "duration_s", p, 0, kMaxTime_s);
     if (v.rig_door.duration_s == 0) r.fail(t.get("duration_s"), p + "duration_s", "must be positive");
+    v.rig_door.quick_duration_s = r.num_in(t, "quick_duration_s", p, 1, kMaxTime_s);
   }
+}
+
+/// claim.ID: which door pushing point is fastest, among which others.
+void parse_fastest(const TomlReader& r, const toml::table& claims, const char* id,
+                   const std::vector<PushingPoint>& door, ReferenceValues::FastestTurning& out) {
+  const std::string p = fmt::format("claim.{}.", id);
+  const toml::table& t = r.table(claims, id, "claim.");
+  r.known(t, {"section", "claim", "fastest_c", "among_c"}, p);
+  out.text = claim_text(r, t, p);
+  out.fastest_c = point_c(r, t, "fastest_c", p, door, "door.pushing_points");
+  out.among_c = c_list(r, t, "among_c", p);
+  for (double c : out.among_c)
+    if (!find_pushing_point(door, c))
+      r.fail(t.get("among_c"), p + "among_c", fmt::format("C = {} is not one of door.pushing_points", c));
+  if (std::find(out.among_c.begin(), out.among_c.end(), out.fastest_c) == out.among_c.end() || out.among_c.size() < 2)
+    r.fail(t.get("among_c"), p + "among_c", "must hold fastest_c and at least one other point");
 }
 
 void parse_claims(const TomlReader& r, const toml::table& doc, ReferenceValues& v) {
   const toml::table& claims = r.table(doc, "claim", "");
   r.known(claims,
-          {"fastest_turning", "end_loses_robots", "dtheta_converges", "line_reached", "pose_reached",
-           "perpendicular_splits_less", "rig_half_turns_door"},
+          {"fastest_turning", "original_fastest", "end_loses_robots", "dtheta_converges", "line_reached",
+           "pose_reached", "perpendicular_splits_less", "rig_half_turns_door"},
           "claim.");
   const auto& door = v.door.pushing_points;
   const auto& rig = v.rig_door.pushing_points;
-  {
-    const std::string p = "claim.fastest_turning.";
-    const toml::table& t = r.table(claims, "fastest_turning", "claim.");
-    r.known(t, {"section", "claim", "fastest_c"}, p);
-    v.fastest_turning.text = claim_text(r, t, p);
-    v.fastest_turning.fastest_c = point_c(r, t, "fastest_c", p, door, "door.pushing_points");
-  }
+  parse_fastest(r, claims, "fastest_turning", door, v.fastest_turning);
+  parse_fastest(r, claims, "original_fastest", door, v.original_fastest);
   {
     const std::string p = "claim.end_loses_robots.";
     const toml::table& t = r.table(claims, "end_loses_robots", "claim.");
@@ -250,8 +310,9 @@ void parse_line_x(const TomlReader& r, const toml::table& original, ReferenceVal
 ReferenceValues parse_reference_values(const std::string& text, const std::string& source) {
   const TomlReader r(source);
   const toml::table doc = parse_toml_text(text, source, 1);
-  r.known(doc, {"door", "translation", "rig_door", "claim", "original"}, "");
+  r.known(doc, {"statistics", "door", "translation", "tasks", "rig_door", "claim", "original"}, "");
   ReferenceValues v;
+  parse_statistics(r, doc, v);
   parse_runs(r, doc, v);
   parse_claims(r, doc, v);
   const toml::table& original = r.table(doc, "original", "");

@@ -53,25 +53,46 @@ struct LineX {
 };
 
 struct ReferenceValues {
+  // ---- how the claims are measured and judged ----
+  struct Statistics {
+    int seeds = 30;       ///< noisy runs per claim (per pushing point, per controller), `report --seeds`
+    int quick_seeds = 5;  ///< the same with --quick
+    double level = 0.95;  ///< of every interval
+    long bootstrap_resamples = 2000;
+    unsigned long long bootstrap_seed = 1;
+    double min_reached_fraction = 0.75;  ///< a "reached" claim agrees when its interval lies above
+  } statistics;
+
   // ---- the claim runs ----
   struct Door {
-    std::vector<PushingPoint> pushing_points;  ///< the paper's four, Fig. 2
-    double brownian_force_N = 0;               ///< noise of the runs the door claims are measured on
-    double rate_from_s = 0, rate_to_s = 0;     ///< the turning rate's window
+    std::vector<PushingPoint> pushing_points;    ///< the paper's four, Fig. 2, and the original's 7L/12
+    std::vector<double> sweep_c, quick_sweep_c;  ///< the C sweep of the band (full, --quick)
+    double brownian_force_N = 0;                 ///< noise of the runs the door claims are measured on
+    double rate_from_s = 0, rate_to_s = 0;       ///< the turning rate's window
   } door;
   struct Translation {
     std::vector<int> start_tilts_deg;  ///< Fig. 4's start angles
+    double duration_s = 0;             ///< of each run
   } translation;
+  /// The noisy runs of the free-object tasks (translation, line, pose, Alg. 1).
+  struct Tasks {
+    double brownian_force_N = 0;
+    double line_s = 0, quick_line_s = 0;              ///< line-following run length
+    double pose_s = 0, quick_pose_s = 0;              ///< pose control (Alg. 2) run length
+    double pose_naive_s = 0, quick_pose_naive_s = 0;  ///< Alg. 1 run length
+  } tasks;
   struct RigDoor {
     std::vector<PushingPoint> pushing_points;  ///< the trials of §V
     double duration_s = 0;                     ///< length of each trial
+    double quick_duration_s = 0;               ///< the same with --quick
   } rig_door;
 
   // ---- the claims ----
   struct FastestTurning {
     ClaimText text;
-    double fastest_c = 0;  ///< a door pushing point
-  } fastest_turning;
+    double fastest_c = 0;         ///< a door pushing point
+    std::vector<double> among_c;  ///< the door pushing points it is compared with (fastest_c among them)
+  } fastest_turning, original_fastest;
   struct EndLosesRobots {
     ClaimText text;
     double end_c = 0, compare_c = 0;  ///< fewer robots push at end_c than at compare_c

@@ -45,11 +45,22 @@ std::string error_of(const std::string& text) {
 
 TEST(ReferenceValues, TheEmbeddedFileHoldsThePapersAndTheOriginalsNumbers) {
   const ReferenceValues& v = reference_values();
-  // The paper's four pushing points of Fig. 2, and its fastest one.
-  ASSERT_EQ(v.door.pushing_points.size(), 4u);
-  EXPECT_EQ(v.door.pushing_points[1].c, 0.625);
-  EXPECT_EQ(v.door.pushing_points[1].label, "5L/8");
+  // The paper's four pushing points of Fig. 2 and the original's 7L/12, and the fastest ones.
+  ASSERT_EQ(v.door.pushing_points.size(), 5u);
+  EXPECT_EQ(v.door.pushing_points[1].label, "7L/12");
+  EXPECT_EQ(v.door.pushing_points[2].c, 0.625);
+  EXPECT_EQ(v.door.pushing_points[2].label, "5L/8");
   EXPECT_EQ(v.fastest_turning.fastest_c, 0.625);
+  EXPECT_EQ(v.fastest_turning.among_c, (std::vector<double>{0.5, 0.625, 0.75, 1.0}));
+  EXPECT_EQ(v.original_fastest.fastest_c, 0.5);
+  EXPECT_EQ(v.original_fastest.among_c.size(), 5u);
+  // The statistics: 30 seeds (5 quick), 95 % intervals, a seeded bootstrap.
+  EXPECT_EQ(v.statistics.seeds, 30);
+  EXPECT_EQ(v.statistics.quick_seeds, 5);
+  EXPECT_EQ(v.statistics.level, 0.95);
+  EXPECT_EQ(v.statistics.bootstrap_seed, 2016u);
+  EXPECT_EQ(v.door.sweep_c.front(), 0.3);
+  EXPECT_EQ(v.door.sweep_c.back(), 1.0);
   EXPECT_EQ(v.door.rate_from_s, 1.5);
   EXPECT_EQ(v.door.rate_to_s, 7.0);
   EXPECT_EQ(v.door.brownian_force_N, 20.0);
@@ -60,8 +71,8 @@ TEST(ReferenceValues, TheEmbeddedFileHoldsThePapersAndTheOriginalsNumbers) {
   EXPECT_EQ(v.rig_half_turns_door.further_c, 0.5);
   EXPECT_EQ(v.rig_half_turns_door.than_c, 1.0);
   EXPECT_EQ(v.dtheta_converges.final_abs_dtheta_deg, 4.0);
-  // The original's door angles: 4 pushing points at 5 s and 10 s; C = L/2 at 5 s is 41.9° [39.4, 55.9].
-  ASSERT_EQ(v.door_angle.values.size(), 8u);
+  // The original's door angles: 5 pushing points at 5 s and 10 s; C = L/2 at 5 s is 41.9° [39.4, 55.9].
+  ASSERT_EQ(v.door_angle.values.size(), 10u);
   EXPECT_EQ(v.door_angle.values[0].c, 0.5);
   EXPECT_EQ(v.door_angle.values[0].t_s, 5.0);
   EXPECT_EQ(v.door_angle.values[0].median_deg, 41.9);
@@ -111,9 +122,9 @@ TEST(ReferenceValues, BadEditsNameTheFileLineAndKey) {
       {"brownian_force_N = 20.0", "brownian_force_N = \"20\"", "brownian_force_N = \"20\"", "door.brownian_force_N",
        "must be a number"},
       {"rate_from_s = 1.5", "rate_from_s = 8.0", "rate_to_s = 7.0", "door.rate_to_s", "greater than rate_from_s"},
-      {"{ c = 1.0, label = \"L\" },\n]", "{ c = 1.5, label = \"L\" },\n]", "c = 1.5", "door.pushing_points[4].c",
+      {"{ c = 1.0, label = \"L\" },\n]", "{ c = 1.5, label = \"L\" },\n]", "c = 1.5", "door.pushing_points[5].c",
        "is not in [0, 1]"},
-      {"{ c = 1.0, label = \"L\" },\n]", "{ c = 0.9, label = \"L/2\" },\n]", "c = 0.9", "door.pushing_points[4].label",
+      {"{ c = 1.0, label = \"L\" },\n]", "{ c = 0.9, label = \"L/2\" },\n]", "c = 0.9", "door.pushing_points[5].label",
        "'L/2' is given twice"},
       {"start_tilts_deg = [30, 15,", "start_tilts_deg = [30.0, 15,", "start_tilts_deg", "translation.start_tilts_deg",
        "must be integers"},
@@ -129,10 +140,17 @@ TEST(ReferenceValues, BadEditsNameTheFileLineAndKey) {
        "claim.perpendicular_splits_less.section", "is required"},
       {"median_deg = 41.9, min_deg = 39.4", "median_deg = 38.0, min_deg = 39.4", "median_deg = 38.0",
        "original.door_angle.values[1].median_deg", "outside its band [39.4, 55.9]"},
-      {"{ c = 1.0, t_s = 10.0,", "{ c = 0.8, t_s = 10.0,", "c = 0.8", "original.door_angle.values[8].c",
+      {"{ c = 1.0, t_s = 10.0,", "{ c = 0.8, t_s = 10.0,", "c = 0.8", "original.door_angle.values[10].c",
        "not one of door.pushing_points"},
       {"{ tilt_deg = 15, x_m = 29.49 }", "{ tilt_deg = 45, x_m = 29.49 }", "tilt_deg = 45",
        "original.translation_x.values[2].tilt_deg", "45° is not one of translation.start_tilts_deg"},
+      {"seeds = 30", "seeds = 1", "seeds = 1", "statistics.seeds", "is not in [2, 100000]"},
+      {"sweep_c = [0.3, 0.35,", "sweep_c = [0.35, 0.3,", "sweep_c = [0.35", "door.sweep_c", "strictly increasing"},
+      {"among_c = [0.5, 0.625, 0.75, 1.0]", "among_c = [0.5, 0.75, 1.0]", "among_c = [0.5, 0.75",
+       "claim.fastest_turning.among_c", "must hold fastest_c"},
+      {"among_c = [0.5, 0.625, 0.75, 1.0]", "among_c = [0.5, 0.625, 0.7]", "among_c = [0.5, 0.625, 0.7]",
+       "claim.fastest_turning.among_c", "C = 0.7 is not one of door.pushing_points"},
+      {"pose_s = 180.0", "pose_s = -1.0", "pose_s = -1.0", "tasks.pose_s", "is not in [1, "},
       {"{ tilt_deg = 15, x_m = 29.49 }", "{ tilt_deg = 15, x_m = 31.0 }", "x_m = 31.0",
        "original.translation_x.values[2].x_m", "outside its band [28.18, 30.31]"},
       {"min_step = 91", "min_step = 150", "min_step = 150", "original.orientation_first_target.min_step",
@@ -187,13 +205,53 @@ TEST(ReferenceValues, TheClaimRunsFollowTheFile) {
       EXPECT_EQ(r.scenario.noise.brownian_force_N, v.door.brownian_force_N);
     }
   }
-  for (const char* n : {"door_noise_c0.5_s1", "door_noise_c0.625_s2", "door_noise_c0.75_s1", "door_noise_c1_s2",
-                        "door_c0.5", "door_c0.625", "door_c0.75", "door_c1", "translation_p30", "translation_p15",
-                        "translation_z0", "translation_n15", "translation_n30", "rig_door_c1_s1", "rig_door_c0.5_s2",
-                        "orientation", "line", "pose-naive", "pose"})
+  for (const char* n : {"door_noise_c0.5_s1",
+                        "door_noise_c0.625_s2",
+                        "door_noise_c0.75_s1",
+                        "door_noise_c1_s5",
+                        "door_noise_c0.5833333333333334_s5",
+                        "door_noise_c0.3_s5",
+                        "door_c0.5",
+                        "door_c0.5833333333333334",
+                        "door_c0.625",
+                        "door_c0.75",
+                        "door_c1",
+                        "translation_p30",
+                        "translation_p15",
+                        "translation_z0",
+                        "translation_n15",
+                        "translation_n30",
+                        "translation_noise_p30_s1",
+                        "translation_noise_p30_s6",
+                        "translation_noise_n30_s10",
+                        "rig_door_c1_s1",
+                        "rig_door_c0.5_s5",
+                        "orientation",
+                        "line",
+                        "pose-naive",
+                        "pose",
+                        "line_noise_s5",
+                        "pose_noise_s5",
+                        "pose_naive_noise_s5"})
     EXPECT_TRUE(names.count(n)) << n;
+  // quick: 5 seeds per claim, none more
+  EXPECT_FALSE(names.count("door_noise_c1_s6"));
+  EXPECT_FALSE(names.count("pose_noise_s6"));
+  EXPECT_FALSE(names.count("door_noise_c0.35_s1")) << "0.35 is in the full sweep only";
   EXPECT_EQ(door_s, 10.0) << "the noise-free door runs last until the last door angle compared (10 s)";
-  EXPECT_EQ(rig_s, v.rig_door.duration_s) << "the rig trials keep their full length in quick mode";
+  EXPECT_EQ(rig_s, v.rig_door.quick_duration_s);
+  // The full report: 30 seeds per point of the whole sweep; --seeds sets the count.
+  ClaimOptions full, seven;
+  seven.seeds = 7;
+  std::set<std::string> all, some;
+  for (const ClaimRun& r : claim_runs(full)) all.insert(r.name);
+  for (const ClaimRun& r : claim_runs(seven)) some.insert(r.name);
+  EXPECT_TRUE(all.count("door_noise_c0.35_s30") && all.count("pose_noise_s30") && all.count("rig_door_c1_s30"));
+  EXPECT_FALSE(all.count("pose_noise_s31"));
+  EXPECT_TRUE(some.count("line_noise_s7") && !some.count("line_noise_s8"));
+  ClaimOptions one;
+  one.seeds = 1;
+  EXPECT_THROW(claim_runs(one), Error);
 }
 
 }  // namespace

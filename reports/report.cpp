@@ -11,6 +11,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "reports/claim_figures.h"
 #include "reports/claims.h"
 #include "reports/discrepancies.h"
 #include "reports/figure_run.h"
@@ -97,6 +98,7 @@ ReportResult write_report(const ReportOptions& o) {
   const std::vector<FigureSpec> specs = page_specs();
   ClaimOptions co;
   co.quick = o.quick;
+  co.seeds = o.seeds;
   const std::vector<ClaimRun> claim_list = claim_runs(co);
   const detail::ReportPlan plan = detail::plan_report(specs, claim_list, o.quick, runs_dir);
   for (const std::string& d : plan.run_dirs) fs::remove_all(d);
@@ -115,6 +117,12 @@ ReportResult write_report(const ReportOptions& o) {
   const nlohmann::json claims = compute_claims(runs_dir, co);
   write_file_atomic(root + "/claims.json", claims.dump(2) + "\n");
   result.files.push_back("claims.json");
+  {
+    plot::Figure band = door_band_figure(claims);
+    plot::validate(band);
+    for (std::string& f : write_figure_files(band, root + "/figures", "door_c_band"))
+      result.files.push_back(rel(f, root));
+  }
   clock.lap("claims");
 
   // Contact sheets and videos.

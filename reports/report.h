@@ -24,6 +24,8 @@ namespace gs::reports {
 struct ReportOptions {
   std::string out_dir;
   bool quick = false;  ///< fewer seeds, shorter runs and videos (CI: under a minute)
+  /// Noisy runs per claim; 0: 30, or 5 with quick (reports/reference_values.toml, [statistics]).
+  int seeds = 0;
   int jobs = 0;        ///< parallel simulations; 0 = all cores
   bool quiet = false;  ///< no progress line
 };

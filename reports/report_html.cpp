@@ -38,7 +38,7 @@ const char* kStyle =
     R"(body{font-family:"DejaVu Sans",sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}
 figure{margin:1.5em 0;border-top:1px solid #ccc;padding-top:1em}img{max-width:100%;height:auto}
 table{border-collapse:collapse;margin:1em 0;font-size:0.9em}td,th{border:1px solid #bbb;padding:0.3em 0.5em;vertical-align:top;text-align:left}
-th{background:#eee}.agree,.within{background:#d8f5d0}.disagree,.outside{background:#f8d4d0}
+th{background:#eee}.agree,.within{background:#d8f5d0}.disagree,.outside{background:#f8d4d0}.inconclusive{background:#f3ecc8}
 pre{background:#f6f6f6;padding:0.5em;overflow-x:auto;font-size:0.85em}.note{background:#fff4c0;padding:0.5em}
 video{max-width:100%})";
 
@@ -136,23 +136,66 @@ std::string figures_section(const ReportPage& p) {
   return h;
 }
 
-/// The claims table, then the comparison with the original simulations.
+/// The door at its pushing points and the C sweep as a band, with the optimum's interval.
+std::string door_section(const nlohmann::json& claims) {
+  const nlohmann::json& door = claims["door"];
+  const nlohmann::json& sw = door["sweep"];
+  const double level = claims["statistics"]["level"].get<double>();
+  std::string h = fmt::format(
+      "<h3 id=\"door\">The door: turning rate by pushing point</h3>\n<p>Turning rate of the door (least-squares slope "
+      "of its angle over {}–{} s, °/s) with Brownian noise {} N, {} seeds per C: mean and {:.0f} % t interval. The "
+      "paper's Fig. 2 ranks 5L/8 first; its curve labelled \"C = L/2\" was run by the original code at C ≈ 7L/12, "
+      "and the original code re-run in simulated time turns the door fastest at the true L/2.</p>\n<table><tr><th>C"
+      "</th><th>turning rate (°/s)</th><th>robots engaged</th><th>n</th></tr>\n",
+      door["rate_window_s"][0].get<double>(), door["rate_window_s"][1].get<double>(),
+      door["brownian_force_N"].get<double>(), sw["n"].get<int>(), 100 * level);
+  for (const auto& p : door["points"])
+    h += fmt::format(
+        "<tr><td>{} ({:.3f} L)</td><td>{:.2f} [{:.2f}, {:.2f}]</td><td>{:.1f} [{:.1f}, {:.1f}]</td><td>{}</td></tr>\n",
+        html_escape(p["label"].get<std::string>()), p["c"].get<double>(), p["rate_deg_per_s"]["mean"].get<double>(),
+        p["rate_deg_per_s"]["lo"].get<double>(), p["rate_deg_per_s"]["hi"].get<double>(),
+        p["engaged"]["mean"].get<double>(), p["engaged"]["lo"].get<double>(), p["engaged"]["hi"].get<double>(),
+        p["rate_deg_per_s"]["n"].get<int>());
+  h += fmt::format(
+      "</table>\n<figure id=\"door_c_band\"><img src=\"figures/door_c_band.png\" alt=\"the C "
+      "sweep\"><figcaption><b>The C "
+      "sweep.</b> Mean turning rate over {} seeds at each C (line) with its {:.0f} % t interval (band). Optimum (the "
+      "largest mean): C = {:.3f} L; {:.0f} % bootstrap interval of the optimum: [{:.3f} L, {:.3f} L] ({} resamples "
+      "of each C's seeds, seed {}). Files: <a href=\"figures/door_c_band.svg\">SVG</a>, <a "
+      "href=\"figures/door_c_band.pdf\">PDF</a>, <a href=\"figures/door_c_band.csv\">CSV</a>.</figcaption></figure>\n",
+      sw["n"].get<int>(), 100 * level, sw["optimum_c"].get<double>(), 100 * level, sw["optimum_lo"].get<double>(),
+      sw["optimum_hi"].get<double>(), sw["resamples"].get<long>(), sw["bootstrap_seed"].get<unsigned long long>());
+  return h;
+}
+
+/// The claims table (the method and each verdict rule before the numbers), the door's section,
+/// then the comparison with the original simulations.
 std::string claims_section(const nlohmann::json& claims) {
-  std::string h =
+  const nlohmann::json& stat = claims["statistics"];
+  std::string h = fmt::format(
       "<h2 id=\"claims\">Claims of the paper against the runs</h2>\n<p>Every cell below is computed from the runs "
       "under <a href=\"runs/\">runs/</a> (their trajectory.csv and summary.json); the same numbers are in <a "
-      "href=\"claims.json\">claims.json</a>.</p>\n";
-  h += "<table><tr><th>claim (paper)</th><th>section</th><th>measured</th><th>verdict</th></tr>\n";
+      "href=\"claims.json\">claims.json</a>. Each claim is measured over {} seeds with noise (Brownian force on "
+      "every robot for the force-driven tasks; heading noise and the random start layout on the kilobot rig).</p>\n"
+      "<p><b>Statistics.</b> {}</p>\n<p><b>Verdicts.</b> {} Each claim's rule is stated in its row, before the "
+      "numbers.</p>\n",
+      claims["seeds"].get<int>(), html_escape(stat["method"].get<std::string>()),
+      html_escape(stat["verdicts"].get<std::string>()));
+  h += "<table><tr><th>claim (paper)</th><th>section</th><th>verdict rule</th><th>measured</th><th>verdict</th></tr>\n";
   for (const auto& c : claims["claims"]) {
-    std::string runs_cell;
-    for (const auto& r : c["runs"])
-      runs_cell += fmt::format(" <a href=\"runs/{0}/summary.json\">{0}</a>", html_escape(r.get<std::string>()));
     const std::string v = c["verdict"].get<std::string>();
-    h += fmt::format("<tr><td>{}</td><td>{}</td><td>{}<br><small>runs:{}</small></td><td class=\"{}\">{}</td></tr>\n",
-                     html_escape(c["claim"].get<std::string>()), html_escape(c["section"].get<std::string>()),
-                     html_escape(c["measured"].get<std::string>()), runs_cell, v, v);
+    h += fmt::format(
+        "<tr id=\"claim-{}\"><td>{}</td><td>{}</td><td>{}</td><td>{}<br><small>{} runs, e.g. <a "
+        "href=\"runs/{}/summary.json\">{}</a></small></td><td class=\"{}\">{}</td></tr>\n",
+        html_escape(c["id"].get<std::string>()), html_escape(c["claim"].get<std::string>()),
+        html_escape(c["section"].get<std::string>()), html_escape(c["rule"].get<std::string>()),
+        html_escape(c["measured"].get<std::string>()), c["runs"].size(), html_escape(c["runs"][0].get<std::string>()),
+        html_escape(c["runs"][0].get<std::string>()), v, v);
   }
-  h += "</table>\n<h3>Against the original simulations, re-run in simulated time</h3>\n<table><tr><th>quantity</th>"
+  h += "</table>\n";
+  h += door_section(claims);
+  h += "<h3>Against the original simulations, re-run in simulated time</h3>\n<p>Single runs without noise, as "
+       "the originals were re-run.</p>\n<table><tr><th>quantity</th>"
        "<th>original</th><th>band [min, max]</th><th>measured</th><th>verdict</th><th>source</th></tr>\n";
   for (const auto& r : claims["reference"]) {
     const std::string v = r["verdict"].get<std::string>();
@@ -193,14 +236,17 @@ std::string run_row(const std::string& name, const Scenario& scenario, const std
 /// The run folders of the claims, sheets and videos, then every built-in scenario the page's runs
 /// start from, resolved.
 std::string parameters_section(const ReportPage& p) {
-  std::string h =
+  std::string h = fmt::format(
       "<h2 id=\"parameters\">Parameters and seeds</h2>\n<p>The runs of the claims, sheets and videos (each folder "
       "holds the fully resolved scenario.toml, which <code>globalswarm run DIR/scenario.toml</code> reproduces). "
-      "The figures' runs are listed under each figure: a preset with the overrides shown.</p>\n<table><tr><th>run</th>"
-      "<th>scenario</th><th>overrides</th><th>seed</th><th>duration (s)</th><th>files</th></tr>\n";
+      "The figures' runs are listed under each figure: a preset with the overrides shown.</p>\n<details "
+      "open><summary>{} "
+      "run folders</summary><table><tr><th>run</th>"
+      "<th>scenario</th><th>overrides</th><th>seed</th><th>duration (s)</th><th>files</th></tr>\n",
+      p.claim_runs.size() + p.sheet_only_runs.size());
   for (const ClaimRun& c : p.claim_runs) h += run_row(c.name, c.scenario, c.overrides);
   for (const SheetOnlyRun& r : p.sheet_only_runs) h += run_row(r.name, r.scenario, r.overrides);
-  h += "</table>\n<h3>Resolved presets</h3>\n";
+  h += "</table></details>\n<h3>Resolved presets</h3>\n";
   std::set<std::string> used;
   for (const ClaimRun& c : p.claim_runs) used.insert(c.scenario.name);
   for (const FigureSpec& s : p.specs)

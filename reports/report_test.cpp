@@ -5,8 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
-#include <functional>
+#include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -216,16 +217,20 @@ TEST(Claims, EqualThoseRecomputedFromTheWrittenRuns) {
   std::set<std::string> ids;
   for (const auto& c : written["claims"]) ids.insert(c["id"].get<std::string>());
   EXPECT_EQ(ids, (std::set<std::string>{"fastest_turning", "end_loses_robots", "dtheta_converges", "line_reached",
-                                        "pose_reached", "perpendicular_splits_less", "rig_half_turns_door"}));
-  ASSERT_EQ(written["claims"].size(), 7u);
+                                        "pose_reached", "perpendicular_splits_less", "rig_half_turns_door",
+                                        "original_fastest"}));
+  ASSERT_EQ(written["claims"].size(), 8u);
+  EXPECT_EQ(written["seeds"], 5) << "--quick measures each claim over 5 seeds";
   for (const auto& c : written["claims"]) {
-    EXPECT_TRUE(c["verdict"] == "agree" || c["verdict"] == "disagree") << c.dump();
-    EXPECT_FALSE(c["seeds"].empty()) << c["id"];
+    EXPECT_TRUE(c["verdict"] == "agree" || c["verdict"] == "disagree" || c["verdict"] == "inconclusive") << c.dump();
+    EXPECT_GE(c["seeds"].size(), 5u) << c["id"];
+    EXPECT_GE(c["runs"].size(), 5u) << c["id"];
     EXPECT_FALSE(c["measured"].get<std::string>().empty());
+    EXPECT_NE(c["rule"].get<std::string>().find("Agree when"), std::string::npos) << c["id"];
   }
-  // 4 C values x 2 reference times, 5 translation start angles, the orientation's first target,
+  // 5 C values x 2 reference times, 5 translation start angles, the orientation's first target,
   // line following at 20 and 40 s (the quick line run lasts 40 s).
-  EXPECT_EQ(written["reference"].size(), 16u);
+  EXPECT_EQ(written["reference"].size(), 18u);
   std::set<std::string> sources;
   for (const auto& r : written["reference"]) sources.insert(r["source"].get<std::string>());
   const gs::reports::ReferenceValues& ref = gs::reports::reference_values();
@@ -233,38 +238,83 @@ TEST(Claims, EqualThoseRecomputedFromTheWrittenRuns) {
                                             ref.orientation_first_target.source.source, ref.line_x.source.source}));
 }
 
+TEST(Claims, TheDoorSectionHasEveryPointAndTheSweepsOptimum) {
+  const nlohmann::json written = nlohmann::json::parse(gs::read_file(report_dir() + "/claims.json"));
+  const nlohmann::json& door = written["door"];
+  std::vector<std::string> labels;
+  for (const auto& p : door["points"]) {
+    labels.push_back(p["label"].get<std::string>());
+    EXPECT_EQ(p["rate_deg_per_s"]["n"], 5);
+    EXPECT_LE(p["rate_deg_per_s"]["lo"].get<double>(), p["rate_deg_per_s"]["mean"].get<double>());
+    EXPECT_GE(p["rate_deg_per_s"]["hi"].get<double>(), p["rate_deg_per_s"]["mean"].get<double>());
+  }
+  EXPECT_EQ(labels, (std::vector<std::string>{"L/2", "7L/12", "5L/8", "3L/4", "L"}));
+  const nlohmann::json& sw = door["sweep"];
+  const auto c = sw["c"].get<std::vector<double>>();
+  EXPECT_EQ(c, (std::vector<double>{0.3, 0.5, 0.5833333333333334, 0.625, 0.7, 0.75, 0.9, 1.0}));
+  const double best = sw["optimum_c"].get<double>(), lo = sw["optimum_lo"].get<double>(),
+               hi = sw["optimum_hi"].get<double>();
+  // The optimum is the largest mean, inside its own bootstrap interval.
+  const auto mean = sw["mean"].get<std::vector<double>>();
+  EXPECT_EQ(best, c[std::max_element(mean.begin(), mean.end()) - mean.begin()]);
+  EXPECT_LE(lo, best);
+  EXPECT_GE(hi, best);
+  double share = 0;
+  for (const auto& x : sw["optimum_share"]) share += x.get<double>();
+  EXPECT_NEAR(share, 1.0, 1e-9);
+  // Its figure is on the page, with the method stated before the claims.
+  const std::string html = gs::read_file(report_dir() + "/index.html");
+  EXPECT_TRUE(fs::exists(report_dir() + "/figures/door_c_band.png"));
+  EXPECT_NE(html.find("figures/door_c_band.png"), std::string::npos);
+  EXPECT_LT(html.find("Welch"), html.find("id=\"claim-fastest_turning\""));
+}
+
 TEST(Claims, VerdictsFollowTheRuns) {
   const std::string runs = copy_runs("gs_report_claims_edit");
   const nlohmann::json before = compute_claims(runs, quick());
 
-  // The pose outcome decides the pose claim (today it is "not reached": "disagree").
-  const bool reached = claim(before, "pose_reached")["values"]["reached"];
-  edit_summary(runs + "/pose/summary.json", [&](nlohmann::json& j) {
-    j["outcome"]["reached"] = !reached;
-    j["outcome"]["reached_s"] = 12.5;
-  });
-  // A translation run that ends 25° off makes the Δθ claim fail.
-  edit_summary(runs + "/translation_p15/summary.json",
-               [](nlohmann::json& j) { j["outcome"]["final_abs_dtheta_deg"] = 25.0; });
+  // The pose outcomes decide the pose claim. None reached: 0 of 5, Wilson [0, 0.43], below 0.75:
+  // "disagree". All reached: 5 of 5, Wilson [0.57, 1], holds 0.75: "inconclusive".
+  auto set_reached = [&](bool reached) {
+    for (int s = 1; s <= 5; ++s)
+      edit_summary(runs + "/pose_noise_s" + std::to_string(s) + "/summary.json", [&](nlohmann::json& j) {
+        j["outcome"]["reached"] = reached;
+        j["outcome"]["reached_s"] = reached ? nlohmann::json(10.0 + s) : nlohmann::json(nullptr);
+      });
+  };
+  set_reached(false);
+  EXPECT_EQ(claim(compute_claims(runs, quick()), "pose_reached")["verdict"], "disagree");
+  set_reached(true);
+  // A translation start angle whose runs end 25° off makes the Δθ claim fail.
+  for (const char* r : {"translation_noise_p15_s2", "translation_noise_p15_s7"})
+    edit_summary(runs + "/" + r + "/summary.json",
+                 [](nlohmann::json& j) { j["outcome"]["final_abs_dtheta_deg"] = 25.0; });
   const nlohmann::json after = compute_claims(runs, quick());
-  EXPECT_EQ(claim(after, "pose_reached")["verdict"], reached ? "disagree" : "agree");
-  EXPECT_EQ(claim(after, "pose_reached")["values"]["reached"], !reached);
+  EXPECT_EQ(claim(after, "pose_reached")["verdict"], "inconclusive");
+  EXPECT_EQ(claim(after, "pose_reached")["values"]["reached"], 5);
+  EXPECT_NEAR(claim(after, "pose_reached")["values"]["reached_fraction"]["lo"].get<double>(), 0.5655, 1e-4);
+  EXPECT_EQ(claim(after, "pose_reached")["values"]["reached_s"]["mean"], 13.0);  // 11, 12, ..., 15
   EXPECT_EQ(claim(after, "dtheta_converges")["verdict"], "disagree");
-  EXPECT_EQ(claim(after, "dtheta_converges")["values"]["15"]["final_abs_dtheta_deg"], 25.0);
+  EXPECT_EQ(claim(after, "dtheta_converges")["values"]["15"]["final_abs_dtheta_deg"]["mean"], 25.0);
 
   // Swapping the naive and the perpendicular runs swaps the measured split fractions.
-  fs::rename(runs + "/pose", runs + "/tmp");
-  fs::rename(runs + "/pose-naive", runs + "/pose");
-  fs::rename(runs + "/tmp", runs + "/pose-naive");
+  for (int k = 1; k <= 5; ++k) {
+    const std::string a = runs + "/pose_noise_s" + std::to_string(k),
+                      b = runs + "/pose_naive_noise_s" + std::to_string(k);
+    fs::rename(a, a + ".tmp");
+    fs::rename(b, a);
+    fs::rename(a + ".tmp", b);
+  }
   const nlohmann::json swapped = compute_claims(runs, quick());
   const auto& b = claim(before, "perpendicular_splits_less")["values"];
   const auto& s = claim(swapped, "perpendicular_splits_less")["values"];
-  EXPECT_EQ(s["regather_fraction_naive"], b["regather_fraction_perpendicular"]);
-  EXPECT_EQ(s["regather_fraction_perpendicular"], b["regather_fraction_naive"]);
-  if (b["regather_fraction_naive"] != b["regather_fraction_perpendicular"]) {
-    EXPECT_NE(claim(swapped, "perpendicular_splits_less")["verdict"],
-              claim(before, "perpendicular_splits_less")["verdict"]);
-  }
+  EXPECT_EQ(s["regather_fraction_naive"]["samples"], b["regather_fraction_perpendicular"]["samples"]);
+  EXPECT_EQ(s["regather_fraction_perpendicular"]["samples"], b["regather_fraction_naive"]["samples"]);
+  const std::string vb = claim(before, "perpendicular_splits_less")["verdict"];
+  const std::string vs = claim(swapped, "perpendicular_splits_less")["verdict"];
+  if (vb == "agree") EXPECT_EQ(vs, "disagree");
+  if (vb == "disagree") EXPECT_EQ(vs, "agree");
+  if (vb == "inconclusive") EXPECT_EQ(vs, "inconclusive");
   // Swapping the rig's C = L and C = L/2 runs swaps the measured angles and flips the verdict.
   const nlohmann::json& rig = claim(before, "rig_half_turns_door");
   const int n_rig = static_cast<int>(rig["values"]["turned_deg_C_L"]["n"].get<std::size_t>());
@@ -283,17 +333,18 @@ TEST(Claims, VerdictsFollowTheRuns) {
   if (rig["verdict"] == "agree") {
     EXPECT_EQ(rs["verdict"], "disagree");
   }
+  EXPECT_EQ(rs["values"]["difference"]["value"].get<double>(), -rig["values"]["difference"]["value"].get<double>());
   fs::remove_all(runs);
 }
 
 TEST(Claims, AMissingRunIsAnErrorNamingTheFile) {
   const std::string runs = copy_runs("gs_report_claims_missing");
-  fs::remove(runs + "/line/summary.json");
+  fs::remove(runs + "/line_noise_s3/summary.json");
   try {
     compute_claims(runs, quick());
     FAIL() << "no error";
   } catch (const gs::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("line/summary.json"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("line_noise_s3/summary.json"), std::string::npos) << e.what();
   }
   fs::remove_all(runs);
 }

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// `globalswarm report --out DIR [--quick] [--jobs N] [--quiet]`: every figure, the claims table,
+// `globalswarm report --out DIR [--quick] [--seeds N] [--jobs N] [--quiet]`: every figure, the claims table,
 // contact sheets, videos and DIR/index.html (reports/report.h).
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
@@ -18,6 +18,8 @@ void setup_report(CLI::App& app) {
   cmd->add_option("--out", a->out_dir, "Output directory (created): index.html, figures/, runs/, videos/, claims.json")
       ->required();
   cmd->add_flag("--quick", a->quick, "Fewer seeds, shorter runs and videos (under a minute; for CI)");
+  cmd->add_option("--seeds", a->seeds, "Noisy runs per claim (default 30; 5 with --quick; at least 2)")
+      ->check(CLI::Range(2, 100000));
   cmd->add_option("--jobs", a->jobs, "Parallel simulations (default: all cores)")->check(CLI::NonNegativeNumber);
   cmd->add_flag("--quiet", a->quiet, "No progress line or summary");
   cmd->callback([a] {
