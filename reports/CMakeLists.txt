@@ -57,6 +57,7 @@ add_library(gs_report STATIC
   report.cpp
   report_plan.cpp
   report_media.cpp
+  report_mpi.cpp
   report_html.cpp
   sheet_figure.cpp
 )
@@ -136,6 +137,23 @@ gs_add_command_test(reports_report_browser
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh ${GS_REPORT_TEST_DIR}
   LABELS browser
   PROPERTIES FIXTURES_REQUIRED gs_report_quick TIMEOUT 120)
+
+# `mpirun -n 2 globalswarm report --quick` (rank 0 writes the report, rank 1 runs the simulations)
+# gives the same claims.json and figure CSVs as the fixture's report without MPI (capability mpi:
+# skipped without mpirun or without MPI in the build; a failure then under GS_REQUIRE_ALL=1).
+get_property(GS_REPORT_HAVE_MPI GLOBAL PROPERTY GS_SWEEP_HAVE_MPI)
+if(GS_REPORT_HAVE_MPI)
+  gs_add_command_test(reports_report_mpi2
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/report_mpi_test.sh $<TARGET_FILE:globalswarm> ${GS_REPORT_TEST_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/report_mpi_test
+    LABELS mpi
+    ENVIRONMENT OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+                OMPI_MCA_hwloc_base_binding_policy=none OMPI_MCA_pml=ob1 MPIEXEC_TIMEOUT=590 ASAN_OPTIONS=detect_leaks=0
+    PROPERTIES FIXTURES_REQUIRED gs_report_quick TIMEOUT 600 PROCESSORS 2)
+else()
+  gs_add_missing_capability_test(reports_report_mpi2 mpi
+    "globalswarm was built without MPI (GS_WITH_MPI=${GS_WITH_MPI}, or no Debian libopenmpi-dev)" LABELS mpi)
+endif()
 
 # The report's wall time, full and --quick, against its targets (180 s, 60 s on the 2-core machine).
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/report_bench.cpp)

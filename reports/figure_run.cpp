@@ -86,6 +86,22 @@ std::vector<FigureJob> figure_jobs(const FigureSpec& spec, bool quick) {
   return jobs;
 }
 
+RunTable run_figure_job(const FigureJob& job) {
+  try {
+    RunOptions ro;
+    ro.quiet = true;
+    ro.keep_rows = true;
+    ro.out_dir = job.out_dir;
+    if (!ro.out_dir.empty()) make_dirs(ro.out_dir);
+    RunResult r = run_scenario(job.scenario, ro);
+    return table_from_rows(r.rows);
+  } catch (const Error& e) {
+    // Name the run: "run 'c100' (seed 1, scenario door): <what the simulator said>".
+    throw Error(fmt::format("run '{}' (seed {}, scenario {}): {}", job.run_id, job.scenario.run.seed, job.scenario.name,
+                            e.what()));
+  }
+}
+
 RunTables run_figure_jobs(const std::vector<FigureJob>& jobs, const FigureRunOptions& options) {
   RunTables out;
   for (const FigureJob& j : jobs) {
@@ -103,20 +119,7 @@ RunTables run_figure_jobs(const std::vector<FigureJob>& jobs, const FigureRunOpt
   sweep::RunFn fn = [&](std::size_t i, const std::string&) -> std::string {
     if (failed) return {};  // after the first error no new run starts
     try {
-      RunOptions ro;
-      ro.quiet = true;
-      ro.keep_rows = true;
-      ro.out_dir = jobs[i].out_dir;
-      if (!ro.out_dir.empty()) make_dirs(ro.out_dir);
-      RunResult r = run_scenario(jobs[i].scenario, ro);
-      tables[i] = table_from_rows(r.rows);
-    } catch (const Error& e) {
-      // Name the run: "run 'c100' (seed 1, scenario door): <what the simulator said>".
-      std::lock_guard<std::mutex> lock(mu);
-      if (!error)
-        error = std::make_exception_ptr(Error(fmt::format("run '{}' (seed {}, scenario {}): {}", jobs[i].run_id,
-                                                          jobs[i].scenario.run.seed, jobs[i].scenario.name, e.what())));
-      failed = true;
+      tables[i] = run_figure_job(jobs[i]);
     } catch (...) {
       std::lock_guard<std::mutex> lock(mu);
       if (!error) error = std::current_exception();

@@ -38,6 +38,10 @@ struct FigureJob {
 /// override.
 std::vector<FigureJob> figure_jobs(const FigureSpec& spec, bool quick);
 
+/// Runs one job (its files into out_dir when set) and returns its table. Throws gs::Error naming
+/// the run ("run 'ID' (seed S, scenario NAME): ...").
+RunTable run_figure_job(const FigureJob& job);
+
 /// Runs jobs on `jobs` threads (0 = all cores) with the sweep engine's executor (core/sweep/executor.h:
 /// dynamic hand-out); after the first error no new run starts, and it is rethrown when all stop.
 RunTables run_figure_jobs(const std::vector<FigureJob>& jobs, const FigureRunOptions& options);

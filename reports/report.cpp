@@ -5,12 +5,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/sweep/mpi.h"
 #include "reports/claim_figures.h"
 #include "reports/claims.h"
 #include "reports/discrepancies.h"
@@ -18,6 +20,7 @@
 #include "reports/reference_values.h"
 #include "reports/report_html.h"
 #include "reports/report_media.h"
+#include "reports/report_mpi.h"
 #include "reports/report_plan.h"
 
 namespace gs::reports {
@@ -83,7 +86,10 @@ std::vector<std::string> report_figure_names() {
   return v;
 }
 
-ReportResult write_report(const ReportOptions& o) {
+namespace {
+
+/// The report on this process; with `ranks`, its simulations go to the MPI worker ranks.
+ReportResult write_report_with(const ReportOptions& o, bool ranks) {
   if (o.out_dir.empty()) throw Error("report: --out is empty");
   ReportResult result;
   StageClock clock(result.stages_s);
@@ -108,7 +114,7 @@ ReportResult write_report(const ReportOptions& o) {
   fo.quick = o.quick;
   fo.jobs = o.jobs;
   fo.quiet = o.quiet;
-  RunTables tables = run_figure_jobs(plan.jobs, fo);
+  RunTables tables = ranks ? detail::run_jobs_on_ranks(plan.jobs, fo) : run_figure_jobs(plan.jobs, fo);
   clock.lap("simulations");
   result.files = draw_plots(specs, tables, root);
   clock.lap("figures");
@@ -139,6 +145,49 @@ ReportResult write_report(const ReportOptions& o) {
   result.files.push_back("index.html");
   result.wall_s = clock.total_s();
   return result;
+}
+
+/// A worker rank: the same plan as rank 0's, then the jobs rank 0 hands out.
+void serve_report(const ReportOptions& o, int rank) {
+  std::vector<FigureJob> jobs;
+  std::string error;
+  try {
+    ClaimOptions co;
+    co.quick = o.quick;
+    co.seeds = o.seeds;
+    jobs = detail::plan_report(page_specs(), claim_runs(co), o.quick, o.out_dir + "/runs").jobs;
+  } catch (const Error& e) {
+    error = e.what();
+  }
+  detail::serve_jobs(jobs, error, o.jobs > 0 ? o.jobs : 1, fmt::format("rank{}", rank));
+}
+
+}  // namespace
+
+ReportResult write_report(const ReportOptions& o) {
+  namespace mpi = sweep::mpi;
+  if (!mpi::built() && mpi::launched() && mpi::launcher_size() > 1)
+    // Each rank would write the whole report into the same folder.
+    throw Error(fmt::format(
+        "report: this is rank {} of {} of an MPI launch (mpirun, mpiexec or srun), but this globalswarm was built "
+        "without MPI: every rank would write the whole report into {}. Rebuild with MPI (libopenmpi-dev, cmake "
+        "-DGS_WITH_MPI=ON), or run it once without the launcher: globalswarm report --out {} --jobs N",
+        mpi::launcher_rank(), mpi::launcher_size(), o.out_dir, o.out_dir));
+  if (!mpi::built() || !mpi::launched()) return write_report_with(o, false);
+  mpi::Session session;
+  if (session.size() == 1) return write_report_with(o, false);
+  if (session.rank() != 0) {
+    serve_report(o, session.rank());
+    return {};
+  }
+  try {
+    return write_report_with(o, true);
+  } catch (const Error& e) {
+    // The workers may wait for work or for the plan: end every rank.
+    fmt::print(stderr, "globalswarm: error: {}\n", e.what());
+    std::fflush(stderr);
+    session.abort(2);
+  }
 }
 
 }  // namespace gs::reports

@@ -39,7 +39,10 @@ struct ReportResult {
   std::vector<std::pair<std::string, double>> stages_s;
 };
 
-/// Writes the report. Throws gs::Error when a simulation or a figure fails.
+/// Writes the report. Throws gs::Error when a simulation or a figure fails. Under an MPI launch
+/// of several ranks (`mpirun -n K globalswarm report`) rank 0 writes the report and ranks 1..K-1
+/// run its simulations (`jobs` threads each, default 1), as `globalswarm sweep` does; a worker
+/// rank returns an empty result (no index_html). A binary built without MPI refuses such a launch.
 ReportResult write_report(const ReportOptions& options);
 
 /// Every built-in figure definition (reports/figures/*.toml), in the page's order: those with

@@ -23,6 +23,8 @@ else()
   target_sources(gs_sweep PRIVATE mpi_off.cpp)
   set(GS_SWEEP_HAVE_MPI OFF)
 endif()
+# For other modules' MPI tests (`mpirun -n K globalswarm report`).
+set_property(GLOBAL PROPERTY GS_SWEEP_HAVE_MPI ${GS_SWEEP_HAVE_MPI})
 
 # The `sweep` command joins core's commands (gs_core_cli is linked whole into the binary).
 target_sources(gs_core_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sweep_command.cpp)

@@ -24,7 +24,7 @@ void setup_report(CLI::App& app) {
   cmd->add_flag("--quiet", a->quiet, "No progress line or summary");
   cmd->callback([a] {
     const gs::reports::ReportResult r = gs::reports::write_report(*a);
-    if (!a->quiet) {
+    if (!a->quiet && !r.index_html.empty()) {  // empty: an MPI worker rank
       for (const auto& n : r.notes) fmt::print("note: {}\n", n);
       std::string stages;
       for (const auto& [name, sec] : r.stages_s)
