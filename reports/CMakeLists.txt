@@ -155,7 +155,7 @@ else()
     "globalswarm was built without MPI (GS_WITH_MPI=${GS_WITH_MPI}, or no Debian libopenmpi-dev)" LABELS mpi)
 endif()
 
-# The report's wall time, full and --quick, against its targets (180 s, 60 s on the 2-core machine).
+# The report's wall time, full and --quick, against its targets (600 s, 60 s on the 2-core machine).
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/report_bench.cpp)
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_report)
 

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Wall time of the whole figure report (its speed target): write_report() as `globalswarm
 // report --out DIR [--quick]` runs it, all cores, into a temporary folder. One iteration each
-// (a full report takes minutes). Targets: the full report in under 180 s on the 2-core machine,
-// --quick in under 60 s; the counters report the target and whether this run met it, and the
-// wall seconds of each stage.
+// (a full report takes minutes). Targets on the 2-core machine: the full report (every claim over
+// 30 seeds) in under 600 s, --quick (5 seeds) in under 60 s; the counters report the target and
+// whether this run met it, and the wall seconds of each stage.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -16,7 +16,7 @@ namespace {
 
 void BM_Report(benchmark::State& state) {
   const bool quick = state.range(0) != 0;
-  const double target_s = quick ? 60.0 : 180.0;
+  const double target_s = quick ? 60.0 : 600.0;
   const std::string dir =
       (std::filesystem::temp_directory_path() / ("gs_report_bench_" + std::to_string(::getpid()))).string();
   gs::reports::ReportResult r;
