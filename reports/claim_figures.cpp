@@ -32,11 +32,11 @@ plot::Figure door_band_figure(const nlohmann::json& claims) {
   p.add_vline(sw.at("optimum_c").get<double>(), fmt::format("optimum C = {:.3f} L", sw.at("optimum_c").get<double>()),
               {plot::colors::green, 1.5, plot::Dash::dashed});
   std::vector<double> px, py;
-  std::string labels;
+  std::string labels;  // no commas: the CSV's column names stay unquoted
   for (const auto& pt : door.at("points")) {
     px.push_back(pt.at("c").get<double>());
     py.push_back(pt.at("rate_deg_per_s").at("mean").get<double>());
-    labels += (labels.empty() ? "" : ", ") + pt.at("label").get<std::string>();
+    labels += (labels.empty() ? "" : " · ") + pt.at("label").get<std::string>();
   }
   p.add_scatter("pushing points (" + labels + ")", px, py, plot::colors::red, plot::Marker::square);
   return fig;
