@@ -45,17 +45,23 @@ target_link_libraries(gs_reports PUBLIC gs_plot gs_core gs_sweep)
 
 # The report (`globalswarm report`): all figures, the claims table, contact sheets, videos and
 # index.html.
+# Boost.Math (header-only, Debian libboost-dev): the t and normal quantiles of claim_stats.cpp.
+find_package(Boost 1.74 REQUIRED)
+
 add_library(gs_report STATIC
   claims.cpp
+  claim_figures.cpp
+  claim_stats.cpp
   original_comparison.cpp
   run_readback.cpp
   report.cpp
   report_plan.cpp
   report_media.cpp
+  report_mpi.cpp
   report_html.cpp
   sheet_figure.cpp
 )
-target_link_libraries(gs_report PUBLIC gs_reports gs_render PRIVATE PkgConfig::GS_CAIRO)
+target_link_libraries(gs_report PUBLIC gs_reports gs_render PRIVATE PkgConfig::GS_CAIRO Boost::headers)
 
 # The `figure`, `figures` and `report` commands of the globalswarm binary.
 # sweep_plots.cpp: the plots of `globalswarm sweep` (a core/sweep ResultWriter).
@@ -67,6 +73,12 @@ target_link_libraries(gs_reports_cli PUBLIC gs_reports gs_report PRIVATE CLI11::
 gs_add_test(reports_test
   SOURCES figure_def_test.cpp figure_build_test.cpp figure_run_test.cpp run_table_test.cpp discrepancies_test.cpp
   LIBS gs_reports gs_image)
+
+# The claims' statistics (intervals, verdict rules, the bootstrap of an optimum) against values
+# worked out by hand.
+gs_add_test(reports_claim_stats_test
+  SOURCES claim_stats_test.cpp
+  LIBS gs_report)
 
 # The reference values of the claims (and the claim runs they give: gs_report).
 gs_add_test(reports_reference_values_test
@@ -126,7 +138,24 @@ gs_add_command_test(reports_report_browser
   LABELS browser
   PROPERTIES FIXTURES_REQUIRED gs_report_quick TIMEOUT 120)
 
-# The report's wall time, full and --quick, against its targets (180 s, 60 s on the 2-core machine).
+# `mpirun -n 2 globalswarm report --quick` (rank 0 writes the report, rank 1 runs the simulations)
+# gives the same claims.json and figure CSVs as the fixture's report without MPI (capability mpi:
+# skipped without mpirun or without MPI in the build; a failure then under GS_REQUIRE_ALL=1).
+get_property(GS_REPORT_HAVE_MPI GLOBAL PROPERTY GS_SWEEP_HAVE_MPI)
+if(GS_REPORT_HAVE_MPI)
+  gs_add_command_test(reports_report_mpi2
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/report_mpi_test.sh $<TARGET_FILE:globalswarm> ${GS_REPORT_TEST_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/report_mpi_test
+    LABELS mpi
+    ENVIRONMENT OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+                OMPI_MCA_hwloc_base_binding_policy=none OMPI_MCA_pml=ob1 MPIEXEC_TIMEOUT=590 ASAN_OPTIONS=detect_leaks=0
+    PROPERTIES FIXTURES_REQUIRED gs_report_quick TIMEOUT 600 PROCESSORS 2)
+else()
+  gs_add_missing_capability_test(reports_report_mpi2 mpi
+    "globalswarm was built without MPI (GS_WITH_MPI=${GS_WITH_MPI}, or no Debian libopenmpi-dev)" LABELS mpi)
+endif()
+
+# The report's wall time, full and --quick, against its targets (600 s, 60 s on the 2-core machine).
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/report_bench.cpp)
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_report)
 

@@ -24,6 +24,8 @@ namespace gs::reports {
 struct ReportOptions {
   std::string out_dir;
   bool quick = false;  ///< fewer seeds, shorter runs and videos (CI: under a minute)
+  /// Noisy runs per claim; 0: 30, or 5 with quick (reports/reference_values.toml, [statistics]).
+  int seeds = 0;
   int jobs = 0;        ///< parallel simulations; 0 = all cores
   bool quiet = false;  ///< no progress line
 };
@@ -37,7 +39,10 @@ struct ReportResult {
   std::vector<std::pair<std::string, double>> stages_s;
 };
 
-/// Writes the report. Throws gs::Error when a simulation or a figure fails.
+/// Writes the report. Throws gs::Error when a simulation or a figure fails. Under an MPI launch
+/// of several ranks (`mpirun -n K globalswarm report`) rank 0 writes the report and ranks 1..K-1
+/// run its simulations (`jobs` threads each, default 1), as `globalswarm sweep` does; a worker
+/// rank returns an empty result (no index_html). A binary built without MPI refuses such a launch.
 ReportResult write_report(const ReportOptions& options);
 
 /// Every built-in figure definition (reports/figures/*.toml), in the page's order: those with
