@@ -1,9 +1,24 @@
 // SPDX-License-Identifier: MIT
 #include "core/outcome.h"
 
+#include <algorithm>
 #include <cmath>
+#include <string_view>
 
 namespace gs {
+
+double object_wall_clearance_m(const Scenario& s, Pose o) {
+  const double a = s.object.length_m / 2, b = s.object.width_m / 2;
+  const Vec2 e = dir(o.theta_rad), n = perp(e), O = o.position();
+  const double lo = s.workspace.wall_inset_m, hx = s.workspace.width_m - lo, hy = s.workspace.height_m - lo;
+  double c = 1e300;
+  for (double i : {-1.0, 1.0})
+    for (double j : {-1.0, 1.0}) {
+      const Vec2 p = O + (i * a) * e + (j * b) * n;
+      c = std::min({c, p.x - lo, hx - p.x, p.y - lo, hy - p.y});
+    }
+  return c;
+}
 
 OutcomeTracker::OutcomeTracker(const Scenario& s, OutcomeTolerances tol) : sc_(s), tol_(tol) {}
 
@@ -46,6 +61,19 @@ void OutcomeTracker::observe(const TrajectoryRow& r) {
     const double d = norm(r.object.position() - goal->position());
     const double a = std::abs(wrap_half_pi(r.object.theta_rad - goal->theta_rad));
     if (first_reached_pose_s_ < 0 && d < tol_.pose_position_m && a < tol_.pose_angle_rad) first_reached_pose_s_ = t;
+    const bool inside = std::abs(r.object.x_m - goal->x_m) <= tol_.hold_axis_m &&
+                        std::abs(r.object.y_m - goal->y_m) <= tol_.hold_axis_m && a <= tol_.hold_angle_rad;
+    if (!inside) inside_since_s_ = -1.0;
+    else if (inside_since_s_ < 0) inside_since_s_ = t;
+    if (held_s_ < 0 && inside && t - inside_since_s_ >= tol_.hold_s - 1e-9) held_s_ = inside_since_s_;
+    const auto& h = sc_.controller.hysteresis;
+    const bool spread = std::max(r.swarm.var_x_m2, r.swarm.var_y_m2) > h.var_max_m2;
+    split_window_.push_back(spread);
+    split_count_ += spread;
+    if (double(split_window_.size()) * dt > tol_.split_window_s) {
+      split_count_ -= split_window_.front();
+      split_window_.pop_front();
+    }
   }
 }
 
@@ -91,6 +119,23 @@ nlohmann::json OutcomeTracker::finish() const {
     o["reached_s"] = first_reached_pose_s_ >= 0 ? nlohmann::json(first_reached_pose_s_) : nlohmann::json();
     o["tolerance_m"] = tol_.pose_position_m;
     o["tolerance_deg"] = deg(tol_.pose_angle_rad);
+    o["final_dx_m"] = last_.object.x_m - goal->x_m;
+    o["final_dy_m"] = last_.object.y_m - goal->y_m;
+    o["held"] = held_s_ >= 0;
+    o["time_to_goal_s"] = held_s_ >= 0 ? nlohmann::json(held_s_) : nlohmann::json();
+    o["hold_rule"] = {{"axis_m", tol_.hold_axis_m}, {"angle_deg", deg(tol_.hold_angle_rad)}, {"hold_s", tol_.hold_s}};
+    const double wall = object_wall_clearance_m(sc_, last_.object);
+    o["final_wall_clearance_m"] = wall;
+    const double split = split_window_.empty() ? 0.0 : double(split_count_) / double(split_window_.size());
+    o["split_fraction_last_60s"] = split;
+    const char* failure = held_s_ >= 0                   ? nullptr
+                          : wall < tol_.wall_clearance_m ? "wall"
+                          : split > tol_.split_fraction  ? "split"
+                                                         : "timeout";
+    o["failure"] = failure ? nlohmann::json(failure) : nlohmann::json();
+    // The same as numbers, which a sweep's outputs can keep.
+    for (const char* f : {"wall", "split", "timeout"})
+      o[std::string("failure_") + f] = failure != nullptr && std::string_view(failure) == f;
   }
   return o;
 }

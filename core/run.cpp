@@ -95,21 +95,23 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
     for (auto* o : opt.observers) o->on_step(w);
   };
   record();
-  for (long k = 0; k < steps; ++k) {
+  long done = 0;  // steps run: all of them, or fewer once the outcome is decided
+  while (done < steps) {
     w.step();
     record();
-    progress.update(k + 1);
+    progress.update(++done);
+    if (s.run.stop_when_decided && outcome.decided()) break;
   }
   for (auto* o : opt.observers) o->on_finish(w);
   progress.finish();
 
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double sim_s = double(steps) * s.physics.dt_s;
+  const double sim_s = double(done) * s.physics.dt_s;
   res.final_object = w.measurement().object;
   auto& j = res.summary;
   j["scenario"] = s.name;
   j["seed"] = s.run.seed;
-  j["steps"] = steps;
+  j["steps"] = done;
   j["simulated_s"] = sim_s;
   j["wall_s"] = wall_s;
   j["real_time_factor"] = wall_s > 0 ? sim_s / wall_s : 0.0;

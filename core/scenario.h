@@ -146,6 +146,9 @@ struct RunDef {
   unsigned long long seed = 1;
   int log_every = 1;      ///< trajectory.csv stride, steps
   int robots_every = 10;  ///< robots.csv stride, steps
+  /// Pose controllers: stop before duration_s once the outcome is decided (core/outcome.h: the
+  /// goal held for 30 s); duration_s is then the timeout.
+  bool stop_when_decided = false;
 };
 
 /// The task laws. Each reads its own table, [controller.<name>] (see docs/scenarios.md).
@@ -225,11 +228,19 @@ struct LineDef {
   double approach_tol_m = 2.5;
 };
 
+/// Alg. 2 as the paper prints it, or with the named additions of PoseDef (controllers/pose.h).
+enum class PoseVariant { printed, extended };
 /// [controller.pose]: Alg. 2, pose control by line following (controllers/pose.h).
 struct PoseDef {
   double x_m = 40.0, y_m = 22.0, theta_rad = 1.0471975511965976;  ///< the goal pose (major-axis angle)
   double C_m = 0.9;  ///< switch from the auxiliary line to the final line when d = |P - O| < C (C < 1)
-  /// Turn the object in place (eq. 6) while its axis error exceeds enter, until below exit.
+  /// printed: Alg. 2's phases, lines and switch only (no turn in place, no push direction for
+  /// the regather corner, none of the switches below); extended: with each addition that is on.
+  /// The additions after the quarter turn are off by default, so that a scenario written before
+  /// they existed runs as it did.
+  PoseVariant variant = PoseVariant::extended;
+  /// quarter turn: turn the object in place (eq. 6) while its axis error exceeds enter, until below exit.
+  bool quarter_turn = true;
   double orient_enter_rad = 0.2617993877991494;  ///< 15 deg
   double orient_exit_rad = 0.08726646259971647;  ///< 5 deg
   double k_orient_m_per_rad = 10.0;              ///< eq. (6), turning in place
@@ -240,6 +251,29 @@ struct PoseDef {
   /// within T_theta_rad of the goal angle; 0 = never.
   double stop_radius_m = 0.0;
   double T_theta_rad = 0.08726646259971647;  ///< 5 deg
+  /// hold: once done, the swarm backs away from the object to a point hold_retreat_m beyond its
+  /// mean (away from the object's centre) and gathers there, instead of resting against it.
+  bool hold = false;
+  double hold_retreat_m = 8.0;
+  /// safe line: P (lines 5-6) is kept on the part of the final line whose points are at least
+  /// wall_margin_m from every wall, so that phase 1 does not push the object into a wall.
+  bool safe_line = false;
+  double wall_margin_m = 8.0;
+  /// force cap: the swarm's goal is moved toward its mean so that |goal - mean| <= r, with
+  /// r = clamp(cap_gain * distance left, cap_min_m, cap_max_m): eq. (4) then pushes with at most
+  /// K_p r per robot, against overshoot and runs across the workspace.
+  bool force_cap = false;
+  double cap_min_m = 1.0, cap_max_m = 3.0, cap_gain = 0.25;
+  /// stall retreat: when the distance left and the axis error have not improved for stall_s, the
+  /// swarm backs off to the regather corner until its mean is stall_clear_m from the object's
+  /// centre (a swarm wrapped around the object's end can hold its mean on its goal, u = 0).
+  bool stall_retreat = false;
+  double stall_s = 20.0;
+  double stall_clear_m = 14.0;
+  /// clear corner: the regather corner is never one within corner_clear_m of the object's centre
+  /// (the swarm would be trapped between the object and the walls there).
+  bool clear_corner = false;
+  double corner_clear_m = 14.0;
 };
 
 /// [controller.pose-naive]: Alg. 1, naive pose control by pushes along the goal's axes.

@@ -95,6 +95,8 @@ inline const EnumNames<TorqueLaw> kTorqueLaw{{{TorqueLaw::paper, "paper"}, {Torq
 inline const EnumNames<OrientationLaw> kOrientationLaw{
     {{OrientationLaw::eq6, "eq6"}, {OrientationLaw::fixed_point, "fixed-point"}}};
 inline const EnumNames<LineLaw> kLineLaw{{{LineLaw::paper, "paper"}, {LineLaw::original, "original"}}};
+inline const EnumNames<PoseVariant> kPoseVariant{
+    {{PoseVariant::printed, "printed"}, {PoseVariant::extended, "extended"}}};
 
 // The flat [controller] keys of files written before each controller type had its own table
 // (every run folder's scenario.toml, figure overrides, sweep files). An old key is read into
@@ -251,6 +253,9 @@ void visit_fields(V& v, Scenario& s) {
   v.u64("seed", rd.seed, "random seed (layout, noise)");
   v.integer("log_every", rd.log_every, "steps between trajectory.csv rows", 1, 1000000);
   v.integer("robots_every", rd.robots_every, "steps between robots.csv frames", 1, 1000000);
+  v.when(goal_pose(s.controller).has_value());
+  v.boolean("stop_when_decided", rd.stop_when_decided, "pose: stop once the goal is held (core/outcome.h)");
+  v.when(true);
 
   // Every table of a controller type is read whatever the type; v.when() marks what the active
   // one reads (the writer prints only that, and a setting read but not used gets a warning).
@@ -326,15 +331,45 @@ void visit_fields(V& v, Scenario& s) {
   v.num("y_m", ps.y_m, "m", -kInf, kInf);
   v.num("theta_rad", ps.theta_rad, "rad, goal major-axis angle", -100.0, 100.0);
   v.num("C_m", ps.C_m, "m, switch to the final line when d < C (C < 1)", 0.0, 1e6);
+  v.enumeration("variant", ps.variant, kPoseVariant,
+                "\"printed\" (Alg. 2 as printed) or \"extended\" (with the additions switched on below)");
+  const bool ext = alg2 && ps.variant == PoseVariant::extended;
+  v.when(ext);
+  v.boolean("quarter_turn", ps.quarter_turn, "turn the object in place before a push far from its angle");
+  v.when(ext && ps.quarter_turn);
   v.num("orient_enter_rad", ps.orient_enter_rad, "rad, turn in place above this axis error", 0.0, 1.5707963267948966);
   v.num("orient_exit_rad", ps.orient_exit_rad, "rad, stop turning below this axis error", 0.0, 1.5707963267948966);
   v.num("k_orient_m_per_rad", ps.k_orient_m_per_rad, "m/rad, eq. (6) (turning in place)", 0.0, 1e6);
   v.num("orient_clamp_m", ps.orient_clamp_m, "m, 0 = none", 0.0, 1e6);
+  v.when(alg2);
   v.num("k_tau_m_per_rad", ps.k_tau_m_per_rad, "m/rad, eq. (7) (the pushes)", 0.0, 1e6);
   v.num("k_tau_clamp_m", ps.k_tau_clamp_m, "m, 0 = none", 0.0, 1e6);
   v.num("stop_radius_m", ps.stop_radius_m, "m, done near the goal (per axis); 0 = never", 0.0, 1e6);
   v.when(alg2 && ps.stop_radius_m > 0);
   v.num("T_theta_rad", ps.T_theta_rad, "rad, done only with the axis this near the goal angle", 0.0, 3.2);
+  v.when(ext && ps.stop_radius_m > 0);
+  v.boolean("hold", ps.hold, "once done, back the swarm away from the object");
+  v.when(ext && ps.stop_radius_m > 0 && ps.hold);
+  v.num("hold_retreat_m", ps.hold_retreat_m, "m, beyond the swarm's mean, away from the object", 0.0, 1e6);
+  v.when(ext);
+  v.boolean("safe_line", ps.safe_line, "keep P where the object's centre clears the walls");
+  v.when(ext && ps.safe_line);
+  v.num("wall_margin_m", ps.wall_margin_m, "m, P's clearance from every wall", 0.0, 1e6);
+  v.when(ext);
+  v.boolean("force_cap", ps.force_cap, "limit |goal - mean|, and so the push");
+  v.when(ext && ps.force_cap);
+  v.num("cap_min_m", ps.cap_min_m, "m, the smallest cap", 0.0, 1e6);
+  v.num("cap_max_m", ps.cap_max_m, "m, the largest cap", 0.0, 1e6);
+  v.num("cap_gain", ps.cap_gain, "m of cap per m left", 0.0, 1e6);
+  v.when(ext);
+  v.boolean("stall_retreat", ps.stall_retreat, "back off to the regather corner when no progress is made");
+  v.when(ext && ps.stall_retreat);
+  v.num("stall_s", ps.stall_s, "s without progress", 0.0, 1e6);
+  v.num("stall_clear_m", ps.stall_clear_m, "m, back off until the mean is this far from the object", 0.0, 1e6);
+  v.when(ext);
+  v.boolean("clear_corner", ps.clear_corner, "never regather in a corner the object is in");
+  v.when(ext && ps.clear_corner);
+  v.num("corner_clear_m", ps.corner_clear_m, "m, corners this near the object's centre are not used", 0.0, 1e6);
 
   auto& pn = c.pose_naive;
   v.section("controller.pose-naive", "Alg. 1: naive pose control by pushes along the goal's axes");

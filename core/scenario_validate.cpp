@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <initializer_list>
 #include <numbers>
@@ -117,6 +118,50 @@ void validate_bodies(const Scenario& s, const Origins& origins, Bad&& bad) {
     bad("object.x_m", fmt::format("the object's centre ({}, {}) m is outside the free region [{}, {}] x [{}, {}] m "
                                   "(Box2D would start it inside a wall)",
                                   o.x_m, o.y_m, x_lo, x_hi, y_lo, y_hi));
+  // The object must not start on the robots: Box2D would push the overlapping bodies apart in
+  // the first steps and knock the object off its start pose (an object at (8, 24, 0) beside the
+  // pose preset's grid turns by 30 deg within 2 s). Grid: every robot's disc against the
+  // rectangle, deeper than the slop above; random: the box the robots' centres are drawn from,
+  // grown by a radius.
+  if (o.kind == ObjectKind::rectangle) {
+    const Vec2 e = dir(o.theta_rad), n = perp(e), O{o.x_m, o.y_m};
+    const double a = o.length_m / 2, b = o.width_m / 2;
+    // Distance from p to the rectangle (0 inside).
+    auto gap = [&](Vec2 p) {
+      const double u = std::max(std::abs(dot(p - O, e)) - a, 0.0), v = std::max(std::abs(dot(p - O, n)) - b, 0.0);
+      return std::hypot(u, v);
+    };
+    const std::string pose = fmt::format("the object's start pose ({:.6g}, {:.6g}, {:.6g} rad), {} x {} m,", o.x_m,
+                                         o.y_m, o.theta_rad, o.length_m, o.width_m);
+    if (r.layout == Layout::grid) {
+      for (int i = 0; i < r.count; ++i) {
+        const Vec2 p{r.grid_x0_m + r.grid_pitch_m * (i % r.grid_columns),
+                     r.grid_y0_m + r.grid_pitch_m * (i / r.grid_columns)};
+        if (gap(p) < r.radius_m - slop_m)  // touching is fine: Box2D resolves the slop at once
+          bad("object.x_m", fmt::format("{} overlaps the robots' start grid: robot {} at ({:.6g}, {:.6g}) m lies "
+                                        "{:.3g} m deep in the object (radius {} m); move the object or the grid",
+                                        pose, i, p.x, p.y, r.radius_m - gap(p), r.radius_m));
+      }
+    } else {
+      // The rectangle and the grown box are convex: they overlap unless an axis of either separates them.
+      const std::array<Vec2, 4> corners{O + a * e + b * n, O - a * e + b * n, O - a * e - b * n, O + a * e - b * n};
+      const double x0 = r.box_x0_m - r.radius_m, x1 = r.box_x1_m + r.radius_m;
+      const double y0 = r.box_y0_m - r.radius_m, y1 = r.box_y1_m + r.radius_m;
+      const std::array<Vec2, 4> box{Vec2{x0, y0}, Vec2{x1, y0}, Vec2{x1, y1}, Vec2{x0, y1}};
+      auto separated = [](const std::array<Vec2, 4>& p, const std::array<Vec2, 4>& q, Vec2 axis) {
+        double plo = 1e300, phi = -1e300, qlo = 1e300, qhi = -1e300;
+        for (const Vec2& v : p) plo = std::min(plo, dot(v, axis)), phi = std::max(phi, dot(v, axis));
+        for (const Vec2& v : q) qlo = std::min(qlo, dot(v, axis)), qhi = std::max(qhi, dot(v, axis));
+        return phi <= qlo || qhi <= plo;
+      };
+      bool apart = false;
+      for (Vec2 axis : {Vec2{1, 0}, Vec2{0, 1}, e, n}) apart = apart || separated(corners, box, axis);
+      if (!apart)
+        bad("object.x_m", fmt::format("{} overlaps the random layout's box [{}, {}] x [{}, {}] m, where robots may "
+                                      "start; move the object or the box",
+                                      pose, r.box_x0_m, r.box_x1_m, r.box_y0_m, r.box_y1_m));
+    }
+  }
   if (o.kind == ObjectKind::door &&
       (o.pivot_x_m < 0 || o.pivot_x_m > w.width_m || o.pivot_y_m < 0 || o.pivot_y_m > w.height_m))
     bad("object.pivot_x_m", fmt::format("the door's pivot ({}, {}) m is outside the workspace [0, {}] x [0, {}] m",

@@ -52,6 +52,13 @@ struct ControllerState {
   int phase = 0;         ///< line / Alg. 2: 0 = approach, 1 = follow
   bool started = false;
   bool orienting = false;  ///< Alg. 2: turning the object in place before the next push
+  // Alg. 2's additions (controllers/pose.h)
+  long done_step = -1;           ///< hold: the step the goal was reached; -1 while not done
+  Vec2 hold_point_m;             ///< hold: where the swarm gathers once done
+  double best_progress = 1e300;  ///< stall retreat: the best distance left + axis arc so far, m
+  long progress_step = 0;        ///< ... and the step it was reached
+  int progress_key = -1;         ///< the phase and turning flag the progress is measured for
+  bool retreating = false;       ///< stall retreat: backing off to the regather corner
 };
 
 struct Command {

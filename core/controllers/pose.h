@@ -25,13 +25,27 @@
 //   14:   line following with perpendicular orientation on the final line (§IV.d)
 // Both phases push perpendicular to the long axis, the purpose the paper gives Alg. 2. Each push
 // is eq. (7) with its direction toward the phase's point (toward P, then along the line toward
-// G), since eq. (9) as printed does not bring the object to the line (see line.h). Eq. (7) holds
-// the axis only near its target, and each phase starts with a quarter turn, so while the axis
-// error exceeds orient_enter_rad the object is first turned in place by eq. (6), from the side the
-// swarm is on, until the error is below orient_exit_rad (a hysteresis, so that the two laws do
-// not chatter). The paper gives no end test; ours is alg2_done. While the swarm regathers (the
-// paper's hysteresis-based variance control), it does so in the corner behind the push
-// (alg2_regather_corner), so that it meets the object from the side it must push from.
+// G), since eq. (9) as printed does not bring the object to the line (see line.h). The paper
+// gives no end test; ours is alg2_done.
+//
+// That much is alg2_printed (variant "printed"): the paper's phases, lines and switch, nothing
+// added. alg2_pose (variant "extended", the default) adds, each switchable in PoseDef and
+// measured against the benchmark's goals (BENCHMARKS.md):
+//   quarter turn   Eq. (7) holds the axis only near its target, and each phase starts with a
+//                  quarter turn, so while the axis error exceeds orient_enter_rad the object is
+//                  first turned in place by eq. (6), from the side the swarm is on, until the
+//                  error is below orient_exit_rad (a hysteresis, so the two laws do not chatter).
+//   behind corner  While the swarm regathers (the paper's hysteresis-based variance control), it
+//                  does so in the corner behind the push (alg2_regather_corner, with
+//                  controller.hysteresis.corner_rule = "behind"), so that it meets the object
+//                  from the side it must push from; printed states no push direction.
+//   clear corner   never the corner the object itself is in (the swarm is trapped there).
+//   safe line      P kept where the object's centre clears the walls (alg2_safe_point).
+//   force cap      |goal - mean| limited (alg2_cap_m), against overshoot and excursions.
+//   stall retreat  no progress for stall_s: the swarm backs off to the regather corner and comes
+//                  again (a swarm wrapped around the object's end can hold its mean on its goal).
+//   hold           once done, the swarm gathers away from the object (alg2_hold_point) instead of
+//                  resting against it, so that it does not nudge the object off the goal.
 #pragma once
 
 #include "core/controllers/command.h"
@@ -78,12 +92,38 @@ Line alg2_auxiliary_line(const PoseDef& c, Vec2 P_m);
 bool alg2_done(const PoseDef& c, Pose object, bool was_done);
 
 /// Variance control's corner for Alg. 2: of the workspace's four corners ([0, W] x [0, H]), the
-/// one farthest behind the push (the smallest dot(corner - O, push_dir)).
-Vec2 alg2_regather_corner(double width_m, double height_m, Vec2 object_m, Vec2 push_dir);
+/// one farthest behind the push (the smallest dot(corner - O, push_dir)). clear_m > 0 (clear
+/// corner): corners within clear_m of O are not used, unless all are.
+Vec2 alg2_regather_corner(double width_m, double height_m, Vec2 object_m, Vec2 push_dir, double clear_m = 0.0);
 
-/// Alg. 2, one step. st.phase: 0 = lines 4-13 (mode approach), 1 = line 14 (mode follow);
-/// st.orienting: turning in place (mode orient); st.mode == Mode::done: done on the last step.
-/// Sets the line followed, the target axis angle and push_dir (for alg2_regather_corner).
-Command alg2_pose(const PoseDef& c, const Measurement& m, ControllerState& st);
+/// The workspace as Alg. 2's additions need it: its size and the object's half-length.
+struct PoseWorkspace {
+  double width_m = 74.66666666666667, height_m = 42.0;
+  double half_length_m = 6.0;
+  double dt_s = 1.0 / 60.0;
+};
+
+/// Safe line: P moved along the final line into the part of it whose points are at least
+/// c.wall_margin_m from every wall; the goal itself is always kept (if it is nearer a wall, the
+/// interval is widened to hold it).
+Vec2 alg2_safe_point(const PoseDef& c, const PoseWorkspace& w, Vec2 P_m);
+
+/// Force cap: the largest |goal - mean| (m) with distance_left_m to go:
+/// clamp(cap_gain * distance_left_m, cap_min_m, cap_max_m).
+double alg2_cap_m(const PoseDef& c, double distance_left_m);
+
+/// Hold: where the swarm gathers once done: hold_retreat_m beyond its mean, away from the object's
+/// centre, kept 1 m inside the workspace.
+Vec2 alg2_hold_point(const PoseDef& c, const PoseWorkspace& w, Vec2 object_m, Vec2 swarm_mean_m);
+
+/// Alg. 2 as printed (variant "printed"), one step. st.phase: 0 = lines 4-13 (mode approach),
+/// 1 = line 14 (mode follow); Mode::done (force off) by alg2_done. Sets the line followed and the
+/// target axis angle; no push direction.
+Command alg2_printed(const PoseDef& c, const Measurement& m, ControllerState& st);
+
+/// Alg. 2 with its additions (variant "extended"), one step: the phases of alg2_printed, with
+/// st.orienting (mode orient) for the quarter turn, st.retreating (mode regather) for the stall
+/// retreat, and Mode::done while holding. Sets push_dir (for alg2_regather_corner).
+Command alg2_pose(const PoseDef& c, const PoseWorkspace& w, const Measurement& m, ControllerState& st);
 
 }  // namespace gs

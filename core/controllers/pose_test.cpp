@@ -44,6 +44,14 @@ PoseDef alg2_at(double x, double y, double theta) {
   return c;
 }
 
+// The extended variant with only the quarter turn (the additions are tested one by one below).
+PoseDef turn_only(PoseDef c) {
+  c.hold = c.safe_line = c.force_cap = c.stall_retreat = c.clear_corner = false;
+  return c;
+}
+
+const PoseWorkspace kWs;  // the pose preset's 74.67 x 42 m workspace, 12 m object, 60 Hz
+
 // ---- Alg. 1 ----
 
 TEST(Alg1, Line1GoalFrame) {
@@ -195,14 +203,14 @@ TEST(Alg2, Line11PushesTowardPWithTheAxisAcrossTheAuxiliaryLine) {
   // O = (30, 25): P = (40, 25), d = 10 m; the auxiliary line is y = 25, the axis target 90 deg
   // (perpendicular to it), reached within 2 deg: no turn in place.
   const Measurement m = meas({30, 25, rad(92)}, {20, 25});
-  Command cmd = alg2_pose(c, m, st);
+  Command cmd = alg2_printed(c, m, st);
   EXPECT_EQ(cmd.mode, Mode::approach);
   EXPECT_EQ(st.phase, 0);
   EXPECT_NEAR(cmd.target_theta_rad, pi / 2, 1e-12);
   ASSERT_TRUE(cmd.has_line);
   EXPECT_NEAR(cmd.line.a * 0 + cmd.line.b * 25 + cmd.line.c, 0.0, 1e-9);  // y = 25
-  EXPECT_NEAR(cmd.push_dir.x, 1.0, 1e-12);                                // toward P
-  const Vec2 g = translation_goal(m.object, pi / 2, 7.0, 0.0, 4.0);       // eq. (7) toward +x
+  EXPECT_EQ(norm(cmd.push_dir), 0.0);  // as printed: no push direction for the regather corner
+  const Vec2 g = translation_goal(m.object, pi / 2, 7.0, 0.0, 4.0);  // eq. (7) toward +x
   EXPECT_NEAR(cmd.goal_m.x, g.x, 1e-12);
   EXPECT_NEAR(cmd.goal_m.y, g.y, 1e-12);
   EXPECT_NEAR(cmd.goal_m.y, 25 + 7 * rad(2), 1e-12);
@@ -212,13 +220,13 @@ TEST(Alg2, Lines12And13SwitchToTheFinalLineOnceNearForGood) {
   PoseDef c = alg2_at(40, 22, 0);
   c.C_m = 0.9;
   ControllerState st;
-  alg2_pose(c, meas({39.2, 25, rad(90)}, {30, 25}), st);  // d = 0.8 < C
+  alg2_printed(c, meas({39.2, 25, rad(90)}, {30, 25}), st);  // d = 0.8 < C
   EXPECT_EQ(st.phase, 1);
   // Latched: pushed off the line again, it stays on line 14.
-  alg2_pose(c, meas({35, 25, rad(0)}, {30, 25}), st);
+  alg2_printed(c, meas({35, 25, rad(0)}, {30, 25}), st);
   EXPECT_EQ(st.phase, 1);
   st = {};
-  alg2_pose(c, meas({39.0, 25, rad(90)}, {30, 25}), st);  // d = 1.0 > C
+  alg2_printed(c, meas({39.0, 25, rad(90)}, {30, 25}), st);  // d = 1.0 > C
   EXPECT_EQ(st.phase, 0);
 }
 
@@ -227,11 +235,9 @@ TEST(Alg2, Line14FollowsTheFinalLineTowardG) {
   ControllerState st;
   st.phase = 1;
   const Measurement m = meas({40, 30, rad(3)}, {40, 36});
-  Command cmd = alg2_pose(c, m, st);
+  Command cmd = alg2_printed(c, m, st);
   EXPECT_EQ(cmd.mode, Mode::follow);
   EXPECT_NEAR(cmd.target_theta_rad, 0.0, 1e-12);  // the axis along the final line's normal
-  EXPECT_NEAR(cmd.push_dir.x, 0.0, 1e-12);        // from (40, 30) to G = (40, 22): down
-  EXPECT_NEAR(cmd.push_dir.y, -1.0, 1e-12);
   const Vec2 g = translation_goal(m.object, 0.0, 7.0, -pi / 2, 0.0);
   EXPECT_NEAR(cmd.goal_m.x, g.x, 1e-12);
   EXPECT_NEAR(cmd.goal_m.y, g.y, 1e-12);
@@ -241,7 +247,7 @@ TEST(Alg2, Line14FollowsTheFinalLineTowardG) {
 TEST(Alg2, TurnsInPlaceWhileTheAxisErrorIsLarge) {
   Scenario s;
   s.controller.type = ControllerType::pose;
-  s.controller.pose = alg2_at(40, 22, 0);
+  s.controller.pose = turn_only(alg2_at(40, 22, 0));
   s.controller.hysteresis.enabled = false;
   ControllerState st;
   st.phase = 1;  // on the final line x = 40: target axis 0
@@ -265,7 +271,7 @@ TEST(Alg2, TurnsInPlaceWhileTheAxisErrorIsLarge) {
 }
 
 TEST(Alg2, DoneNeedsPositionAndAngleAndHoldsWithTwiceTheTolerances) {
-  PoseDef c = alg2_at(40, 22, 0);
+  PoseDef c = turn_only(alg2_at(40, 22, 0));
   EXPECT_FALSE(alg2_done(c, {40, 22, 0}, false));  // stop_radius_m = 0: never
   c.stop_radius_m = 1.0;
   c.T_theta_rad = rad(5);
@@ -315,7 +321,7 @@ TEST(Alg2, RegathersInTheCornerBehindThePushThroughControl) {
   s.workspace.width_m = 74.66666666666667;
   s.workspace.height_m = 42.0;
   s.controller.type = ControllerType::pose;
-  s.controller.pose = alg2_at(40, 22, rad(60));
+  s.controller.pose = turn_only(alg2_at(40, 22, rad(60)));
   s.controller.hysteresis.corner_rule = CornerRule::behind;
   ControllerState st;
   // Phase 1 from O = (10, 22): P lies along the final line's normal (cos 60, sin 60), so the
@@ -332,6 +338,165 @@ TEST(Alg2, RegathersInTheCornerBehindThePushThroughControl) {
   EXPECT_EQ(c.mode, Mode::regather);
   EXPECT_NEAR(c.goal_m.x, 74.66666666666667, 1e-12);
   EXPECT_EQ(c.goal_m.y, 42.0);
+}
+
+TEST(Alg2, PrintedNeverTurnsInPlaceAndRegathersAtTheFixedCorner) {
+  Scenario s;
+  s.controller.type = ControllerType::pose;
+  s.controller.pose = alg2_at(40, 22, 0);
+  s.controller.pose.variant = PoseVariant::printed;
+  s.controller.hysteresis.corner_rule = CornerRule::behind;
+  s.controller.hysteresis.corner_x_m = 0.0;
+  s.controller.hysteresis.corner_y_m = 21.0;
+  ControllerState st;
+  st.phase = 1;
+  // 80 deg off: the extended variant turns in place (TurnsInPlaceWhileTheAxisErrorIsLarge);
+  // as printed, line 14 pushes on with eq. (7), its offset clamped by nothing (k_tau_clamp 0).
+  Measurement m = meas({40, 30, rad(80)}, {40, 36});
+  Command c = control(s, m, st);
+  EXPECT_EQ(c.mode, Mode::follow);
+  const Vec2 g = translation_goal(m.object, 0.0, 7.0, -pi / 2, 0.0);
+  EXPECT_NEAR(c.goal_m.x, g.x, 1e-12);
+  EXPECT_NEAR(c.goal_m.x, 40 + 7 * rad(80), 1e-9);  // perp of "down" is +x; offset 7 m/rad * 80 deg
+  // Spread out: no push direction, so "behind" falls back to the fixed corner.
+  m.swarm.var_x_m2 = 20;
+  c = control(s, m, st);
+  EXPECT_EQ(c.mode, Mode::regather);
+  EXPECT_EQ(c.goal_m.x, 0.0);
+  EXPECT_EQ(c.goal_m.y, 21.0);
+}
+
+TEST(Alg2Additions, SafeLineKeepsPWhereTheCentreClearsTheWalls) {
+  PoseDef c = alg2_at(40, 22, 0);  // final line x = 40, from y = 0 to 42
+  c.wall_margin_m = 8.0;
+  Vec2 P = alg2_safe_point(c, kWs, {40, 3});  // 3 m from the bottom wall: moved up to 8
+  EXPECT_NEAR(P.x, 40.0, 1e-12);
+  EXPECT_NEAR(P.y, 8.0, 1e-12);
+  P = alg2_safe_point(c, kWs, {40, 39});  // near the top: down to 42 - 8
+  EXPECT_NEAR(P.y, 34.0, 1e-12);
+  P = alg2_safe_point(c, kWs, {40, 20});  // inside: unchanged
+  EXPECT_NEAR(P.y, 20.0, 1e-12);
+  // A goal nearer a wall than the margin stays reachable: the interval grows to hold it.
+  c.y_m = 5.0;
+  P = alg2_safe_point(c, kWs, {40, 2});
+  EXPECT_NEAR(P.y, 5.0, 1e-12);
+  // Through control: phase 0 pushes toward the safe point, not the nearest one.
+  PoseDef e = turn_only(alg2_at(40, 22, 0));
+  e.safe_line = true;
+  ControllerState st;
+  const Command cmd = alg2_pose(e, kWs, meas({20, 3, rad(90)}, {10, 3}), st);
+  const Vec2 d = Vec2{40, 8} - Vec2{20, 3};
+  EXPECT_NEAR(cmd.push_dir.x, d.x / norm(d), 1e-12);
+  EXPECT_NEAR(cmd.push_dir.y, d.y / norm(d), 1e-12);
+}
+
+TEST(Alg2Additions, ForceCapLimitsTheGoalsDistanceFromTheMean) {
+  PoseDef c = turn_only(alg2_at(40, 22, 0));
+  EXPECT_NEAR(alg2_cap_m(c, 100.0), 3.0, 1e-12);  // defaults: 0.25 m per m, within [1, 3] m
+  EXPECT_NEAR(alg2_cap_m(c, 8.0), 2.0, 1e-12);
+  EXPECT_NEAR(alg2_cap_m(c, 1.0), 1.0, 1e-12);
+  c.force_cap = true;
+  ControllerState st;
+  st.phase = 1;
+  // On the final line 8 m above G, the mean 10 m above the object: eq. (7)'s goal (the COM) is
+  // 10 m away; capped at 2 m toward it.
+  const Command cmd = alg2_pose(c, kWs, meas({40, 30, 0.0}, {40, 40}), st);
+  EXPECT_EQ(cmd.mode, Mode::follow);
+  EXPECT_NEAR(cmd.goal_m.x, 40.0, 1e-12);
+  EXPECT_NEAR(cmd.goal_m.y, 38.0, 1e-12);
+}
+
+TEST(Alg2Additions, StallRetreatBacksOffAfterNoProgressThenComesAgain) {
+  PoseDef c = turn_only(alg2_at(40, 22, 0));
+  c.stall_retreat = true;
+  c.stall_s = 1.0;
+  c.stall_clear_m = 14.0;
+  ControllerState st;
+  st.phase = 1;
+  // The mean sits on its goal (the COM) and nothing moves: after 1 s (60 steps) the swarm backs
+  // off to the corner behind the push (pushing down from (40, 30): a top corner).
+  Measurement m = meas({40, 30, 0.0}, {40, 30});
+  Command cmd;
+  for (long k = 0; k <= 60; ++k) {
+    m.step = k;
+    cmd = alg2_pose(c, kWs, m, st);
+    ASSERT_EQ(cmd.mode, Mode::follow) << k;
+  }
+  m.step = 61;
+  cmd = alg2_pose(c, kWs, m, st);
+  EXPECT_EQ(cmd.mode, Mode::regather);
+  EXPECT_TRUE(st.retreating);
+  EXPECT_EQ(cmd.goal_m.y, 42.0);
+  // Until the mean is 14 m from the object's centre; then it pushes again, with a fresh clock.
+  m.step = 62;
+  m.swarm.mean_m = {40, 43.9};
+  EXPECT_EQ(alg2_pose(c, kWs, m, st).mode, Mode::regather);
+  m.step = 63;
+  m.swarm.mean_m = {40, 44.1};
+  EXPECT_EQ(alg2_pose(c, kWs, m, st).mode, Mode::follow);
+  EXPECT_FALSE(st.retreating);
+  m.step = 100;
+  EXPECT_EQ(alg2_pose(c, kWs, m, st).mode, Mode::follow);  // 37 steps: not yet a stall
+  // Progress (0.25 m or more) restarts the clock.
+  m.step = 120;
+  m.object = {40, 29.5, 0.0};
+  EXPECT_EQ(alg2_pose(c, kWs, m, st).mode, Mode::follow);
+  m.step = 170;
+  EXPECT_EQ(alg2_pose(c, kWs, m, st).mode, Mode::follow);
+}
+
+TEST(Alg2Additions, ClearCornerSkipsTheCornerTheObjectIsIn) {
+  const double W = 74.66666666666667, H = 42.0;
+  // Pushing along (-0.6, -0.8) from (70, 38): dot(corner - O, push) is (W, H) -6.0, (W, 0) 27.6,
+  // (0, H) 38.8, (0, 0) 72.4; the farthest behind, (W, H), is 6.1 m from the object.
+  const Vec2 push{-0.6, -0.8};
+  Vec2 k = alg2_regather_corner(W, H, {70, 38}, push);
+  EXPECT_EQ(k.x, W);
+  EXPECT_EQ(k.y, H);
+  k = alg2_regather_corner(W, H, {70, 38}, push, 14.0);  // the next one behind: (W, 0)
+  EXPECT_EQ(k.x, W);
+  EXPECT_EQ(k.y, 0.0);
+  // Every corner too near (a tiny workspace): the rule falls back to all of them.
+  k = alg2_regather_corner(10, 10, {5, 5}, {0.0, -1.0}, 14.0);
+  EXPECT_EQ(k.y, 10.0);
+}
+
+TEST(Alg2Additions, HoldGathersTheSwarmAwayFromTheObjectOnceDone) {
+  PoseDef c = turn_only(alg2_at(40, 22, 0));
+  c.stop_radius_m = 1.0;
+  c.hold = true;
+  c.hold_retreat_m = 8.0;
+  ControllerState st;
+  st.phase = 1;
+  // Done with the mean 3 m to the object's right: the hold point is 8 m farther right.
+  Measurement m = meas({40.2, 22.3, rad(2)}, {43, 22.3});
+  m.step = 500;
+  Command cmd = alg2_pose(c, kWs, m, st);
+  EXPECT_EQ(cmd.mode, Mode::done);
+  EXPECT_TRUE(cmd.force_on);
+  EXPECT_NEAR(cmd.goal_m.x, 51.0, 1e-12);
+  EXPECT_NEAR(cmd.goal_m.y, 22.3, 1e-12);
+  EXPECT_EQ(st.done_step, 500);
+  // The point is kept while the swarm moves; and within 1 m of the walls.
+  m.swarm.mean_m = {48, 22};
+  cmd = alg2_pose(c, kWs, m, st);
+  EXPECT_NEAR(cmd.goal_m.x, 51.0, 1e-12);
+  EXPECT_EQ(alg2_hold_point(c, kWs, {70, 22}, {72, 22}).x, kWs.width_m - 1.0);
+  // Nudged off beyond twice the tolerances (control() records the mode): the task resumes.
+  st.mode = Mode::done;
+  m.object = {41.5, 22.3, rad(2)};  // within twice the radius: still done
+  EXPECT_EQ(alg2_pose(c, kWs, m, st).mode, Mode::done);
+  m.object = {42.5, 22.3, rad(2)};
+  cmd = alg2_pose(c, kWs, m, st);
+  EXPECT_EQ(cmd.mode, Mode::follow);
+  EXPECT_EQ(st.done_step, -1);
+  // hold = false: the force goes off instead.
+  c.hold = false;
+  st = {};
+  m.object = {40.2, 22.3, rad(2)};
+  cmd = alg2_pose(c, kWs, m, st);
+  EXPECT_EQ(cmd.mode, Mode::done);
+  EXPECT_FALSE(cmd.force_on);
 }
 
 }  // namespace

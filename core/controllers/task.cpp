@@ -43,7 +43,9 @@ Command task_goal(const Scenario& s, const Measurement& m, ControllerState& st) 
     case ControllerType::pose_naive:
       return alg1_naive_pose(c.pose_naive, m, st);
     case ControllerType::pose:
-      return alg2_pose(c.pose, m, st);
+      if (c.pose.variant == PoseVariant::printed) return alg2_printed(c.pose, m, st);
+      return alg2_pose(c.pose, {s.workspace.width_m, s.workspace.height_m, s.object.length_m / 2, s.physics.dt_s}, m,
+                       st);
   }
   return {};
 }
@@ -53,8 +55,11 @@ Command task_goal(const Scenario& s, const Measurement& m, ControllerState& st) 
 // or above 90 deg.
 Vec2 regather_corner(const Scenario& s, const Command& cmd, const Measurement& m) {
   const auto& h = s.controller.hysteresis;
-  if (h.corner_rule == CornerRule::behind && norm(cmd.push_dir) > 0)
-    return alg2_regather_corner(s.workspace.width_m, s.workspace.height_m, m.object.position(), cmd.push_dir);
+  if (h.corner_rule == CornerRule::behind && norm(cmd.push_dir) > 0) {
+    const auto& p = s.controller.pose;
+    const double clear = p.variant == PoseVariant::extended && p.clear_corner ? p.corner_clear_m : 0.0;
+    return alg2_regather_corner(s.workspace.width_m, s.workspace.height_m, m.object.position(), cmd.push_dir, clear);
+  }
   const bool alt = h.corner_rule == CornerRule::by_target && std::isfinite(cmd.target_theta_rad) &&
                    cmd.target_theta_rad >= std::numbers::pi / 2;
   return alt ? Vec2{h.corner_alt_x_m, h.corner_alt_y_m} : Vec2{h.corner_x_m, h.corner_y_m};
