@@ -63,7 +63,8 @@ std::size_t SweepDef::points() const {
   if (parameters.empty()) return 1;
   if (combine == Combine::zip) return parameters.front().values.size();
   std::size_t n = 1;
-  for (const auto& p : parameters) n *= p.values.size();
+  for (const auto& p : parameters)
+    if (!p.with_previous) n *= p.values.size();
   return n;
 }
 
@@ -164,18 +165,85 @@ double tidy(double x) {
   return y == 0 ? 0.0 : y;
 }
 
-ParameterDef parse_parameter(const Ctx& c, const toml::table& t, std::size_t k, long line) {
+// A scenario key as a parameter names it.
+std::string parameter_key(const Ctx& c, const toml::node& key, const std::string& field) {
+  std::string k = c.str(key, field);
+  if (k.empty() || k.find_first_of(" =\t") != std::string::npos || k.front() == '.' || k.back() == '.')
+    c.fail(key, field, fmt::format("'{}' is not a scenario key like \"controller.torque.C\"", k));
+  if (k == "run.seed") c.fail(key, field, "the seed is set by [sweep] seed/seeds/seed_list, not a parameter");
+  return k;
+}
+
+// One parameter's values, each node named by field(i): one type for all ([0.5, 1] means 1.0).
+template <class Field>
+std::vector<Value> parameter_values(const Ctx& c, const std::vector<const toml::node*>& nodes, Field&& field) {
+  std::vector<Value> out;
+  bool any_real = false;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    out.push_back(value_of(c, *nodes[i], field(i)));
+    any_real = any_real || out.back().kind == Value::Kind::real;
+  }
+  const auto kind0 = out.front().kind;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    auto& v = out[i];
+    if (any_real && v.kind == Value::Kind::integer) {
+      v.kind = Value::Kind::real;
+      v.x = double(v.i);
+    }
+    bool numeric0 = kind0 == Value::Kind::integer || kind0 == Value::Kind::real;
+    bool numeric = v.kind == Value::Kind::integer || v.kind == Value::Kind::real;
+    if (numeric != numeric0 || (!numeric && v.kind != kind0))
+      c.fail(*nodes[i], field(i), "all values of a parameter must have one type");
+  }
+  return out;
+}
+
+// keys = ["a", "b", ...] with values = [[a0, b0, ...], [a1, b1, ...], ...]: one parameter per
+// key, each after the first taken together with the one before it.
+std::vector<ParameterDef> parse_group(const Ctx& c, const toml::table& t, const std::string& pre, long line) {
+  if (t.get("start") || t.get("stop") || t.get("step"))
+    c.fail(*t.get("keys"), pre + "keys", "keys = [...] takes values = [[...], ...], not start/stop/step");
+  const auto& ka = c.array(*t.get("keys"), pre + "keys");
+  if (ka.size() < 2) c.fail(*t.get("keys"), pre + "keys", "needs at least two keys (use key = \"...\" for one)");
+  const toml::node* values = t.get("values");
+  if (!values) c.fail(line, pre + "values", "missing: a list of tuples, one value per key, e.g. [[40, 22, 1.05]]");
+  const auto& rows = c.array(*values, pre + "values");
+  if (rows.empty()) c.fail(*values, pre + "values", "is empty");
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::string f = fmt::format("{}values[{}]", pre, i);
+    const auto& row = c.array(*rows.get(i), f);
+    if (row.size() != ka.size())
+      c.fail(*rows.get(i), f, fmt::format("has {} values for {} keys", row.size(), ka.size()));
+  }
+  std::vector<ParameterDef> out;
+  for (std::size_t j = 0; j < ka.size(); ++j) {
+    ParameterDef p;
+    p.line = line;
+    p.key = parameter_key(c, *ka.get(j), fmt::format("{}keys[{}]", pre, j));
+    p.with_previous = j > 0;
+    std::vector<const toml::node*> col;
+    for (std::size_t i = 0; i < rows.size(); ++i) col.push_back(rows.get(i)->as_array()->get(j));
+    p.values = parameter_values(c, col, [&](std::size_t i) { return fmt::format("{}values[{}][{}]", pre, i, j); });
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+std::vector<ParameterDef> parse_parameter(const Ctx& c, const toml::table& t, std::size_t k, long line) {
   const std::string pre = fmt::format("parameter[{}].", k);
-  c.only_keys(t, pre, {"key", "values", "start", "stop", "step"});
+  c.only_keys(t, pre, {"key", "keys", "values", "start", "stop", "step"});
+  if (t.get("keys")) {
+    if (t.get("key")) c.fail(*t.get("key"), pre + "key", "give either key or keys, not both");
+    return parse_group(c, t, pre, line);
+  }
   ParameterDef p;
   p.line = line;
   const toml::node* key = t.get("key");
-  if (!key) c.fail(line, pre + "key", "missing: the scenario key to vary, e.g. \"controller.torque.C\"");
-  p.key = c.str(*key, pre + "key");
-  if (p.key.empty() || p.key.find_first_of(" =\t") != std::string::npos || p.key.front() == '.' || p.key.back() == '.')
-    c.fail(*key, pre + "key", fmt::format("'{}' is not a scenario key like \"controller.torque.C\"", p.key));
-  if (p.key == "run.seed")
-    c.fail(*key, pre + "key", "the seed is set by [sweep] seed/seeds/seed_list, not a parameter");
+  if (!key)
+    c.fail(line, pre + "key",
+           "missing: the scenario key to vary, e.g. \"controller.torque.C\" (or keys = [...] for values taken "
+           "together)");
+  p.key = parameter_key(c, *key, pre + "key");
   const toml::node* values = t.get("values");
   const toml::node *start = t.get("start"), *stop = t.get("stop"), *step = t.get("step");
   if (values && (start || stop || step))
@@ -183,24 +251,10 @@ ParameterDef parse_parameter(const Ctx& c, const toml::table& t, std::size_t k, 
   if (values) {
     const auto& a = c.array(*values, pre + "values");
     if (a.empty()) c.fail(*values, pre + "values", "is empty");
-    bool any_real = false;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      p.values.push_back(value_of(c, *a.get(i), fmt::format("{}values[{}]", pre, i)));
-      any_real = any_real || p.values.back().kind == Value::Kind::real;
-    }
-    const auto kind0 = p.values.front().kind;
-    for (std::size_t i = 0; i < p.values.size(); ++i) {
-      auto& v = p.values[i];
-      if (any_real && v.kind == Value::Kind::integer) {  // [0.5, 1] means 1.0
-        v.kind = Value::Kind::real;
-        v.x = double(v.i);
-      }
-      bool numeric0 = kind0 == Value::Kind::integer || kind0 == Value::Kind::real;
-      bool numeric = v.kind == Value::Kind::integer || v.kind == Value::Kind::real;
-      if (numeric != numeric0 || (!numeric && v.kind != kind0))
-        c.fail(*a.get(i), fmt::format("{}values[{}]", pre, i), "all values of a parameter must have one type");
-    }
-    return p;
+    std::vector<const toml::node*> nodes;
+    for (std::size_t i = 0; i < a.size(); ++i) nodes.push_back(a.get(i));
+    p.values = parameter_values(c, nodes, [&](std::size_t i) { return fmt::format("{}values[{}]", pre, i); });
+    return {p};
   }
   if (!start || !stop || !step)
     c.fail(line, pre + (start ? (stop ? "step" : "stop") : "start"),
@@ -226,7 +280,7 @@ ParameterDef parse_parameter(const Ctx& c, const toml::table& t, std::size_t k, 
     }
     p.values.push_back(v);
   }
-  return p;
+  return {p};
 }
 
 }  // namespace
@@ -297,9 +351,11 @@ SweepDef parse_sweep(const std::string& text, const std::string& source) {
       const auto& t = *a.get(k)->as_table();
       long line = line_of(t);
       if (line <= 0 && !t.empty()) line = line_of(t.begin()->second);
-      d.parameters.push_back(parse_parameter(c, t, k, line));
-      if (!keys.insert(d.parameters.back().key).second)
-        c.fail(line, fmt::format("parameter[{}].key", k), fmt::format("'{}' is varied twice", d.parameters.back().key));
+      for (auto& p : parse_parameter(c, t, k, line)) {
+        if (!keys.insert(p.key).second)
+          c.fail(line, fmt::format("parameter[{}].key", k), fmt::format("'{}' is varied twice", p.key));
+        d.parameters.push_back(std::move(p));
+      }
     }
     if (d.combine == Combine::zip)
       for (std::size_t k = 1; k < d.parameters.size(); ++k)
@@ -350,7 +406,7 @@ SweepDef parse_sweep(const std::string& text, const std::string& source) {
   if (d.combine == Combine::zip) points = d.parameters.empty() ? 1 : d.parameters.front().values.size();
   else
     for (const auto& p : d.parameters) {
-      const std::size_t n = p.values.size();
+      const std::size_t n = p.with_previous ? 1 : p.values.size();
       points = (n != 0 && points > kMaxSweepRuns / n) ? kMaxSweepRuns + 1 : points * n;
     }
   const std::size_t per = d.seeds_per_point();
@@ -367,11 +423,15 @@ std::vector<Value> point_values(const SweepDef& d, std::size_t point) {
     for (std::size_t k = 0; k < d.parameters.size(); ++k) v[k] = d.parameters[k].values[point];
     return v;
   }
+  // Each factor (a parameter, or a group taken together) is one digit, the last the fastest.
   std::size_t rest = point;
-  for (std::size_t k = d.parameters.size(); k-- > 0;) {
-    const auto n = d.parameters[k].values.size();
-    v[k] = d.parameters[k].values[rest % n];
+  for (std::size_t end = d.parameters.size(); end > 0;) {
+    std::size_t first = end - 1;
+    while (first > 0 && d.parameters[first].with_previous) --first;
+    const auto n = d.parameters[first].values.size();
+    for (std::size_t k = first; k < end; ++k) v[k] = d.parameters[k].values[rest % n];
     rest /= n;
+    end = first;
   }
   return v;
 }
@@ -442,7 +502,7 @@ bool same_sweep_in_older_keys(const SweepDef& d, const std::string& base_toml, c
 std::string fingerprint(const SweepDef& d, const std::string& base_toml) {
   std::string t = base_toml + "\n#sweep\n";
   for (const auto& p : d.parameters) {
-    t += p.key + ":";
+    t += (p.with_previous ? "+" : "") + p.key + ":";
     for (const auto& v : p.values) t += v.toml() + ";";
     t += "\n";
   }

@@ -42,6 +42,10 @@ struct ParameterDef {
   std::string key;            ///< a scenario key, e.g. "controller.torque.C"
   std::vector<Value> values;  ///< in sweep order
   long line = 0;              ///< where it was defined (messages)
+  /// Taken together with the parameter before it (one [[parameter]] with keys = [...] and tuple
+  /// values, e.g. a list of poses x, y, theta): its i-th value goes with that one's i-th value,
+  /// and the group is crossed with the other parameters as one factor.
+  bool with_previous = false;
 };
 
 /// A value kept per run: a dotted path into summary.json, e.g. "outcome.rotation_deg" or
@@ -95,7 +99,7 @@ struct RunSpec {
 };
 
 /// Run `index` (0 <= index < runs()): point = index / seeds_per_point, seed slot = index % it.
-/// Product order: the first parameter varies slowest.
+/// Product order: the first parameter (or group taken together) varies slowest.
 RunSpec run_spec(const SweepDef& def, std::size_t index);
 /// The parameter values of one point.
 std::vector<Value> point_values(const SweepDef& def, std::size_t point);

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <numbers>
 #include <set>
+#include <tuple>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -301,6 +303,106 @@ TEST(SweepDef, ExamplesAreValid) {
   SweepDef quick = load_sweep_file(dir + "door_c_quick.toml");
   EXPECT_EQ(quick.runs(), 40u);
   EXPECT_FALSE(resolve_base_scenario(quick, dir).empty());
+}
+
+// keys = [...] takes tuples: the group is one factor of the product, its values together.
+TEST(SweepDef, GroupOfKeysTakenTogetherIsCrossedWithTheOthers) {
+  const char* text = R"([sweep]
+scenario = "pose"
+[[parameter]]
+key = "noise.brownian_force_N"
+values = [0, 20]
+[[parameter]]
+keys = ["controller.pose.x_m", "controller.pose.y_m", "controller.pose.theta_rad"]
+values = [[40, 22, 1.0], [50.5, 12, 0.5], [20, 30, 3]]
+[[parameter]]
+key = "robots.count"
+values = [100, 144]
+[outputs]
+summary = ["outcome.held"]
+)";
+  SweepDef d = parse_sweep(text, "s.toml");
+  ASSERT_EQ(d.parameters.size(), 5u);
+  EXPECT_FALSE(d.parameters[1].with_previous);
+  EXPECT_TRUE(d.parameters[2].with_previous);
+  EXPECT_TRUE(d.parameters[3].with_previous);
+  EXPECT_FALSE(d.parameters[4].with_previous);
+  EXPECT_EQ(d.points(), 2u * 3u * 2u);                              // not 2 x 3^3 x 2
+  EXPECT_EQ(d.parameters[2].values[0].kind, Value::Kind::integer);  // each column keeps its own type
+  EXPECT_EQ(d.parameters[3].values[2].toml(), "3.0");               // [1.0, 0.5, 3]: 3 becomes 3.0
+  // Point 5 = (noise 0, pose 2, count 144) with the last factor fastest; point 7 = (20, pose 0, 144).
+  EXPECT_EQ(run_spec(d, 5).overrides,
+            (std::vector<std::string>{"noise.brownian_force_N=0", "controller.pose.x_m=20.0", "controller.pose.y_m=30",
+                                      "controller.pose.theta_rad=3.0", "robots.count=144"}));
+  EXPECT_EQ(run_spec(d, 7).overrides,
+            (std::vector<std::string>{"noise.brownian_force_N=20", "controller.pose.x_m=40.0", "controller.pose.y_m=22",
+                                      "controller.pose.theta_rad=1.0", "robots.count=144"}));
+  // Every point is a different combination, and every pose appears whole.
+  std::set<std::vector<std::string>> seen;
+  for (std::size_t i = 0; i < d.runs(); ++i) seen.insert(run_spec(d, i).overrides);
+  EXPECT_EQ(seen.size(), 12u);
+  // The grouping is part of the fingerprint: the same keys crossed would be other runs.
+  SweepDef crossed = d;
+  for (auto& p : crossed.parameters) p.with_previous = false;
+  EXPECT_NE(fingerprint(d, "base"), fingerprint(crossed, "base"));
+
+  // Errors name the entry.
+  auto with = [&](const std::string& group) {
+    return error_of("[sweep]\nscenario = \"pose\"\n[[parameter]]\n" + group +
+                    "\n[outputs]\nsummary = [\"outcome.held\"]\n");
+  };
+  std::string e = with("keys = [\"object.x_m\", \"object.y_m\"]\nvalues = [[1, 2], [3]]");
+  EXPECT_NE(e.find("s.toml:5: field 'parameter[0].values[1]': has 1 values for 2 keys"), std::string::npos) << e;
+  e = with("keys = [\"object.x_m\"]\nvalues = [[1]]");
+  EXPECT_NE(e.find("field 'parameter[0].keys': needs at least two keys"), std::string::npos) << e;
+  e = with("keys = [\"object.x_m\", \"object.y_m\"]\nstart = 1\nstop = 2\nstep = 1");
+  EXPECT_NE(e.find("not start/stop/step"), std::string::npos) << e;
+  e = with("key = \"object.x_m\"\nkeys = [\"object.x_m\", \"object.y_m\"]\nvalues = [[1, 2]]");
+  EXPECT_NE(e.find("give either key or keys"), std::string::npos) << e;
+  e = with("keys = [\"object.x_m\", \"object.x_m\"]\nvalues = [[1, 2]]");
+  EXPECT_NE(e.find("'object.x_m' is varied twice"), std::string::npos) << e;
+  e = with("keys = [\"object.x_m\", \"object.y_m\"]\nvalues = [[1, 2], [\"a\", 3]]");
+  EXPECT_NE(e.find("field 'parameter[0].values[1][0]': all values of a parameter must have one type"),
+            std::string::npos)
+      << e;
+  e = with("keys = [\"object.x_m\", \"run.seed\"]\nvalues = [[1, 2]]");
+  EXPECT_NE(e.find("field 'parameter[0].keys[1]': the seed is set by"), std::string::npos) << e;
+}
+
+// The pose benchmark's sweep files: the runs they promise, every run's scenario valid (the
+// start poses clear of the robots, the goals at least 8 m from every wall).
+TEST(SweepDef, PoseBenchmarkIsValid) {
+  const std::string dir = std::string(GS_SOURCE_ROOT) + "/core/sweep/examples/";
+  const std::pair<const char*, std::size_t> files[] = {
+      {"pose_benchmark.toml", 192u}, {"pose_benchmark_printed.toml", 48u}, {"pose_benchmark_naive.toml", 48u}};
+  for (const auto& [name, runs] : files) {
+    SCOPED_TRACE(name);
+    SweepDef d = load_sweep_file(dir + name);
+    ASSERT_EQ(d.runs(), runs);
+    const std::string base = resolve_base_scenario(d, dir);
+    EXPECT_TRUE(parameter_warnings(d, base).empty());
+    std::set<std::tuple<double, double, double>> goals;
+    std::set<double> noise;
+    for (std::size_t i = 0; i < d.runs(); ++i) {
+      const Scenario s = run_scenario_of(base, run_spec(d, i));
+      EXPECT_EQ(s.run.duration_s, 600.0);
+      EXPECT_TRUE(s.run.stop_when_decided);
+      const auto g = goal_pose(s.controller);
+      ASSERT_TRUE(g.has_value());
+      EXPECT_GE(std::min({g->x_m, g->y_m, s.workspace.width_m - g->x_m, s.workspace.height_m - g->y_m}), 8.0);
+      EXPECT_GE(g->theta_rad, 0.0);
+      EXPECT_LT(g->theta_rad, std::numbers::pi);
+      goals.insert({g->x_m, g->y_m, g->theta_rad});
+      noise.insert(s.noise.brownian_force_N);
+    }
+    EXPECT_EQ(goals.size(), 48u);
+    EXPECT_EQ(noise.size(), runs == 192u ? 2u : 1u);
+  }
+  // The two variants of Alg. 2 and Alg. 1.
+  const std::string printed = resolve_base_scenario(load_sweep_file(dir + "pose_benchmark_printed.toml"), dir);
+  EXPECT_NE(printed.find("variant = \"printed\""), std::string::npos);
+  const std::string naive = resolve_base_scenario(load_sweep_file(dir + "pose_benchmark_naive.toml"), dir);
+  EXPECT_NE(naive.find("type = \"pose-naive\""), std::string::npos);
 }
 
 // Launcher detection decides whether MPI_Init is called at all (never for a plain run).
