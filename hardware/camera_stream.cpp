@@ -2,12 +2,18 @@
 #include "hardware/camera_stream.h"
 
 #include <arpa/inet.h>
+#include <fmt/format.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
 
 #include "core/csv.h"
 #include "core/error.h"
@@ -160,6 +166,30 @@ void CameraStream::run() {
       cv_.notify_all();
       return;
     }
+  }
+}
+
+void CameraStream::wait_listening(double timeout_s) {
+  // /proc/net/tcp, not a connection: ffmpeg's listen=1 accepts one reader only.
+  const std::string port = url_.substr(url_.rfind(':') + 1);
+  char want[32];
+  std::snprintf(want, sizeof want, "0100007F:%04X", std::stoi(port));
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  for (;;) {
+    std::ifstream f("/proc/net/tcp");
+    for (std::string l; std::getline(f, l);) {
+      std::istringstream in(l);
+      std::string sl, local, remote, state;
+      in >> sl >> local >> remote >> state;
+      if (local == want && state == "0A") return;
+    }
+    {
+      std::lock_guard lk(mu_);
+      if (!error_.empty()) throw Error("virtual-rig camera: " + error_);
+    }
+    if (std::chrono::steady_clock::now() > until)
+      throw Error(fmt::format("virtual-rig camera: ffmpeg does not listen on {} after {} s", url_, timeout_s));
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
 }
 

@@ -51,6 +51,10 @@ class CameraStream {
   void submit(const VirtualTable& table);
   /// True once a reader took the first frame.
   bool connected() const;
+  /// Waits until ffmpeg listens on the URL's port (it does once it holds the first frame), so
+  /// that a reader told the URL is not refused; throws gs::Error after timeout_s or when ffmpeg
+  /// failed.
+  void wait_listening(double timeout_s);
   /// Ends the stream (the queued frames first); returns the frames sent.
   long finish();
   const std::string& url() const { return url_; }

@@ -91,6 +91,7 @@ void run(const Args& a) {
       throw gs::Error("virtual-rig: --camera-size must be WxH, e.g. 1280x720");
     camera = std::make_unique<gs::hardware::CameraStream>(sc, co);
     camera->submit(table);  // the first frame waits in ffmpeg for the reader
+    camera->wait_listening(60);
   }
   fmt::print("serial {}\ntracker {}\n", firmware.path(), server.spec());
   if (camera) fmt::print("camera {} rig {}\n", camera->url(), camera->rig_toml());
