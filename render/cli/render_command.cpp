@@ -20,7 +20,7 @@
 #include "render/renderer.h"
 #include "render/run_reader.h"
 #include "render/sheet.h"
-#include "render/video.h"
+#include "render/video_pipe.h"
 
 namespace gs::render::cli {
 
@@ -75,41 +75,52 @@ void run_sheet(const RenderArgs& a, const RunData& run, Renderer& renderer) {
                sheet.height);
 }
 
+/// The video's frame rate: --fps, else real time (the simulated time between rendered frames).
+double video_fps(const RenderArgs& a, const RunData& run, const std::vector<std::size_t>& picks) {
+  if (a.fps > 0.0) return a.fps;
+  if (picks.size() < 2) return 30.0;
+  const double dt =
+      (run.snapshots[picks.back()].t_s - run.snapshots[picks.front()].t_s) / static_cast<double>(picks.size() - 1);
+  return dt > 0.0 ? std::clamp(1.0 / dt, 1.0, 60.0) : 30.0;
+}
+
+/// Frames to --out as PNGs, and with --video the same frames piped to ffmpeg as raw RGB (no PNG
+/// is written for the video: without --out there are none at all).
 void run_frames(const RenderArgs& a, const RunData& run, Renderer& renderer) {
   ViewSettings view;
   if (!a.size.empty()) parse_image_size(a.size, view.width_px, view.height_px);
   if (a.every < 1) throw Error("--every must be at least 1");
-  make_dirs(a.out);
+  const bool frames = !a.out.empty();
+  if (frames) make_dirs(a.out);
   std::vector<std::size_t> picks;
   for (std::size_t i = 0; i < run.snapshots.size(); i += static_cast<std::size_t>(a.every)) picks.push_back(i);
+  std::unique_ptr<VideoPipe> video;
+  if (!a.video.empty()) {
+    VideoPipeOptions vo;
+    vo.fps = video_fps(a, run, picks);
+    vo.crf = 20;
+    video = std::make_unique<VideoPipe>(a.video, view.width_px, view.height_px, vo);
+  }
   Progress progress("render", static_cast<long>(picks.size()), a.quiet);
   ReplayCursor cursor(run);
   {
     PngWriterPool pool(a.threads, a.zlib);
     long n = 0;
     for (std::size_t i : picks) {
-      pool.submit(a.out + "/" + frame_file_name(n), renderer.render(cursor.scene(i), view));
+      Image img = renderer.render(cursor.scene(i), view);
+      if (video) video->write(img);
+      if (frames) pool.submit(a.out + "/" + frame_file_name(n), std::move(img));
       progress.update(++n);
     }
     pool.finish();
     progress.finish();
   }
+  if (video) video->finish();
   const long count = static_cast<long>(picks.size());
-  remove_stale_frames(a.out, count);
-  if (!a.video.empty()) {
-    VideoOptions vo;
-    if (a.fps > 0.0) {
-      vo.fps = a.fps;
-    } else if (picks.size() >= 2) {  // real time: the simulated time between rendered frames
-      const double dt =
-          (run.snapshots[picks.back()].t_s - run.snapshots[picks.front()].t_s) / static_cast<double>(picks.size() - 1);
-      vo.fps = dt > 0.0 ? std::clamp(1.0 / dt, 1.0, 60.0) : 30.0;
-    }
-    encode_video(a.out, count, a.video, vo);
-  }
+  if (frames) remove_stale_frames(a.out, count);
   if (!a.quiet) {
     fmt::print("{}: {} frames ({}x{}, {}) -> {}{}\n", a.run_dir, count, view.width_px, view.height_px,
-               renderer.description(), a.out, a.video.empty() ? "" : ", video " + a.video);
+               renderer.description(), frames ? a.out : "no PNGs", a.video.empty() ? "" : ", video " + a.video);
   }
 }
 
@@ -117,12 +128,13 @@ void setup(CLI::App& app) {
   auto a = std::make_shared<RenderArgs>();
   auto* cmd = app.add_subcommand("render", "Render a saved run to PNG frames, an MP4 video or a contact sheet");
   cmd->add_option("run_dir", a->run_dir, "Run folder (trajectory.csv, robots.csv, scenario.toml)")->required();
-  cmd->add_option("--out", a->out, "Frames folder (frame_000000.png, ...), or the sheet PNG with --sheet")->required();
+  cmd->add_option("--out", a->out,
+                  "Frames folder (frame_000000.png, ...), or the sheet PNG with --sheet (optional with --video)");
   cmd->add_option("--every", a->every, "Render every N-th saved robots snapshot (default 1)");
   cmd->add_option("--size", a->size, "Image (or, with --sheet, tile) size WxH (default 1280x720; tiles 640x360)");
   cmd->add_option("--gl", a->gl, "OpenGL backend: auto (OSMesa, else EGL), osmesa or egl")
       ->check(CLI::IsMember({"auto", "osmesa", "egl"}));
-  cmd->add_option("--video", a->video, "Also encode an H.264 MP4 with ffmpeg");
+  cmd->add_option("--video", a->video, "Encode an H.264 MP4: the frames piped to ffmpeg as raw RGB, no PNG per frame");
   cmd->add_option("--fps", a->fps, "Video frame rate (default: real time, from the frames' simulated times)");
   cmd->add_option("--sheet", a->sheet, "Contact sheet of the frames nearest to these simulated times: t1,t2,...");
   cmd->add_option("--columns", a->columns, "Contact sheet columns (default: one row up to 4 frames)");
@@ -134,6 +146,8 @@ void setup(CLI::App& app) {
   cmd->add_option("--start", a->start_s, "With --camera-rig: start this many seconds after the first snapshot");
   cmd->add_option("--duration", a->duration_s, "With --camera-rig: seconds of footage (default: to the end)");
   cmd->callback([a] {
+    if (a->out.empty() && (a->video.empty() || !a->sheet.empty() || !a->camera_rig.empty()))
+      throw Error("render: --out is required (it may be left out only with --video)");
     if (!a->camera_rig.empty()) {
       if (!a->sheet.empty()) throw Error("--camera-rig and --sheet cannot be combined");
       return render_camera_footage(

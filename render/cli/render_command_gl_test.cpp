@@ -22,8 +22,8 @@ struct Result {
   std::string output;
 };
 
-Result run(const std::string& args) {
-  const std::string cmd = std::string(GS_GLOBALSWARM_EXE) + " " + args + " 2>&1";
+Result run_shell(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   Result r;
   std::FILE* p = ::popen(cmd.c_str(), "r");
   if (p == nullptr) return r;
@@ -34,6 +34,8 @@ Result run(const std::string& args) {
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }
+
+Result run(const std::string& args) { return run_shell(std::string(GS_GLOBALSWARM_EXE) + " " + args); }
 
 class RenderCommandTest : public ::testing::Test {
  protected:
@@ -64,6 +66,22 @@ TEST_F(RenderCommandTest, FramesVideoAndSheet) {
   EXPECT_FALSE(fs::exists(dir_ + "/frames/frame_000004.png"));
   ASSERT_TRUE(fs::exists(dir_ + "/door.mp4"));
   EXPECT_GT(fs::file_size(dir_ + "/door.mp4"), 1000u);
+
+  // --video alone: the frames go to ffmpeg as raw RGB, and no PNG is written anywhere.
+  const Result v = run("render " + dir_ + "/run --every 2 --size 320x180 --video " + dir_ + "/only.mp4 --quiet");
+  ASSERT_EQ(v.code, 0) << v.output;
+  ASSERT_TRUE(fs::exists(dir_ + "/only.mp4"));
+  const Result probe = run_shell(
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=nb_read_frames,width,height -of csv=p=0 " +
+      dir_ + "/only.mp4");
+  ASSERT_EQ(probe.code, 0) << probe.output;
+  EXPECT_EQ(probe.output.substr(0, probe.output.find_last_not_of("\n") + 1), "320,180,4") << probe.output;
+  for (const auto& e : fs::recursive_directory_iterator(dir_))
+    EXPECT_FALSE(e.path().extension() == ".png" && e.path().parent_path() != fs::path(dir_ + "/frames")) << e.path();
+  const Result no_out = run("render " + dir_ + "/run --size 320x180");
+  EXPECT_EQ(no_out.code, 2) << no_out.output;
+  EXPECT_NE(no_out.output.find("--out is required"), std::string::npos) << no_out.output;
 
   const Result s = run("render " + dir_ + "/run --sheet 0,0.5,1 --size 200x120 --out " + dir_ + "/sheet.png --quiet");
   ASSERT_EQ(s.code, 0) << s.output;
