@@ -274,7 +274,8 @@ TEST(WorldInput, LightsOverride) {
     ASSERT_TRUE(same_positions(a, b)) << "step " << k + 1;
   }
   double dx = 0;
-  auto p0 = World(s).robot_positions();
+  const World fresh(s);  // robot_positions() is a view into the World: keep it alive
+  const auto p0 = fresh.robot_positions();
   std::vector<Vec2> start(p0.begin(), p0.end());
   for (std::size_t i = 0; i < start.size(); ++i) dx += c.robot_positions()[i].x - start[i].x;
   EXPECT_GT(dx / double(start.size()), 0.0);  // toward the east light
