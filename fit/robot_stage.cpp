@@ -140,6 +140,42 @@ struct Stage1Data {
   double projected = 0;  // offsets projected out, over all segments
 };
 
+// The gaps a sample needs to count as free motion, m, beyond the robot's own radius.
+struct Clearances {
+  double wall_m, robot_m, object_m;
+};
+
+// Whether a robot's sample is away from the walls, the other robots (interpolated) and the
+// object: the spatial test of both kinds of segment.
+struct FreeSpace {
+  FreeSpace(const Recording& recording, const Scenario& base, const std::map<int, Track>& robot_tracks)
+      : rec(recording),
+        tracks(robot_tracks),
+        half_l_m((rec.rig.object_length_m > 0 ? rec.rig.object_length_m : base.object.length_m) / 2),
+        half_w_m((rec.rig.object_width_m > 0 ? rec.rig.object_width_m : base.object.width_m) / 2) {}
+
+  const Recording& rec;
+  const std::map<int, Track>& tracks;
+  double half_l_m, half_w_m;  // the object's half length and width (rig.toml, else the scenario's)
+
+  bool is_free(int id, double t, Vec2 p, const Clearances& c) const {
+    const double r = rec.rig.robot_radius_m, W = rec.rig.rig.table_width_m, H = rec.rig.rig.table_height_m;
+    const double wc = r + c.wall_m;
+    if (p.x < wc || p.y < wc || p.x > W - wc || p.y > H - wc) return false;
+    const double rc = 2 * r + c.robot_m;
+    for (const auto& [j, tj] : tracks) {
+      if (j == id) continue;
+      Vec2 q;
+      if (track_at(tj, t, 1.0, q) && std::hypot(q.x - p.x, q.y - p.y) < rc) return false;
+    }
+    if (!rec.object.empty()) {
+      Pose o;
+      if (object_at(rec.object, t, o) && rect_distance(o, half_l_m, half_w_m, p) < r + c.object_m) return false;
+    }
+    return true;
+  }
+};
+
 // The parts selected on threads, joined in order.
 Stage1Data join(std::vector<Stage1Data>& parts) {
   Stage1Data d;
@@ -156,29 +192,12 @@ Stage1Data select_change_segments(const Recording& rec, const Scenario& base, co
                                   const FitOptions& opt) {
   const auto& rig = rec.rig;
   const auto lights = kilobot::light_positions(rig.rig);
-  const double r = rig.robot_radius_m, W = rig.rig.table_width_m, H = rig.rig.table_height_m;
   const double hz = rig.camera_hz;
-  const bool has_obj = !rec.object.empty();
-  const double half_l = (rig.object_length_m > 0 ? rig.object_length_m : base.object.length_m) / 2;
-  const double half_w = (rig.object_width_m > 0 ? rig.object_width_m : base.object.width_m) / 2;
   const double t_last = rec.robots.empty() ? 0 : rec.robots.back().t_s;
 
-  // Spatial check of one sample: walls, other robots (interpolated), object.
-  auto is_free = [&](int id, double t, Vec2 p) {
-    const double wc = r + opt.wall_clearance_m;
-    if (p.x < wc || p.y < wc || p.x > W - wc || p.y > H - wc) return false;
-    const double rc = 2 * r + opt.robot_clearance_m;
-    for (const auto& [j, tj] : tracks) {
-      if (j == id) continue;
-      Vec2 q;
-      if (track_at(tj, t, 1.0, q) && std::hypot(q.x - p.x, q.y - p.y) < rc) return false;
-    }
-    if (has_obj) {
-      Pose o;
-      if (object_at(rec.object, t, o) && rect_distance(o, half_l, half_w, p) < r + opt.object_clearance_m) return false;
-    }
-    return true;
-  };
+  const FreeSpace free_space(rec, base, tracks);
+  const Clearances clear{opt.wall_clearance_m, opt.robot_clearance_m, opt.object_clearance_m};
+  auto is_free = [&](int id, double t, Vec2 p) { return free_space.is_free(id, t, p, clear); };
 
   // The light changes are independent: selected on `jobs` threads, each into its own part, the
   // parts joined in change order (the same segments in the same order for any thread count).
@@ -267,31 +286,14 @@ Stage1Data select_free_segments(const Recording& rec, const Scenario& base, cons
                                 const FitOptions& opt) {
   const auto& rig = rec.rig;
   const auto lights = kilobot::light_positions(rig.rig);
-  const double r = rig.robot_radius_m, W = rig.rig.table_width_m, H = rig.rig.table_height_m;
-  const bool has_obj = !rec.object.empty();
-  const double half_l = (rig.object_length_m > 0 ? rig.object_length_m : base.object.length_m) / 2;
-  const double half_w = (rig.object_width_m > 0 ? rig.object_width_m : base.object.width_m) / 2;
   const double dt = opt.sim_dt_s > 0 ? opt.sim_dt_s : base.physics.dt_s;
   std::vector<double> change_t;  // the times at which the mask changes
   for (std::size_t c = 1; c < rec.lights.size(); ++c)
     if (rec.lights[c].mask != rec.lights[c - 1].mask) change_t.push_back(rec.lights[c].t_s);
 
-  // Spatial check of one sample: walls, other robots (interpolated), object.
-  auto is_free = [&](int id, double t, Vec2 p) {
-    const double wc = r + opt.free_clearance_m;
-    if (p.x < wc || p.y < wc || p.x > W - wc || p.y > H - wc) return false;
-    const double rc = 2 * r + opt.free_clearance_m;
-    for (const auto& [j, tj] : tracks) {
-      if (j == id) continue;
-      Vec2 q;
-      if (track_at(tj, t, 1.0, q) && std::hypot(q.x - p.x, q.y - p.y) < rc) return false;
-    }
-    if (has_obj) {
-      Pose o;
-      if (object_at(rec.object, t, o) && rect_distance(o, half_l, half_w, p) < r + opt.object_clearance_m) return false;
-    }
-    return true;
-  };
+  const FreeSpace free_space(rec, base, tracks);
+  const Clearances clear{opt.free_clearance_m, opt.free_clearance_m, opt.object_clearance_m};
+  auto is_free = [&](int id, double t, Vec2 p) { return free_space.is_free(id, t, p, clear); };
 
   // One segment from samples [a, b) of a track.
   auto make_segment = [&](int id, const Track& tr, std::size_t a, std::size_t b, Stage1Data& d) {
