@@ -30,6 +30,7 @@ add_library(gs_core STATIC
   stats.cpp
   controllers/line.cpp
   controllers/pose.cpp
+  controllers/pose_steered.cpp
   controllers/tasks.cpp
   controllers/task.cpp
   world.cpp
@@ -57,11 +58,14 @@ add_subdirectory(sweep)
 
 gs_add_test(core_test
   SOURCES csv_test.cpp html_test.cpp scenario_test.cpp stats_test.cpp world_test.cpp equalized_position_solver_test.cpp controllers/controllers_test.cpp
-          controllers/pose_test.cpp random_test.cpp scenario_compat_test.cpp
+          controllers/pose_test.cpp controllers/pose_steered_test.cpp random_test.cpp scenario_compat_test.cpp
           equalized_position_solver_cache_test.cpp
   LIBS gs_core box2d::box2d)
 gs_add_test(core_run_test
   SOURCES run_test.cpp
+  LIBS gs_core)
+gs_add_test(core_pose_goals_test
+  SOURCES controllers/pose_goals_test.cpp
   LIBS gs_core)
 
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/core_bench.cpp)

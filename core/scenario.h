@@ -228,17 +228,50 @@ struct LineDef {
   double approach_tol_m = 2.5;
 };
 
-/// Alg. 2 as the paper prints it, or with the named additions of PoseDef (controllers/pose.h).
-enum class PoseVariant { printed, extended };
+/// Alg. 2 as the paper prints it, with the named additions of PoseDef (controllers/pose.h), or
+/// steered by its push point (controllers/pose_steered.h, the default).
+enum class PoseVariant { printed, extended, steered };
+
+/// [controller.pose.steer]: Alg. 2 steered by its push point (controllers/pose_steered.h). The
+/// object, pushed on a broad face by a swarm whose contact is frictionless, moves along that
+/// face's normal and turns with the push point's offset along it: it is steered like a car.
+struct SteerDef {
+  double runup_m = 10.0;           ///< P at least this far before G along the final line
+  double switch_m = 3.0;           ///< the phase switch of lines 12-13: d = |P - O| < switch_m
+  double lookahead_m = 5.0;        ///< pure pursuit: the point followed is this far ahead on the line
+  double k_steer_m_per_rad = 8.0;  ///< push-point offset along the face per rad of heading error
+  double steer_clamp_m = 4.0;      ///< the largest offset (the face's half-length is 6 m)
+  double push_cap_m = 1.5;         ///< the largest |goal - mean| while pushing: K_p * this per robot
+  double slow_gain = 0.3;          ///< near G the cap is slow_gain * (distance left), at least slow_min_m
+  double slow_min_m = 0.3;
+  double standoff_m = 2.0;           ///< the staging point: this far behind the pushed face
+  double travel_cap_m = 3.0;         ///< the largest |goal - mean| while repositioning
+  double clearance_m = 1.5;          ///< the swarm's route keeps this far from the object
+  double wall_margin_m = 1.0;        ///< P keeps the object, and the swarm behind it, this far from every wall
+  double trim_m = 0.5;               ///< within this of G along the line, the axis is trimmed (mode orient)
+  double trim_gain_m_per_rad = 3.0;  ///< the trim's cap per rad of axis error (at most slow_min_m)
+  double stall_s = 10.0;             ///< neither swarm (1 m) nor object (0.3 m, 3 deg) moved for this: regather
+  /// At the face, the swarm regathers when its variance along the face exceeds spread_along_factor
+  /// times a^2 / 3 (a uniform spread over the whole face of half-length a), or across it exceeds
+  /// spread_across_factor times the hysteresis' var_max_m2; elsewhere by var_max_m2 as the paper.
+  double spread_along_factor = 1.6;
+  double spread_across_factor = 2.0;
+  double corner_wait_s = 6.0;               ///< regathering ends this long after the corner is reached, compact or not
+  double done_m = 0.7;                      ///< done: the centre this near G per world axis ...
+  double done_rad = 0.05235987755982988;    ///< ... and the axis this near goal_theta (3 deg)
+  double resume_m = 0.9;                    ///< while done, pushing resumes beyond this ...
+  double resume_rad = 0.07853981633974483;  ///< ... or this (4.5 deg)
+  double hold_retreat_m = 4.0;              ///< once done, the swarm backs away from the face this far
+};
 /// [controller.pose]: Alg. 2, pose control by line following (controllers/pose.h).
 struct PoseDef {
   double x_m = 40.0, y_m = 22.0, theta_rad = 1.0471975511965976;  ///< the goal pose (major-axis angle)
   double C_m = 0.9;  ///< switch from the auxiliary line to the final line when d = |P - O| < C (C < 1)
-  /// printed: Alg. 2's phases, lines and switch only (no turn in place, no push direction for
-  /// the regather corner, none of the switches below); extended: with each addition that is on.
-  /// The additions after the quarter turn are off by default, so that a scenario written before
-  /// they existed runs as it did.
-  PoseVariant variant = PoseVariant::extended;
+  /// steered (the default): steered by its push point, with the settings of `steer`
+  /// (controllers/pose_steered.h); printed: Alg. 2's phases, lines and switch only (no turn in
+  /// place, no push direction for the regather corner, none of the switches below); extended: the
+  /// earlier default, with the quarter turn and each addition below that is on (off by default).
+  PoseVariant variant = PoseVariant::steered;
   /// quarter turn: turn the object in place (eq. 6) while its axis error exceeds enter, until below exit.
   bool quarter_turn = true;
   double orient_enter_rad = 0.2617993877991494;  ///< 15 deg
@@ -274,6 +307,7 @@ struct PoseDef {
   /// (the swarm would be trapped between the object and the walls there).
   bool clear_corner = false;
   double corner_clear_m = 14.0;
+  SteerDef steer;  ///< variant "steered"
 };
 
 /// [controller.pose-naive]: Alg. 1, naive pose control by pushes along the goal's axes.

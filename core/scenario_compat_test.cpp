@@ -32,7 +32,8 @@ struct Fixture {
 const std::vector<Fixture>& fixtures() {
   static const std::vector<Fixture> f = {
       {"door", "door", {}, 2},
-      {"pose", "pose", {}, 12},
+      // Written when the preset's Alg. 2 was the extended variant, which the folder still runs.
+      {"pose", "pose", {"controller.pose.variant=extended"}, 12},
       {"pose-naive", "pose-naive", {}, 11},
       {"line", "line", {}, 9},
       {"orientation", "orientation", {"controller.orientation.law=fixed-point"}, 11},
@@ -56,7 +57,8 @@ TEST(FlatKeys, RunFoldersReadAsTheScenarioThatWroteThem) {
     sets.insert(sets.end(), f.sets.begin(), f.sets.end());
     ScenarioWarnings none;
     const Scenario now = load_scenario(f.builtin, sets, &none);
-    // (The fixed-point law reads neither of the eq. (6) gains that orientation.toml sets.)
+    // (The fixed-point law reads neither of the eq. (6) gains that orientation.toml sets; the
+    // extended Alg. 2 does not read pose.toml's [controller.pose.steer].)
     EXPECT_EQ(none.size(), f.sets.empty() ? 0u : 1u) << f.dir;
     // Everything the run reads is the same, bit for bit.
     EXPECT_EQ(to_toml(old), to_toml(now)) << f.dir;

@@ -96,7 +96,7 @@ inline const EnumNames<OrientationLaw> kOrientationLaw{
     {{OrientationLaw::eq6, "eq6"}, {OrientationLaw::fixed_point, "fixed-point"}}};
 inline const EnumNames<LineLaw> kLineLaw{{{LineLaw::paper, "paper"}, {LineLaw::original, "original"}}};
 inline const EnumNames<PoseVariant> kPoseVariant{
-    {{PoseVariant::printed, "printed"}, {PoseVariant::extended, "extended"}}};
+    {{PoseVariant::printed, "printed"}, {PoseVariant::extended, "extended"}, {PoseVariant::steered, "steered"}}};
 
 // The flat [controller] keys of files written before each controller type had its own table
 // (every run folder's scenario.toml, figure overrides, sweep files). An old key is read into
@@ -332,7 +332,8 @@ void visit_fields(V& v, Scenario& s) {
   v.num("theta_rad", ps.theta_rad, "rad, goal major-axis angle", -100.0, 100.0);
   v.num("C_m", ps.C_m, "m, switch to the final line when d < C (C < 1)", 0.0, 1e6);
   v.enumeration("variant", ps.variant, kPoseVariant,
-                "\"printed\" (Alg. 2 as printed) or \"extended\" (with the additions switched on below)");
+                "\"steered\" (steered by its push point), \"printed\" (Alg. 2 as printed) or \"extended\" (with "
+                "the additions switched on below)");
   const bool ext = alg2 && ps.variant == PoseVariant::extended;
   v.when(ext);
   v.boolean("quarter_turn", ps.quarter_turn, "turn the object in place before a push far from its angle");
@@ -370,6 +371,34 @@ void visit_fields(V& v, Scenario& s) {
   v.boolean("clear_corner", ps.clear_corner, "never regather in a corner the object is in");
   v.when(ext && ps.clear_corner);
   v.num("corner_clear_m", ps.corner_clear_m, "m, corners this near the object's centre are not used", 0.0, 1e6);
+
+  auto& st = ps.steer;
+  v.section("controller.pose.steer", "Alg. 2 steered by its push point (controllers/pose_steered.h)");
+  v.when(alg2 && ps.variant == PoseVariant::steered);
+  v.num("runup_m", st.runup_m, "m, P at least this far before the goal on the final line", 0.0, 1e6);
+  v.num("switch_m", st.switch_m, "m, to the final line when d = |P - O| < switch_m", 0.0, 1e6);
+  v.num("lookahead_m", st.lookahead_m, "m, pure pursuit's look-ahead", 0.01, 1e6);
+  v.num("k_steer_m_per_rad", st.k_steer_m_per_rad, "m/rad, push-point offset per rad of heading error", 0.0, 1e6);
+  v.num("steer_clamp_m", st.steer_clamp_m, "m, the largest push-point offset", 0.0, 1e6);
+  v.num("push_cap_m", st.push_cap_m, "m, the largest |goal - mean| while pushing", 0.0, 1e6);
+  v.num("slow_gain", st.slow_gain, "m of cap per m left, near the goal", 0.0, 1e6);
+  v.num("slow_min_m", st.slow_min_m, "m, the smallest cap near the goal", 0.0, 1e6);
+  v.num("standoff_m", st.standoff_m, "m, the staging point behind the pushed face", 0.0, 1e6);
+  v.num("travel_cap_m", st.travel_cap_m, "m, the largest |goal - mean| while repositioning", 0.0, 1e6);
+  v.num("clearance_m", st.clearance_m, "m, the swarm's route keeps this far from the object", 0.0, 1e6);
+  v.num("wall_margin_m", st.wall_margin_m, "m, P keeps the object and the swarm behind it this far from the walls", 0.0,
+        1e6);
+  v.num("trim_m", st.trim_m, "m, the axis is trimmed within this of the goal along the line", 0.0, 1e6);
+  v.num("trim_gain_m_per_rad", st.trim_gain_m_per_rad, "m/rad, the trim's cap per rad of axis error", 0.0, 1e6);
+  v.num("stall_s", st.stall_s, "s, regather when neither swarm nor object moved for this; 0 = never", 0.0, 1e6);
+  v.num("spread_along_factor", st.spread_along_factor, "regather above this x a^2/3 along the face", 0.0, 1e6);
+  v.num("spread_across_factor", st.spread_across_factor, "regather above this x var_max_m2 across the face", 0.0, 1e6);
+  v.num("corner_wait_s", st.corner_wait_s, "s, regathering ends this long after reaching the corner", 0.0, 1e6);
+  v.num("done_m", st.done_m, "m, done within this of the goal per world axis", 0.0, 1e6);
+  v.num("done_rad", st.done_rad, "rad, ... and the axis within this of the goal angle", 0.0, 3.2);
+  v.num("resume_m", st.resume_m, "m, while done, pushing resumes beyond this", 0.0, 1e6);
+  v.num("resume_rad", st.resume_rad, "rad, ... or beyond this axis error", 0.0, 3.2);
+  v.num("hold_retreat_m", st.hold_retreat_m, "m, once done the swarm backs this far from the face", 0.0, 1e6);
 
   auto& pn = c.pose_naive;
   v.section("controller.pose-naive", "Alg. 1: naive pose control by pushes along the goal's axes");

@@ -39,6 +39,7 @@ enum class Mode : std::uint8_t {
   translate_x,  ///< Alg. 1: along the goal's major axis
   translate_y,  ///< Alg. 1: across it
   done,         ///< goal reached: force off
+  reposition,   ///< Alg. 2 steered: the swarm moves around the object to the face it must push
 };
 const char* to_string(Mode m);
 /// Parses a mode name; returns false for an unknown one.
@@ -59,6 +60,14 @@ struct ControllerState {
   long progress_step = 0;        ///< ... and the step it was reached
   int progress_key = -1;         ///< the phase and turning flag the progress is measured for
   bool retreating = false;       ///< stall retreat: backing off to the regather corner
+  // Alg. 2 steered (controllers/pose_steered.h)
+  double line_sign = 0.0;  ///< the final line's direction of travel: +-perp(goal axis); 0 = not chosen
+  int face = 0;            ///< the pushed broad face: +1 or -1 times perp(object axis) is the push; 0 = none
+  bool engaged = false;    ///< the swarm is at the face and pushing
+  int corner = -1;         ///< the workspace corner the swarm regathers in (0-3); -1 = not regathering
+  long corner_step = -1;   ///< the step the swarm reached its regather corner; -1 = not yet
+  Vec2 stall_mean_m;       ///< the swarm mean and the object pose at progress_step (stall test)
+  Pose stall_object;
 };
 
 struct Command {

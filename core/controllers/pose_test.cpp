@@ -36,8 +36,10 @@ PoseNaiveDef naive_at(double x, double y, double theta) {
   return c;
 }
 
+// Alg. 2 as printed and extended (variant "extended"; the steered default has pose_steered_test.cpp).
 PoseDef alg2_at(double x, double y, double theta) {
   PoseDef c;
+  c.variant = PoseVariant::extended;
   c.x_m = x;
   c.y_m = y;
   c.theta_rad = theta;

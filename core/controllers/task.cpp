@@ -9,12 +9,13 @@
 #include "core/controllers/hysteresis.h"
 #include "core/controllers/pd.h"
 #include "core/controllers/pose.h"
+#include "core/controllers/pose_steered.h"
 #include "core/controllers/tasks.h"
 
 namespace gs {
 namespace {
 
-constexpr std::array<std::pair<Mode, const char*>, 11> kModes{{{Mode::mean, "mean"},
+constexpr std::array<std::pair<Mode, const char*>, 12> kModes{{{Mode::mean, "mean"},
                                                                {Mode::push, "push"},
                                                                {Mode::regather, "regather"},
                                                                {Mode::orient, "orient"},
@@ -24,6 +25,7 @@ constexpr std::array<std::pair<Mode, const char*>, 11> kModes{{{Mode::mean, "mea
                                                                {Mode::follow, "follow"},
                                                                {Mode::translate_x, "translate-x"},
                                                                {Mode::translate_y, "translate-y"},
+                                                               {Mode::reposition, "reposition"},
                                                                {Mode::done, "done"}}};
 
 // The task's own goal, mode, target and line, before variance control.
@@ -42,10 +44,13 @@ Command task_goal(const Scenario& s, const Measurement& m, ControllerState& st) 
       return line_task(c.line, m, st);
     case ControllerType::pose_naive:
       return alg1_naive_pose(c.pose_naive, m, st);
-    case ControllerType::pose:
+    case ControllerType::pose: {
       if (c.pose.variant == PoseVariant::printed) return alg2_printed(c.pose, m, st);
-      return alg2_pose(c.pose, {s.workspace.width_m, s.workspace.height_m, s.object.length_m / 2, s.physics.dt_s}, m,
-                       st);
+      const PoseWorkspace w{s.workspace.width_m, s.workspace.height_m, s.object.length_m / 2, s.physics.dt_s};
+      if (c.pose.variant == PoseVariant::steered)
+        return alg2_steered(c.pose, w, s.object.width_m / 2, m, st, c.hysteresis);
+      return alg2_pose(c.pose, w, m, st);
+    }
   }
   return {};
 }
@@ -89,7 +94,9 @@ Command control(const Scenario& s, const Measurement& m, ControllerState& st) {
   // Variance control, except while parked or done (the original orientation page tested it only
   // while its target was not reached).
   const auto& h = c.hysteresis;
-  if (h.enabled && cmd.mode != Mode::park && cmd.mode != Mode::done) {
+  // The steered Alg. 2 keeps its swarm together by its own pushes and routes (pose_steered.h).
+  const bool own_gathering = c.type == ControllerType::pose && c.pose.variant == PoseVariant::steered;
+  if (h.enabled && !own_gathering && cmd.mode != Mode::park && cmd.mode != Mode::done) {
     const bool reached_goal = h.reach_trigger_m > 0 && inf_distance(m.swarm.mean_m, cmd.goal_m) < h.reach_trigger_m;
     st.regather =
         next_regather(st.regather, m.swarm.var_x_m2, m.swarm.var_y_m2, h.var_max_m2, h.var_min_m2, reached_goal);

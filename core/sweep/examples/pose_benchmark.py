@@ -12,8 +12,9 @@ same way, after the goals, until the 12 x 4 m object lies at least 1 m from ever
 preset's start grid. Each run lasts at most 600 s and stops once its goal is held for 30 s
 (run.stop_when_decided; core/outcome.h states the rule and the failure causes).
 
-  pose_benchmark.toml          the extended Alg. 2 (type "pose", every addition on): 48 goals x 2 starts x 2 noise
-                               levels (none, Brownian 20 N per robot) = 192 runs
+  pose_benchmark.toml          the `pose` preset's controller, Alg. 2 steered by its push point (variant "steered",
+                               the default): 48 goals x 2 starts x 2 noise levels (none, Brownian 20 N per robot)
+                               = 192 runs
   pose_benchmark_printed.toml  Alg. 2 as printed: 48 goals from the preset's start, no noise
   pose_benchmark_naive.toml    Alg. 1 (the `pose-naive` preset, same object and robots): the same 48 runs
 
@@ -35,12 +36,10 @@ LENGTH, WIDTH = 12.0, 4.0
 PRESET_START = (10.0, 22.0, math.pi / 2)
 # The preset's grid: 144 robots of radius 0.2 m, 12 columns, pitch 0.4 m, from (0.4, 22).
 GRID = [(0.4 + 0.4 * (i % 12), 22.0 + 0.4 * (i // 12)) for i in range(144)]
-# Each controller's settings beyond its preset: the extended Alg. 2 with every addition on
-# (controllers/pose.h), and Alg. 2 as printed.
-ADDITIONS = ["hold", "safe_line", "force_cap", "stall_retreat", "clear_corner"]
+# Each controller's settings beyond its preset: the steered Alg. 2 (controllers/pose_steered.h),
+# stated although it is the default, and Alg. 2 as printed.
 EXTRA = {
-    "pose_benchmark": ["controller.pose.variant=extended", "controller.pose.quarter_turn=true"]
-    + [f"controller.pose.{a}=true" for a in ADDITIONS],
+    "pose_benchmark": ["controller.pose.variant=steered"],
     "pose_benchmark_printed": ["controller.pose.variant=printed"],
 }
 OUTPUTS = [
@@ -124,7 +123,7 @@ def files(args):
     goals, start = draw(args.goals, args.seed)
     here = os.path.dirname(os.path.abspath(__file__))
     specs = [
-        ("pose_benchmark", "Alg. 2 extended (controller.pose, the default variant)", "pose", "pose", [PRESET_START, start],
+        ("pose_benchmark", "Alg. 2 steered (controller.pose, the default variant)", "pose", "pose", [PRESET_START, start],
          [0.0, 20.0]),
         ("pose_benchmark_printed", "Alg. 2 as printed (controller.pose.variant = \"printed\")", "pose", "pose",
          [PRESET_START], [0.0]),
