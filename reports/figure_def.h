@@ -75,6 +75,14 @@
 //   [[sheet.row]]
 //   run = "naive"   label = "naive"  # a [[run]] id; the label prefixes each tile's time
 // The times are the union of the three kinds, sorted, equal ones once; at least one is needed.
+// Or, instead of the three kinds, the stages of the first row's run itself:
+//   frames = "mode-switches"         # the times where trajectory.csv's mode column changes
+//   max_frames = 5                   # at most this many columns (>= 2): the first frame, the
+//                                    # goal frame (the first row in mode "done", else the run's
+//                                    # end) and between them the switches, each at least
+//                                    # switch_min_gap of the time to the goal from the others
+//                                    # (the first switch into each mode first, then the ones
+//                                    # farthest from those chosen), so that the frames differ
 #pragma once
 
 #include <optional>
@@ -166,6 +174,9 @@ struct SheetSpec {
   double round_s = 0;             ///< fraction times rounded to a multiple of this; 0 = exact
   int target_switches = 0;        ///< the first N switches of the controller's target angle
   double switch_min_gap = 0.05;   ///< fraction of the length between a switch and the time before
+  /// frames = "mode-switches": the times come from the first row's mode column (above).
+  bool mode_switches = false;
+  int max_frames = 5;  ///< with mode_switches: the most columns, first and goal frame included
   std::vector<SheetRowSpec> rows;
   long line = 0;
 };

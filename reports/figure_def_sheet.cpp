@@ -47,6 +47,22 @@ std::vector<double> numbers_in(const TomlReader& r, const toml::table& t, const 
   return out;
 }
 
+/// frames = "mode-switches" and max_frames: the times from the run's own mode column, in place
+/// of times_s, fractions, round_s and target_switches.
+void parse_frames(const TomlReader& r, const toml::table& t, const std::string& p, SheetSpec& s) {
+  if (const toml::node* f = t.get("frames")) {
+    if (r.str(t, "frames", p) != "mode-switches")
+      r.fail(f, p + "frames",
+             "must be \"mode-switches\" (or absent: the times are then times_s, fractions and target_switches)");
+    s.mode_switches = true;
+    for (const char* k : {"times_s", "fractions", "round_s", "target_switches"})
+      if (t.get(k)) r.fail(t.get(k), p + k, "not used with frames = \"mode-switches\" (the run gives the times)");
+  }
+  if (t.get("max_frames") && !s.mode_switches)
+    r.fail(t.get("max_frames"), p + "max_frames", "only used with frames = \"mode-switches\"");
+  s.max_frames = integer_in(r, t, "max_frames", p, s.max_frames, 2, int(kMaxSheetTimes));
+}
+
 }  // namespace
 
 void parse_sheet(const TomlReader& r, const toml::table& doc, const std::vector<const toml::table*>& runs,
@@ -58,7 +74,7 @@ void parse_sheet(const TomlReader& r, const toml::table& doc, const std::vector<
   const std::string p = "sheet.";
   r.known(t,
           {"tile_width_px", "tile_height_px", "times_s", "fractions", "round_s", "target_switches", "switch_min_gap",
-           "row"},
+           "frames", "max_frames", "row"},
           p);
   SheetSpec& s = f.sheet;
   s.line = r.line(t);
@@ -69,14 +85,19 @@ void parse_sheet(const TomlReader& r, const toml::table& doc, const std::vector<
   s.round_s = r.num(t, "round_s", p, s.round_s);
   if (s.round_s < 0) r.fail(t.get("round_s"), p + "round_s", "must be >= 0 (0: not rounded)");
   s.target_switches = integer_in(r, t, "target_switches", p, 0, 0, int(kMaxSheetTimes));
+  parse_frames(r, t, p, s);
   s.switch_min_gap = r.num(t, "switch_min_gap", p, s.switch_min_gap);
   if (s.switch_min_gap < 0 || s.switch_min_gap >= 1)
     r.fail(t.get("switch_min_gap"), p + "switch_min_gap", "must be in [0, 1) (a fraction of the run's length)");
-  if (t.get("switch_min_gap") && s.target_switches == 0)
-    r.fail(t.get("switch_min_gap"), p + "switch_min_gap", "only used with target_switches > 0");
-  const std::size_t times = s.times_s.size() + s.fractions.size() + static_cast<std::size_t>(s.target_switches);
+  if (t.get("switch_min_gap") && s.target_switches == 0 && !s.mode_switches)
+    r.fail(t.get("switch_min_gap"), p + "switch_min_gap",
+           "only used with target_switches > 0 or frames = \"mode-switches\"");
+  const std::size_t times = s.mode_switches
+                                ? static_cast<std::size_t>(s.max_frames)
+                                : s.times_s.size() + s.fractions.size() + static_cast<std::size_t>(s.target_switches);
   if (times == 0)
-    r.fail(&t, p + "times_s", "a sheet needs at least one time: give times_s, fractions or target_switches");
+    r.fail(&t, p + "times_s",
+           "a sheet needs at least one time: give times_s, fractions, target_switches or frames = \"mode-switches\"");
   if (times > kMaxSheetTimes)
     r.fail(&t, p + "times_s",
            fmt::format("{} times (times_s, fractions and target_switches); at most {}", times, kMaxSheetTimes));

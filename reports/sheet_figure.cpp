@@ -33,6 +33,54 @@ std::vector<double> target_switch_times(const render::RunData& run) {
   return t;
 }
 
+/// The run's stages (frames = "mode-switches"): the first frame, the goal frame (the first row
+/// in mode "done" within the length, else the length) and up to max_frames - 2 mode switches
+/// between them, each at least switch_min_gap of the time to the goal from every frame chosen:
+/// first the first switch into each mode (a new stage), in time order, then repeatedly the
+/// switch farthest from those chosen. Each time is the saved frame's (snapshot_at_time), so that
+/// the frames differ.
+std::vector<double> mode_switch_times(const SheetSpec& sheet, const render::RunData& run, double length_s) {
+  auto frame_s = [&](double t) { return run.snapshots[render::snapshot_at_time(run, t)].t_s; };
+  double goal_s = length_s;
+  std::vector<double> switches, first_entries;
+  std::vector<std::string> seen = {run.rows.empty() ? std::string() : run.rows[0].mode};
+  for (std::size_t i = 1; i < run.rows.size() && run.rows[i].t_s <= length_s; ++i) {
+    const render::FrameRecord& r = run.rows[i];
+    if (r.mode == run.rows[i - 1].mode) continue;
+    if (r.mode == "done") {
+      goal_s = r.t_s;
+      break;
+    }
+    switches.push_back(r.t_s);
+    if (std::find(seen.begin(), seen.end(), r.mode) == seen.end()) {
+      seen.push_back(r.mode);
+      first_entries.push_back(r.t_s);
+    }
+  }
+  std::vector<double> chosen = {frame_s(0), frame_s(goal_s)};
+  const double gap_s = sheet.switch_min_gap * goal_s;
+  const auto slots = static_cast<std::size_t>(sheet.max_frames);
+  auto distance = [&](double t) {
+    double d = 1e300;
+    for (double c : chosen) d = std::min(d, std::abs(t - c));
+    return d;
+  };
+  for (double t : first_entries) {
+    const double f = frame_s(t);
+    if (chosen.size() < slots && distance(f) >= gap_s && distance(f) > 0) chosen.push_back(f);
+  }
+  while (chosen.size() < slots) {
+    double best = -1, best_d = 0;
+    for (double t : switches) {
+      const double f = frame_s(t), d = distance(f);
+      if (d > best_d) best = f, best_d = d;
+    }
+    if (best < 0 || best_d < gap_s) break;
+    chosen.push_back(best);
+  }
+  return chosen;
+}
+
 }  // namespace
 
 std::vector<double> sheet_times(const SheetSpec& sheet, const std::vector<const render::RunData*>& rows) {
@@ -46,6 +94,7 @@ std::vector<double> sheet_times(const SheetSpec& sheet, const std::vector<const 
     length_s = i == 0 ? end_s : std::min(length_s, end_s);
   }
   std::vector<double> t = sheet.times_s;
+  if (sheet.mode_switches) t = mode_switch_times(sheet, *rows[0], length_s);
   for (double f : sheet.fractions) t.push_back(rounded(f * length_s, sheet.round_s));
   if (sheet.target_switches > 0) {
     const auto n = static_cast<std::size_t>(sheet.target_switches);

@@ -24,8 +24,12 @@ namespace gs::reports {
 /// shortest row's last saved frame; rounded to round_s) and the first target_switches switches
 /// of the controller's target angle in rows[0] (a jump of more than 5° between rows that have a
 /// target; each switch_min_gap T after the previous one chosen, or after t = 0; a missing k-th
-/// switch becomes k/(N+1) T, rounded), sorted, equal times once. rows[i] is the run of
-/// sheet.rows[i]. Throws gs::Error when a run has no saved frame.
+/// switch becomes k/(N+1) T, rounded), sorted, equal times once. With frames = "mode-switches"
+/// instead: the first frame, the goal frame (rows[0]'s first row in mode "done", else T) and
+/// up to max_frames - 2 of rows[0]'s mode switches between them, each a saved frame's time at
+/// least switch_min_gap of the time to the goal from the others (first switches into a new mode
+/// first, then those farthest from the frames chosen). rows[i] is the run of sheet.rows[i].
+/// Throws gs::Error when a run has no saved frame.
 std::vector<double> sheet_times(const SheetSpec& sheet, const std::vector<const render::RunData*>& rows);
 
 /// The sheet: for each row, its run's frames nearest to sheet_times() (tiles of the definition's

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
@@ -105,6 +106,79 @@ TEST(SheetTimes, SwitchesComeFromTheFirstRow) {
   EXPECT_EQ(sheet_times(s, {&odd, &with}), (std::vector<double>{50}));  // 49.5 rounded
 }
 
+/// A run saved every 0.5 s up to end_s (frames and rows) through the given modes: each
+/// (start_s, mode) holds until the next one's start.
+render::RunData moded_run(double end_s, const std::vector<std::pair<double, std::string>>& modes) {
+  render::RunData d = made_up_run(end_s, {});
+  for (render::FrameRecord& r : d.rows)
+    for (const auto& [from_s, mode] : modes)
+      if (r.t_s >= from_s) r.mode = mode;
+  return d;
+}
+
+TEST(SheetTimes, ModeSwitchesKeepTheStartTheGoalAndNewModesFirst) {
+  // orient, regather at 4 s, orient at 6 s, approach at 10 s, regather at 20 s, approach at
+  // 22 s, follow at 40 s, regather at 60 s, follow at 62 s, done at 90 s, to the end at 300 s.
+  const render::RunData a = moded_run(300, {{0, "orient"},
+                                            {4, "regather"},
+                                            {6, "orient"},
+                                            {10, "approach"},
+                                            {20, "regather"},
+                                            {22, "approach"},
+                                            {40, "follow"},
+                                            {60, "regather"},
+                                            {62, "follow"},
+                                            {90, "done"}});
+  SheetSpec s = sheet_with_rows(1);
+  s.mode_switches = true;
+  s.max_frames = 5;
+  s.switch_min_gap = 0.08;  // 7.2 s of the 90 s to the goal: regather at 4 s is too near t = 0
+  // First entries: approach (10 s) and follow (40 s); then the switch farthest from 0, 10, 40 and
+  // 90 s: 62 s (22 s from both 40 and 90; 60 s is 20 s from 40).
+  EXPECT_EQ(sheet_times(s, {&a}), (std::vector<double>{0, 10, 40, 62, 90}));
+  // Two frames: the start and the goal; without a gap the regather at 4 s is the first new mode.
+  s.max_frames = 2;
+  EXPECT_EQ(sheet_times(s, {&a}), (std::vector<double>{0, 90}));
+  s.max_frames = 3;
+  s.switch_min_gap = 0;
+  EXPECT_EQ(sheet_times(s, {&a}), (std::vector<double>{0, 4, 90}));
+  // More frames than switches at the gap: only those that keep it. After 0, 10, 40, 62 and 90 s
+  // the farthest is 22 s (12 s from 10 s; 20 s is only 10 s from it); then 20 s is 2 s from
+  // 22 s, and 4, 6 and 60 s are too near 0, 10 and 62 s.
+  s.max_frames = 64;
+  s.switch_min_gap = 0.08;
+  EXPECT_EQ(sheet_times(s, {&a}), (std::vector<double>{0, 10, 22, 40, 62, 90}));
+  // The mode at t = 0 is no new mode when it comes again (orient at 6 s).
+  s.switch_min_gap = 0;
+  s.max_frames = 4;
+  EXPECT_EQ(sheet_times(s, {&a}), (std::vector<double>{0, 4, 10, 90}));
+}
+
+/// Keeps the robots' frames of a run every `every_s` seconds only (rows stay every 0.5 s).
+void thin_frames(render::RunData& d, double every_s) {
+  std::vector<render::RobotSnapshot> kept;
+  for (const render::RobotSnapshot& s : d.snapshots)
+    if (std::fmod(s.t_s, every_s) == 0) kept.push_back(s);
+  d.snapshots = kept;
+}
+
+TEST(SheetTimes, ModeSwitchesWithoutAGoalEndAtTheRunsEndOnSavedFrames) {
+  // No "done": the last frame is the run's end. The rows switch at 10.5 s and 30.5 s, between
+  // the frames saved every 2 s: each tile is at its nearest saved frame (10 s, 30 s).
+  render::RunData a = moded_run(40, {{0, "orient"}, {10.2, "approach"}, {30.4, "follow"}});
+  thin_frames(a, 2);
+  SheetSpec s = sheet_with_rows(1);
+  s.mode_switches = true;
+  s.max_frames = 5;
+  EXPECT_EQ(sheet_times(s, {&a}), (std::vector<double>{0, 10, 30, 40}));
+  // A second, shorter row sets the length: switches after its end are not shown.
+  render::RunData b = moded_run(20, {{0, "orient"}});
+  thin_frames(b, 2);
+  SheetSpec two = sheet_with_rows(2);
+  two.mode_switches = true;
+  EXPECT_EQ(sheet_times(two, {&a, &b}), (std::vector<double>{0, 10, 20}));
+}
+
 TEST(SheetTimes, RefusesRunsWithoutFramesOrTheWrongCount) {
   render::RunData empty;
   empty.dir = "runs/empty";
@@ -148,7 +222,10 @@ TEST(SheetSpecs, BuiltinSheetsAreFigures6_7And9) {
   EXPECT_EQ(f7.sheet.fractions[2], 2.0 / 3);
 
   const FigureSpec f9 = load_figure_spec("fig9");
-  EXPECT_EQ(f9.sheet.target_switches, 2);
+  EXPECT_TRUE(f9.sheet.mode_switches);
+  EXPECT_EQ(f9.sheet.max_frames, 5);
+  EXPECT_EQ(f9.sheet.target_switches, 0);
+  EXPECT_TRUE(f9.sheet.fractions.empty());
   EXPECT_EQ(f9.find_run("pose")->overrides, (std::vector<std::string>{"run.duration_s=300"}));
 }
 
