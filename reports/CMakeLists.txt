@@ -26,6 +26,8 @@ endfunction()
 # simulations and globalswarm.
 gs_embed_text(reference_values.toml reference_values_toml reference_values.h GS_REFERENCE_VALUES_CPP)
 gs_embed_text(discrepancies.toml discrepancies_toml discrepancies.h GS_DISCREPANCIES_CPP)
+# The pose benchmark's sweep file: the report runs the first of its goals itself (pose_benchmark.h).
+gs_embed_text(../core/sweep/examples/pose_benchmark.toml pose_benchmark_toml pose_benchmark.h GS_POSE_BENCHMARK_CPP)
 
 add_library(gs_reports STATIC
   figure_def.cpp
@@ -59,7 +61,10 @@ add_library(gs_report STATIC
   report_media.cpp
   report_mpi.cpp
   report_html.cpp
+  pose_benchmark.cpp
+  pose_benchmark_map.cpp
   sheet_figure.cpp
+  ${GS_POSE_BENCHMARK_CPP}
 )
 target_link_libraries(gs_report PUBLIC gs_reports gs_render PRIVATE PkgConfig::GS_CAIRO Boost::headers)
 
@@ -95,6 +100,12 @@ add_custom_target(discrepancies_md
   COMMAND $<TARGET_FILE:globalswarm> discrepancies --out ${PROJECT_SOURCE_DIR}/docs/discrepancies.md
   COMMENT "Writing docs/discrepancies.md from reports/discrepancies.toml" VERBATIM)
 add_dependencies(discrepancies_md globalswarm)
+
+# The pose benchmark's table and map from a small sweep the test runs (4 short runs) and from
+# hand-written runs.csv files; the report's subset of the benchmark's goals.
+gs_add_test(reports_pose_benchmark_test
+  SOURCES pose_benchmark_test.cpp
+  LIBS gs_report)
 
 # Contact-sheet definitions (kind = "sheet"): their times from made-up runs (CPU).
 gs_add_test(reports_sheet_test

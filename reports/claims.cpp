@@ -9,6 +9,7 @@
 #include <map>
 #include <numbers>
 #include <set>
+#include <string_view>
 
 #include "core/error.h"
 #include "reports/claim_stats.h"
@@ -187,12 +188,15 @@ void add_task_noise_runs(const ReferenceValues& ref, const ClaimOptions& o, std:
                         Task{"pose", "pose", "pose control (Alg. 2)", o.quick ? t.quick_pose_s : t.pose_s},
                         Task{"pose_naive", "pose-naive", "naive pose control (Alg. 1)",
                              o.quick ? t.quick_pose_naive_s : t.pose_naive_s}})
-    for (int s = 1; s <= seeds_of(o); ++s)
-      runs.push_back(make_run(
-          task_noise_run(k.run, s), k.preset,
-          {fmt::format("run.duration_s={}", k.duration_s), fmt::format("noise.brownian_force_N={}", t.brownian_force_N),
-           fmt::format("run.seed={}", s), kRobotsRarely},
-          fmt::format("{}, Brownian noise {} N, seed {}", k.what, t.brownian_force_N, s)));
+    for (int s = 1; s <= seeds_of(o); ++s) {
+      std::vector<std::string> ov = {fmt::format("run.duration_s={}", k.duration_s),
+                                     fmt::format("noise.brownian_force_N={}", t.brownian_force_N),
+                                     fmt::format("run.seed={}", s), kRobotsRarely};
+      // Pose control is judged by its goal held (core/outcome.h): the run ends once that is decided.
+      if (std::string_view(k.run) == "pose") ov.push_back("run.stop_when_decided=true");
+      runs.push_back(make_run(task_noise_run(k.run, s), k.preset, std::move(ov),
+                              fmt::format("{}, Brownian noise {} N, seed {}", k.what, t.brownian_force_N, s)));
+    }
 }
 
 // ---- the claims -------------------------------------------------------------------------------
@@ -418,6 +422,74 @@ nlohmann::json claim_goal_reached(const char* id, const ClaimText& text, const s
                    st::verdict_above(frac, min_fraction));
 }
 
+/// §IV.e, Figs. 8-9: the noisy runs of pose control hold their goal (core/outcome.h: the centre
+/// within hold_rule.axis_m of the goal on each world axis and the axis within angle_deg, for
+/// hold_s without a break) often enough. The runs stop once the goal is held (a held run ends
+/// hold_s after its time to goal); a run that never holds it failed, and its cause is counted.
+nlohmann::json claim_pose_held(const std::string& runs_dir, const ReferenceValues& ref, const ClaimOptions& o) {
+  const double level = ref.statistics.level, min_fraction = ref.statistics.min_reached_fraction;
+  const int n = seeds_of(o);
+  std::vector<double> goal_s, axis_err, ang;
+  std::size_t held = 0;
+  std::map<std::string, int> causes = {{"wall", 0}, {"split", 0}, {"timeout", 0}};
+  double axis_m = 0, angle_deg = 0, hold_s = 0, sim_s = 0;
+  nlohmann::json runs = nlohmann::json::array();
+  for (int s = 1; s <= n; ++s) {
+    const std::string name = task_noise_run("pose", s), d = runs_dir + "/" + name, where = d + "/summary.json";
+    const nlohmann::json sum = read_summary(d);
+    const nlohmann::json& out = sum["outcome"];
+    if (!out.contains("hold_rule") || !out["hold_rule"].is_object())
+      throw Error(fmt::format("{}: \"hold_rule\" is missing or not an object", where));
+    axis_m = number_at(out["hold_rule"], "axis_m", where);
+    angle_deg = number_at(out["hold_rule"], "angle_deg", where);
+    hold_s = number_at(out["hold_rule"], "hold_s", where);
+    if (bool_at(out, "held", where)) {
+      ++held;
+      goal_s.push_back(number_at(out, "time_to_goal_s", where));
+    } else {
+      const auto f = out.find("failure");
+      if (f == out.end() || !f->is_string() || !causes.count(f->get<std::string>()))
+        throw Error(
+            fmt::format("{}: \"failure\" must be \"wall\", \"split\" or \"timeout\" for a run that "
+                        "did not hold its goal",
+                        where));
+      ++causes[f->get<std::string>()];
+    }
+    axis_err.push_back(
+        std::max(std::abs(number_at(out, "final_dx_m", where)), std::abs(number_at(out, "final_dy_m", where))));
+    ang.push_back(number_at(out, "final_angle_error_deg", where));
+    sim_s = std::max(sim_s, number_at(sum, "simulated_s", where));
+    runs.push_back(name);
+  }
+  const st::Interval frac = st::wilson(held, static_cast<std::size_t>(n), level);
+  const st::Interval t = st::mean_t(goal_s, level), ax = st::mean_t(axis_err, level), ai = st::mean_t(ang, level);
+  const std::string rule = fmt::format(
+      "A run holds its goal when the object's centre stays within {1} m of the goal on each world axis and its axis "
+      "within {2:.0f}° of the goal angle for {3:.0f} s without a break (the run stops then). Agree when the {0:.0f} % "
+      "Wilson interval of the fraction of runs that held their goal lies above {4}; disagree when it lies below {4}; "
+      "else inconclusive.",
+      100 * level, axis_m, angle_deg, hold_s, min_fraction);
+  const std::string measured = fmt::format(
+      "{} of {} runs with Brownian noise {} N held the goal (each at most {:.0f} s): fraction {} ({:.0f} % Wilson "
+      "interval). Time to goal (the start of the hold): {} s (t interval, n = {}). Failures: {} against a wall, {} "
+      "split, {} timeout. At the end: the larger per-axis position error {} m, angle error {}°.",
+      held, n, ref.tasks.brownian_force_N, sim_s, st::fmt_interval(frac, 2), 100 * level,
+      goal_s.empty() ? std::string("–") : st::fmt_interval(t, 1), goal_s.size(), causes["wall"], causes["split"],
+      causes["timeout"], st::fmt_interval(ax, 2), st::fmt_interval(ai, 1));
+  nlohmann::json values = {{"held", held},
+                           {"runs", n},
+                           {"held_fraction", st::to_json(frac, "value")},
+                           {"time_to_goal_s", st::to_json(t, goal_s)},
+                           {"final_axis_error_m", st::to_json(ax, axis_err)},
+                           {"final_angle_error_deg", st::to_json(ai, ang)},
+                           {"failures", causes},
+                           {"simulated_s", sim_s},
+                           {"hold_rule", {{"axis_m", axis_m}, {"angle_deg", angle_deg}, {"hold_s", hold_s}}},
+                           {"min_held_fraction", min_fraction}};
+  return claim_row("pose_reached", ref.pose_reached, rule, measured, std::move(values), seed_list(n), std::move(runs),
+                   st::verdict_above(frac, min_fraction));
+}
+
 /// §IV.e, Fig. 7: over the time both runs of a seed cover, Alg. 2's perpendicular pushes
 /// regather less often than Alg. 1's naive ones.
 nlohmann::json claim_perpendicular_splits_less(const std::string& runs_dir, const ReferenceValues& ref,
@@ -609,8 +681,7 @@ nlohmann::json compute_claims(const std::string& runs_dir, const ClaimOptions& o
   claims.push_back(claim_dtheta_converges(runs_dir, ref, o));
   claims.push_back(claim_goal_reached("line_reached", ref.line_reached, runs_dir, "line", "final_distance_to_line_m",
                                       "distance to the line", ref, o));
-  claims.push_back(claim_goal_reached("pose_reached", ref.pose_reached, runs_dir, "pose", "final_position_error_m",
-                                      "distance to the goal", ref, o));
+  claims.push_back(claim_pose_held(runs_dir, ref, o));
   claims.push_back(claim_perpendicular_splits_less(runs_dir, ref, o));
   claims.push_back(claim_rig_half_turns_door(runs_dir, ref, o));
   claims.push_back(claim_fastest("original_fastest", ref.original_fastest, door, ref));

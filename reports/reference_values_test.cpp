@@ -150,7 +150,7 @@ TEST(ReferenceValues, BadEditsNameTheFileLineAndKey) {
        "claim.fastest_turning.among_c", "must hold fastest_c"},
       {"among_c = [0.5, 0.625, 0.75, 1.0]", "among_c = [0.5, 0.625, 0.7]", "among_c = [0.5, 0.625, 0.7]",
        "claim.fastest_turning.among_c", "C = 0.7 is not one of door.pushing_points"},
-      {"pose_s = 180.0", "pose_s = -1.0", "pose_s = -1.0", "tasks.pose_s", "is not in [1, "},
+      {"pose_s = 600.0", "pose_s = -1.0", "pose_s = -1.0", "tasks.pose_s", "is not in [1, "},
       {"{ tilt_deg = 15, x_m = 29.49 }", "{ tilt_deg = 15, x_m = 31.0 }", "x_m = 31.0",
        "original.translation_x.values[2].x_m", "outside its band [28.18, 30.31]"},
       {"min_step = 91", "min_step = 150", "min_step = 150", "original.orientation_first_target.min_step",

@@ -17,6 +17,8 @@
 #include "reports/claims.h"
 #include "reports/discrepancies.h"
 #include "reports/figure_run.h"
+#include "reports/plot/render.h"
+#include "reports/pose_benchmark.h"
 #include "reports/reference_values.h"
 #include "reports/report_html.h"
 #include "reports/report_media.h"
@@ -88,6 +90,52 @@ std::vector<std::string> report_figure_names() {
 
 namespace {
 
+/// Goals of the report's own pose benchmark subset, and the quick runs' length (s; the full
+/// report runs them as the benchmark does).
+constexpr int kSubsetGoals = 12, kQuickSubsetGoals = 4;
+constexpr double kQuickSubsetDuration_s = 60;
+
+/// The runs the report makes: the claims', and without finished benchmark sweeps the pose
+/// benchmark subset (appended, so that they are planned, written and listed as claim runs are).
+std::vector<ClaimRun> report_runs(const ReportOptions& o, std::vector<ClaimRun>* subset = nullptr) {
+  ClaimOptions co;
+  co.quick = o.quick;
+  co.seeds = o.seeds;
+  std::vector<ClaimRun> runs = claim_runs(co);
+  if (o.pose_benchmark.empty()) {
+    std::vector<ClaimRun> s =
+        pose_subset_runs(o.quick ? kQuickSubsetGoals : kSubsetGoals, o.quick ? kQuickSubsetDuration_s : 0);
+    runs.insert(runs.end(), s.begin(), s.end());
+    if (subset) *subset = std::move(s);
+  }
+  return runs;
+}
+
+/// The pose benchmark: its table (DIR/pose_benchmark.json), its runs (pose_benchmark_runs.csv)
+/// and its map (figures/pose_success_map.*), from the sweeps or the subset's runs.
+nlohmann::json write_pose_benchmark(const ReportOptions& o, const std::vector<PoseBenchmarkSet>& sets,
+                                    const std::string& root, std::vector<std::string>& files) {
+  const double level = reference_values().statistics.level;
+  nlohmann::json j = {{"from_sweeps", !o.pose_benchmark.empty()},
+                      {"level", level},
+                      {"rows", pose_benchmark_table(sets, level)},
+                      {"sources", nlohmann::json::array()}};
+  for (const PoseBenchmarkSet& s : sets)
+    j["sources"].push_back(
+        {{"controller", s.controller}, {"source", s.source}, {"runs", s.runs.size()}, {"duration_s", s.duration_s}});
+  write_file_atomic(root + "/pose_benchmark.json", j.dump(2) + "\n");
+  write_file_atomic(root + "/pose_benchmark_runs.csv", pose_benchmark_runs_csv(sets));
+  files.push_back("pose_benchmark.json");
+  files.push_back("pose_benchmark_runs.csv");
+  const plot::Figure map = pose_success_map(sets);
+  plot::validate(map);
+  for (const char* ext : {".png", ".svg", ".pdf"}) {
+    plot::save(map, root + "/figures/pose_success_map" + ext);
+    files.push_back(std::string("figures/pose_success_map") + ext);
+  }
+  return j;
+}
+
 /// The report on this process; with `ranks`, its simulations go to the MPI worker ranks.
 ReportResult write_report_with(const ReportOptions& o, bool ranks) {
   if (o.out_dir.empty()) throw Error("report: --out is empty");
@@ -105,7 +153,13 @@ ReportResult write_report_with(const ReportOptions& o, bool ranks) {
   ClaimOptions co;
   co.quick = o.quick;
   co.seeds = o.seeds;
-  const std::vector<ClaimRun> claim_list = claim_runs(co);
+  // Finished benchmark sweeps are read first: a bad folder fails before any simulation.
+  std::vector<PoseBenchmarkSet> pose_sets;
+  if (!o.pose_benchmark.empty())
+    for (const std::string& d : pose_benchmark_dirs(o.pose_benchmark))
+      pose_sets.push_back(read_pose_benchmark_sweep(d));
+  std::vector<ClaimRun> subset;
+  const std::vector<ClaimRun> claim_list = report_runs(o, &subset);
   const detail::ReportPlan plan = detail::plan_report(specs, claim_list, o.quick, runs_dir);
   for (const std::string& d : plan.run_dirs) fs::remove_all(d);
 
@@ -129,6 +183,8 @@ ReportResult write_report_with(const ReportOptions& o, bool ranks) {
     for (std::string& f : write_figure_files(band, root + "/figures", "door_c_band"))
       result.files.push_back(rel(f, root));
   }
+  if (pose_sets.empty()) pose_sets.push_back(read_pose_subset(runs_dir, subset));
+  const nlohmann::json pose = write_pose_benchmark(o, pose_sets, root, result.files);
   clock.lap("claims");
 
   // Contact sheets and videos.
@@ -138,8 +194,8 @@ ReportResult write_report_with(const ReportOptions& o, bool ranks) {
   clock.lap("sheets and videos");
 
   // The page.
-  const detail::ReportPage page{o,     specs,           claim_list,       plan.sheet_only_runs, claims,
-                                media, result.stages_s, plan.jobs.size(), clock.total_s()};
+  const detail::ReportPage page{o,    specs, claim_list,      plan.sheet_only_runs, claims,
+                                pose, media, result.stages_s, plan.jobs.size(),     clock.total_s()};
   result.index_html = root + "/index.html";
   write_file_atomic(result.index_html, detail::report_html(page));
   result.files.push_back("index.html");
@@ -152,10 +208,7 @@ void serve_report(const ReportOptions& o, int rank) {
   std::vector<FigureJob> jobs;
   std::string error;
   try {
-    ClaimOptions co;
-    co.quick = o.quick;
-    co.seeds = o.seeds;
-    jobs = detail::plan_report(page_specs(), claim_runs(co), o.quick, o.out_dir + "/runs").jobs;
+    jobs = detail::plan_report(page_specs(), report_runs(o), o.quick, o.out_dir + "/runs").jobs;
   } catch (const Error& e) {
     error = e.what();
   }

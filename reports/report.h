@@ -10,6 +10,9 @@
 //   DIR/figures/fig6.png, fig7.png, fig9.png   contact sheets (need a GL context)
 //   DIR/videos/NAME.mp4                  one short video per task (GL context and ffmpeg)
 //   DIR/claims.json                      compute_claims() of reports/claims.h
+//   DIR/pose_benchmark.json, pose_benchmark_runs.csv, figures/pose_success_map.{png,svg,pdf}
+//                                        the pose benchmark's table, runs and success map
+//                                        (reports/pose_benchmark.h)
 //   DIR/index.html                       figures, captions, claims, parameters, discrepancies,
 //                                        software versions and seeds
 // Without a GL context (or ffmpeg) the sheets and videos are left out and the page says why.
@@ -26,7 +29,10 @@ struct ReportOptions {
   bool quick = false;  ///< fewer seeds, shorter runs and videos (CI: under a minute)
   /// Noisy runs per claim; 0: 30, or 5 with quick (reports/reference_values.toml, [statistics]).
   int seeds = 0;
-  int jobs = 0;        ///< parallel simulations; 0 = all cores
+  int jobs = 0;  ///< parallel simulations; 0 = all cores
+  /// Finished pose benchmark sweeps to draw (pose_benchmark.h: a comma-separated list of sweep
+  /// folders, or a folder of them); empty: the report runs the first 12 goals itself (4 with quick).
+  std::string pose_benchmark;
   bool quiet = false;  ///< no progress line
 };
 

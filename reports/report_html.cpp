@@ -11,6 +11,7 @@
 
 #include "core/engine_info.h"
 #include "core/html.h"
+#include "core/outcome.h"
 #include "core/version.h"
 #include "reports/discrepancies.h"
 
@@ -82,10 +83,10 @@ std::string page_header(const ReportPage& p) {
                       : "",
       p.simulations, threads(p.options), p.wall_s, stages);
   for (const auto& n : p.media.notes) h += "<p class=\"note\">" + html_escape(n) + "</p>\n";
-  h +=
-      "<p>Contents: <a href=\"#figures\">figures</a> · <a href=\"#claims\">claims</a> · <a href=\"#videos\">videos</a> "
-      "· <a href=\"#parameters\">parameters and seeds</a> · <a href=\"#discrepancies\">paper, original code and "
-      "globalswarm</a> · <a href=\"#versions\">software</a> · <a href=\"claims.json\">claims.json</a></p>\n";
+  h += "<p>Contents: <a href=\"#figures\">figures</a> · <a href=\"#claims\">claims</a> · <a "
+       "href=\"#pose-benchmark\">pose benchmark</a> · <a href=\"#videos\">videos</a> "
+       "· <a href=\"#parameters\">parameters and seeds</a> · <a href=\"#discrepancies\">paper, original code and "
+       "globalswarm</a> · <a href=\"#versions\">software</a> · <a href=\"claims.json\">claims.json</a></p>\n";
   return h;
 }
 
@@ -210,6 +211,78 @@ std::string claims_section(const nlohmann::json& claims) {
   return h;
 }
 
+/// "MEDIAN / P90" (and " / MAX") of a spread, or "–" without values.
+std::string spread_text(const nlohmann::json& j, int digits, bool with_max) {
+  if (j["median"].is_null()) return "–";
+  std::string t = fmt::format("{:.{}f} / {:.{}f}", j["median"].get<double>(), digits, j["p90"].get<double>(), digits);
+  if (with_max) t += fmt::format(" / {:.{}f}", j["max"].get<double>(), digits);
+  return t;
+}
+
+/// The pose benchmark: where its runs come from, the rule, the table and the success map.
+std::string pose_benchmark_section(const nlohmann::json& pb) {
+  const OutcomeTolerances tol;
+  std::string h = "<h2 id=\"pose-benchmark\">Pose control over many goals: the pose benchmark</h2>\n<p>";
+  if (pb["from_sweeps"].get<bool>()) {
+    h += "From finished benchmark sweeps (<code>report --pose-benchmark</code>): ";
+    std::string list;
+    for (const auto& s : pb["sources"])
+      list += fmt::format("{}{} ({}, {} runs of at most {:.0f} s)", list.empty() ? "" : "; ",
+                          html_escape(s["controller"].get<std::string>()), html_escape(s["source"].get<std::string>()),
+                          s["runs"].get<std::size_t>(), s["duration_s"].get<double>());
+    h += list + ".";
+  } else {
+    const auto& s = pb["sources"][0];
+    h += fmt::format(
+        "<b>A subset run by this report</b>, not the whole benchmark: the first {} goals of the benchmark's 48 "
+        "(core/sweep/examples/pose_benchmark.toml), from the preset's start without noise, with that file's "
+        "controller and settings ({}), each run at most {:.0f} s{}, in <a href=\"runs/\">runs/pose_goal_*</a>. The "
+        "whole benchmark (its controller over 48 goals × 2 starts × 2 noise levels, and Alg. 2 as printed and Alg. 1 "
+        "over the 48 goals) is three sweeps: <code>globalswarm sweep core/sweep/examples/pose_benchmark.toml --out "
+        "pb --jobs 2</code> (and <code>pose_benchmark_printed.toml</code>, <code>pose_benchmark_naive.toml</code>), "
+        "then <code>globalswarm report --pose-benchmark pb,pbp,pbn</code>.",
+        s["runs"].get<std::size_t>(), html_escape(s["controller"].get<std::string>()), s["duration_s"].get<double>(),
+        s["duration_s"].get<double>() < 600 ? " (quick: shortened, so few goals can be held)" : "");
+  }
+  h += fmt::format(
+      "</p>\n<p><b>Rule.</b> A run succeeds when it holds its goal: the object's centre within {} m of the goal on "
+      "each world axis and its axis within {:.0f}° of the goal angle, for {:.0f} s without a break (the run stops "
+      "then, else at its limit). A run that never holds its goal failed, for the first cause that applies at its "
+      "end: <i>wall</i>, the object within {} m of a wall; <i>split</i>, the swarm's variance above the regathering "
+      "threshold for more than {:.0f} % of the last {:.0f} s; <i>timeout</i>, anything else (core/outcome.h). "
+      "Success: held runs / runs, with its {:.0f} % Wilson interval; time to goal (the start of the hold): median "
+      "and 90th percentile (nearest rank) over the held runs; final errors (the larger per-axis position error, and "
+      "the angle error): median, 90th percentile and maximum over the runs that finished.</p>\n",
+      tol.hold_axis_m, tol.hold_angle_rad * 180 / 3.14159265358979323846, tol.hold_s, tol.wall_clearance_m,
+      100 * tol.split_fraction, tol.split_window_s, 100 * pb["level"].get<double>());
+  h += "<table><tr><th>controller</th><th>start</th><th>noise (N)</th><th>runs</th><th>held</th><th>success "
+       "[Wilson interval]</th><th>time to goal, median / p90 (s)</th><th>final position error, median / p90 / max "
+       "(m)</th><th>final angle error, median / p90 / max (°)</th><th>failures: wall / split / timeout</th>"
+       "<th>errors</th></tr>\n";
+  for (const auto& r : pb["rows"]) {
+    const auto& w = r["success"];
+    const std::string noise =
+        r["noise_N"].is_number() ? fmt::format("{:g}", r["noise_N"].get<double>()) : r["noise_N"].get<std::string>();
+    h += fmt::format(
+        "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.0f} % [{:.0f} %, {:.0f} %]</td><td>{}"
+        "</td><td>{}</td><td>{}</td><td>{} / {} / {}</td><td>{}</td></tr>\n",
+        html_escape(r["controller"].get<std::string>()), html_escape(r["start"].get<std::string>()), html_escape(noise),
+        r["runs"].get<std::size_t>(), r["held"].get<std::size_t>(), 100 * w["value"].get<double>(),
+        100 * w["lo"].get<double>(), 100 * w["hi"].get<double>(), spread_text(r["time_to_goal_s"], 0, false),
+        spread_text(r["final_axis_error_m"], 2, true), spread_text(r["final_angle_error_deg"], 1, true),
+        r["failures"]["wall"].get<int>(), r["failures"]["split"].get<int>(), r["failures"]["timeout"].get<int>(),
+        r["errors"].get<std::size_t>());
+  }
+  h += "</table>\n<figure id=\"pose_success_map\"><img src=\"figures/pose_success_map.png\" alt=\"the pose "
+       "benchmark's success map\"><figcaption><b>The success map.</b> Each goal at its position, with a segment "
+       "along its angle: a disc coloured by its time to goal when held, else a marker for the cause of the failure; "
+       "the dashed outline is the object at its start. One panel per controller, start pose and noise level. Files: "
+       "<a href=\"figures/pose_success_map.svg\">SVG</a>, <a href=\"figures/pose_success_map.pdf\">PDF</a>; the "
+       "runs: <a href=\"pose_benchmark_runs.csv\">pose_benchmark_runs.csv</a>, the table: <a "
+       "href=\"pose_benchmark.json\">pose_benchmark.json</a>.</figcaption></figure>\n";
+  return h;
+}
+
 std::string videos_section(const ReportPage& p) {
   std::string h = "<h2 id=\"videos\">Videos</h2>\n";
   if (p.media.videos_made.empty()) h += "<p class=\"note\">No videos: see the note at the top.</p>\n";
@@ -289,8 +362,8 @@ std::string software_section(const ReportPage& p) {
 }  // namespace
 
 std::string report_html(const ReportPage& p) {
-  return page_header(p) + figures_section(p) + claims_section(p.claims) + videos_section(p) + parameters_section(p) +
-         discrepancies_section() + software_section(p) + "</body></html>\n";
+  return page_header(p) + figures_section(p) + claims_section(p.claims) + pose_benchmark_section(p.pose_benchmark) +
+         videos_section(p) + parameters_section(p) + discrepancies_section() + software_section(p) + "</body></html>\n";
 }
 
 }  // namespace detail

@@ -209,6 +209,39 @@ TEST(Report, PageHasClaimsDiscrepanciesVersionsAndSeeds) {
   }
 }
 
+TEST(Report, PoseBenchmarkSubsetWithItsRuleTableAndMap) {
+  // Without --pose-benchmark the report runs the first goals of the benchmark itself (4 with
+  // --quick) and says so, with the rule before the table.
+  const std::string html = gs::read_file(report_dir() + "/index.html");
+  const std::size_t section = html.find("id=\"pose-benchmark\""), subset = html.find("A subset run by this report"),
+                    rule = html.find("<b>Rule.</b> A run succeeds when it holds its goal", section),
+                    table = html.find("<th>controller</th><th>start</th>", section);
+  ASSERT_NE(section, std::string::npos);
+  ASSERT_NE(subset, std::string::npos);
+  ASSERT_NE(rule, std::string::npos);
+  ASSERT_NE(table, std::string::npos);
+  EXPECT_LT(subset, rule);
+  EXPECT_LT(rule, table);
+  const nlohmann::json pb = nlohmann::json::parse(gs::read_file(report_dir() + "/pose_benchmark.json"));
+  EXPECT_FALSE(pb["from_sweeps"].get<bool>());
+  ASSERT_EQ(pb["rows"].size(), 1u);
+  EXPECT_EQ(pb["rows"][0]["runs"], 4);
+  EXPECT_EQ(pb["sources"][0]["source"], "runs/pose_goal_*");
+  std::size_t counted = pb["rows"][0]["held"].get<std::size_t>() + pb["rows"][0]["errors"].get<std::size_t>();
+  for (const auto& [cause, n] : pb["rows"][0]["failures"].items()) counted += n.get<std::size_t>();
+  EXPECT_EQ(counted, 4u);
+  for (int g = 1; g <= 4; ++g) {
+    const std::string run = fmt::format("runs/pose_goal_{:02}/summary.json", g);
+    EXPECT_TRUE(fs::exists(report_dir() + "/" + run)) << run;
+    EXPECT_NE(html.find(fmt::format("<tr><td>pose_goal_{:02}</td>", g)), std::string::npos) << "not listed: " << run;
+  }
+  for (const char* f : {"figures/pose_success_map.png", "figures/pose_success_map.svg", "figures/pose_success_map.pdf",
+                        "pose_benchmark_runs.csv"}) {
+    EXPECT_TRUE(fs::exists(report_dir() + "/" + f)) << f;
+    EXPECT_NE(html.find(f), std::string::npos) << f;
+  }
+}
+
 TEST(Claims, EqualThoseRecomputedFromTheWrittenRuns) {
   const nlohmann::json written = nlohmann::json::parse(gs::read_file(report_dir() + "/claims.json"));
   const nlohmann::json again = compute_claims(report_dir() + "/runs", quick());
@@ -273,27 +306,35 @@ TEST(Claims, VerdictsFollowTheRuns) {
   const std::string runs = copy_runs("gs_report_claims_edit");
   const nlohmann::json before = compute_claims(runs, quick());
 
-  // The pose outcomes decide the pose claim. None reached: 0 of 5, Wilson [0, 0.43], below 0.75:
-  // "disagree". All reached: 5 of 5, Wilson [0.57, 1], holds 0.75: "inconclusive".
-  auto set_reached = [&](bool reached) {
+  // The pose outcomes' "held" decides the pose claim ("reached", a moment within a looser
+  // tolerance, does not). None held: 0 of 5, Wilson [0, 0.43], below 0.75: "disagree", with the
+  // failures counted by cause. All held: 5 of 5, Wilson [0.57, 1], holds 0.75: "inconclusive".
+  auto set_held = [&](bool held) {
     for (int s = 1; s <= 5; ++s)
       edit_summary(runs + "/pose_noise_s" + std::to_string(s) + "/summary.json", [&](nlohmann::json& j) {
-        j["outcome"]["reached"] = reached;
-        j["outcome"]["reached_s"] = reached ? nlohmann::json(10.0 + s) : nlohmann::json(nullptr);
+        j["outcome"]["held"] = held;
+        j["outcome"]["reached"] = !held;
+        j["outcome"]["time_to_goal_s"] = held ? nlohmann::json(10.0 + s) : nlohmann::json(nullptr);
+        j["outcome"]["failure"] = held ? nlohmann::json(nullptr) : nlohmann::json(s <= 2 ? "wall" : "timeout");
       });
   };
-  set_reached(false);
-  EXPECT_EQ(claim(compute_claims(runs, quick()), "pose_reached")["verdict"], "disagree");
-  set_reached(true);
+  set_held(false);
+  const nlohmann::json none = claim(compute_claims(runs, quick()), "pose_reached");
+  EXPECT_EQ(none["verdict"], "disagree");
+  EXPECT_EQ(none["values"]["failures"], (nlohmann::json{{"wall", 2}, {"split", 0}, {"timeout", 3}}));
+  EXPECT_NE(none["rule"].get<std::string>().find("within 1 m of the goal on each world axis and its axis within 5°"),
+            std::string::npos)
+      << none["rule"];
+  set_held(true);
   // A translation start angle whose runs end 25° off makes the Δθ claim fail.
   for (const char* r : {"translation_noise_p15_s2", "translation_noise_p15_s7"})
     edit_summary(runs + "/" + r + "/summary.json",
                  [](nlohmann::json& j) { j["outcome"]["final_abs_dtheta_deg"] = 25.0; });
   const nlohmann::json after = compute_claims(runs, quick());
   EXPECT_EQ(claim(after, "pose_reached")["verdict"], "inconclusive");
-  EXPECT_EQ(claim(after, "pose_reached")["values"]["reached"], 5);
-  EXPECT_NEAR(claim(after, "pose_reached")["values"]["reached_fraction"]["lo"].get<double>(), 0.5655, 1e-4);
-  EXPECT_EQ(claim(after, "pose_reached")["values"]["reached_s"]["mean"], 13.0);  // 11, 12, ..., 15
+  EXPECT_EQ(claim(after, "pose_reached")["values"]["held"], 5);
+  EXPECT_NEAR(claim(after, "pose_reached")["values"]["held_fraction"]["lo"].get<double>(), 0.5655, 1e-4);
+  EXPECT_EQ(claim(after, "pose_reached")["values"]["time_to_goal_s"]["mean"], 13.0);  // 11, 12, ..., 15
   EXPECT_EQ(claim(after, "dtheta_converges")["verdict"], "disagree");
   EXPECT_EQ(claim(after, "dtheta_converges")["values"]["15"]["final_abs_dtheta_deg"]["mean"], 25.0);
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// `globalswarm report --out DIR [--quick] [--seeds N] [--jobs N] [--quiet]`: every figure, the claims table,
-// contact sheets, videos and DIR/index.html (reports/report.h).
+// `globalswarm report --out DIR [--quick] [--seeds N] [--jobs N] [--pose-benchmark DIR[,DIR...]] [--quiet]`:
+// every figure, the claims table, the pose benchmark, contact sheets, videos and DIR/index.html
+// (reports/report.h).
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
@@ -21,6 +22,9 @@ void setup_report(CLI::App& app) {
   cmd->add_option("--seeds", a->seeds, "Noisy runs per claim (default 30; 5 with --quick; at least 2)")
       ->check(CLI::Range(2, 100000));
   cmd->add_option("--jobs", a->jobs, "Parallel simulations (default: all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--pose-benchmark", a->pose_benchmark,
+                  "Finished pose benchmark sweeps to draw: sweep folders (each with runs.csv) separated by commas, "
+                  "or a folder of them (default: the report runs the first 12 goals itself, 4 with --quick)");
   cmd->add_flag("--quiet", a->quiet, "No progress line or summary");
   cmd->callback([a] {
     const gs::reports::ReportResult r = gs::reports::write_report(*a);
