@@ -130,6 +130,12 @@ gs_add_command_test(reports_figure_cli
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/figure_cli_test.sh $<TARGET_FILE:globalswarm>
           ${CMAKE_CURRENT_BINARY_DIR}/figure_cli_test)
 
+# `report --pose-benchmark` with folders that are not finished benchmark sweeps: exit code 2, a
+# message naming the folder or file, nothing written.
+gs_add_command_test(reports_report_cli
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_cli_test.sh $<TARGET_FILE:globalswarm>
+          ${CMAKE_CURRENT_BINARY_DIR}/report_cli_test)
+
 # The report, once, in quick mode (a fixture); the tests below check that one output: the HTML
 # refers only to files that exist, the claims equal those recomputed from the written runs and
 # change when a run does, and (label browser, capability browser) headless Chromium loads every

@@ -39,7 +39,7 @@ std::string controller_label(const std::string& base_toml, const std::string& wh
   if (type == "pose-naive") return "Alg. 1 (pose-naive)";
   if (type == "pose") {
     const std::string variant = t["controller"]["pose"]["variant"].value_or(std::string("extended"));
-    if (variant == "printed") return "Alg. 2 as printed (pose, variant \"printed\")";
+    if (variant == "printed") return "Alg. 2 as printed";
     return fmt::format("pose, variant \"{}\"", variant);
   }
   throw Error(

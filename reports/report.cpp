@@ -144,6 +144,11 @@ ReportResult write_report_with(const ReportOptions& o, bool ranks) {
   // The embedded tables are checked before anything runs.
   reference_values();
   discrepancies();
+  // Finished benchmark sweeps are read first: a bad folder fails before anything is written.
+  std::vector<PoseBenchmarkSet> pose_sets;
+  if (!o.pose_benchmark.empty())
+    for (const std::string& d : pose_benchmark_dirs(o.pose_benchmark))
+      pose_sets.push_back(read_pose_benchmark_sweep(d));
   const std::string root = o.out_dir, runs_dir = root + "/runs";
   make_dirs(root + "/figures");
   make_dirs(runs_dir);
@@ -153,11 +158,6 @@ ReportResult write_report_with(const ReportOptions& o, bool ranks) {
   ClaimOptions co;
   co.quick = o.quick;
   co.seeds = o.seeds;
-  // Finished benchmark sweeps are read first: a bad folder fails before any simulation.
-  std::vector<PoseBenchmarkSet> pose_sets;
-  if (!o.pose_benchmark.empty())
-    for (const std::string& d : pose_benchmark_dirs(o.pose_benchmark))
-      pose_sets.push_back(read_pose_benchmark_sweep(d));
   std::vector<ClaimRun> subset;
   const std::vector<ClaimRun> claim_list = report_runs(o, &subset);
   const detail::ReportPlan plan = detail::plan_report(specs, claim_list, o.quick, runs_dir);
