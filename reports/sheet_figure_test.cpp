@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Contact-sheet definitions without GL: the built-in sheets parse as sheets, and sheet_times()
-// turns times_s, fractions and target-angle switches into the right columns for made-up runs.
+// turns times_s, fractions, target-angle switches and mode switches into the right columns for
+// made-up runs.
 #include <gtest/gtest.h>
 
 #include <cmath>
