@@ -106,10 +106,6 @@ std::string pose_text(const Pose& p) {
   return fmt::format("({:.1f} m, {:.1f} m, {:.0f}°)", p.x_m, p.y_m, p.theta_rad * 180.0 / std::numbers::pi);
 }
 
-bool same_pose(const Pose& a, const Pose& b) {
-  return std::abs(a.x_m - b.x_m) < 1e-9 && std::abs(a.y_m - b.y_m) < 1e-9 && std::abs(a.theta_rad - b.theta_rad) < 1e-9;
-}
-
 /// One row of the table over `runs`.
 nlohmann::json table_row(const PoseBenchmarkSet& set, const std::string& start, const nlohmann::json& noise,
                          const std::vector<const PoseBenchmarkRun*>& runs, double level) {
@@ -149,6 +145,20 @@ nlohmann::json table_row(const PoseBenchmarkSet& set, const std::string& start, 
 }
 
 }  // namespace
+
+bool same_pose(const Pose& a, const Pose& b) {
+  return std::abs(a.x_m - b.x_m) < 1e-9 && std::abs(a.y_m - b.y_m) < 1e-9 && std::abs(a.theta_rad - b.theta_rad) < 1e-9;
+}
+
+PoseBenchmarkGroups pose_benchmark_groups(const PoseBenchmarkSet& set) {
+  PoseBenchmarkGroups g;
+  for (const PoseBenchmarkRun& r : set.runs) {
+    if (std::none_of(g.starts.begin(), g.starts.end(), [&](const Pose& p) { return same_pose(p, r.start); }))
+      g.starts.push_back(r.start);
+    if (std::find(g.noises_N.begin(), g.noises_N.end(), r.noise_N) == g.noises_N.end()) g.noises_N.push_back(r.noise_N);
+  }
+  return g;
+}
 
 std::vector<std::string> pose_benchmark_dirs(const std::string& arg) {
   std::vector<std::string> dirs;
@@ -304,14 +314,9 @@ PoseBenchmarkSet read_pose_subset(const std::string& runs_dir, const std::vector
 nlohmann::json pose_benchmark_table(const std::vector<PoseBenchmarkSet>& sets, double level) {
   nlohmann::json rows = nlohmann::json::array();
   for (const PoseBenchmarkSet& set : sets) {
-    // The groups, in the order the runs first show them.
-    std::vector<Pose> starts;
-    std::vector<double> noises;
-    for (const PoseBenchmarkRun& r : set.runs) {
-      if (std::none_of(starts.begin(), starts.end(), [&](const Pose& p) { return same_pose(p, r.start); }))
-        starts.push_back(r.start);
-      if (std::find(noises.begin(), noises.end(), r.noise_N) == noises.end()) noises.push_back(r.noise_N);
-    }
+    const PoseBenchmarkGroups groups = pose_benchmark_groups(set);
+    const std::vector<Pose>& starts = groups.starts;
+    const std::vector<double>& noises = groups.noises_N;
     auto start_text = [&](const Pose& p) {
       return (same_pose(p, set.preset_start) ? "the preset's " : "drawn ") + pose_text(p);
     };

@@ -60,6 +60,16 @@ struct PoseBenchmarkSet {
   std::vector<PoseBenchmarkRun> runs;
 };
 
+/// The start poses and noise levels of a set's runs, each once, in the order the runs first
+/// show them (poses equal within 1e-9).
+struct PoseBenchmarkGroups {
+  std::vector<Pose> starts;
+  std::vector<double> noises_N;
+};
+PoseBenchmarkGroups pose_benchmark_groups(const PoseBenchmarkSet& set);
+/// Two poses equal within 1e-9 (m, rad): the same start of a sweep.
+bool same_pose(const Pose& a, const Pose& b);
+
 /// The sweep folders `arg` names: a comma-separated list, each a sweep folder (it holds runs.csv)
 /// or a folder whose sub-folders with a runs.csv are taken, in name order. Throws gs::Error naming
 /// an entry that is neither, or when none is found.

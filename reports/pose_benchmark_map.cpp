@@ -26,10 +26,6 @@ constexpr double kLegendRoom_m = 34.0;
 
 std::string deg_text(double rad) { return fmt::format("{:.0f}°", rad * 180.0 / std::numbers::pi); }
 
-bool same_pose(const Pose& a, const Pose& b) {
-  return std::abs(a.x_m - b.x_m) < 1e-9 && std::abs(a.y_m - b.y_m) < 1e-9 && std::abs(a.theta_rad - b.theta_rad) < 1e-9;
-}
-
 /// The object's outline at a pose, closed.
 void add_outline(plot::Panel& p, const PoseBenchmarkSet& set, const Pose& at, std::string label) {
   const double a = set.object_length_m / 2, b = set.object_width_m / 2, c = std::cos(at.theta_rad),
@@ -106,15 +102,9 @@ plot::Figure pose_success_map(const std::vector<PoseBenchmarkSet>& sets) {
   fig.title = "Pose benchmark: each goal held (colour: time to goal) or failed (marker: cause)";
   fig.share_x = true;
   for (const PoseBenchmarkSet& set : sets) {
-    std::vector<Pose> starts;
-    std::vector<double> noises;
-    for (const PoseBenchmarkRun& r : set.runs) {
-      if (std::none_of(starts.begin(), starts.end(), [&](const Pose& s) { return same_pose(s, r.start); }))
-        starts.push_back(r.start);
-      if (std::find(noises.begin(), noises.end(), r.noise_N) == noises.end()) noises.push_back(r.noise_N);
-    }
-    for (const Pose& s : starts)
-      for (double n : noises) add_panel(fig, set, s, n);
+    const PoseBenchmarkGroups g = pose_benchmark_groups(set);
+    for (const Pose& s : g.starts)
+      for (double n : g.noises_N) add_panel(fig, set, s, n);
   }
   if (fig.panels.empty()) throw Error("pose benchmark: no runs to draw");
   // The workspace keeps its aspect: about 4.4 pt per metre across the panel's width.

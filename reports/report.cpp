@@ -117,6 +117,7 @@ nlohmann::json write_pose_benchmark(const ReportOptions& o, const std::vector<Po
                                     const std::string& root, std::vector<std::string>& files) {
   const double level = reference_values().statistics.level;
   nlohmann::json j = {{"from_sweeps", !o.pose_benchmark.empty()},
+                      {"quick", o.quick},
                       {"level", level},
                       {"rows", pose_benchmark_table(sets, level)},
                       {"sources", nlohmann::json::array()}};

@@ -242,7 +242,7 @@ std::string pose_benchmark_section(const nlohmann::json& pb) {
         "pb --jobs 2</code> (and <code>pose_benchmark_printed.toml</code>, <code>pose_benchmark_naive.toml</code>), "
         "then <code>globalswarm report --pose-benchmark pb,pbp,pbn</code>.",
         s["runs"].get<std::size_t>(), html_escape(s["controller"].get<std::string>()), s["duration_s"].get<double>(),
-        s["duration_s"].get<double>() < 600 ? " (quick: shortened, so few goals can be held)" : "");
+        pb["quick"].get<bool>() ? " (quick mode: shortened, so that few goals can be held)" : "");
   }
   h += fmt::format(
       "</p>\n<p><b>Rule.</b> A run succeeds when it holds its goal: the object's centre within {} m of the goal on "

@@ -25,7 +25,7 @@ struct ReportPage {
   const std::vector<ClaimRun>& claim_runs;
   const std::vector<SheetOnlyRun>& sheet_only_runs;
   const nlohmann::json& claims;  ///< compute_claims()
-  /// The pose benchmark (report.cpp): {"from_sweeps", "level", "rows": pose_benchmark_table(),
+  /// The pose benchmark (report.cpp): {"from_sweeps", "quick", "level", "rows": pose_benchmark_table(),
   /// "sources": [{"controller", "source", "runs", "duration_s"}]}
   const nlohmann::json& pose_benchmark;
   const MediaOutputs& media;
