@@ -26,29 +26,32 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// The controller's name in the table, from the base scenario's own words (its type and, for
-/// Alg. 2, its variant), so that a variant added later is named as the scenario names it.
-std::string controller_label(const std::string& base_toml, const std::string& where) {
+/// The controller's type, variant and name in the table, from the base scenario's own words (its
+/// type and, for Alg. 2, its variant), so that a variant added later is named as the scenario
+/// names it.
+void name_controller(const std::string& base_toml, const std::string& where, PoseBenchmarkSet& set) {
   toml::table t;
   try {
     t = toml::parse(base_toml, where);
   } catch (const toml::parse_error& e) {
     throw Error(fmt::format("{}:{}: {}", where, e.source().begin.line, e.description()));
   }
-  const std::string type = t["controller"]["type"].value_or(std::string());
-  if (type == "pose-naive") return "Alg. 1 (pose-naive)";
-  if (type == "pose") {
-    const std::string variant = t["controller"]["pose"]["variant"].value_or(std::string("extended"));
-    if (variant == "printed") return "Alg. 2 as printed";
-    return fmt::format("pose, variant \"{}\"", variant);
+  set.type = t["controller"]["type"].value_or(std::string());
+  if (set.type == "pose-naive") {
+    set.controller = "Alg. 1 (pose-naive)";
+  } else if (set.type == "pose") {
+    set.variant = t["controller"]["pose"]["variant"].value_or(std::string("extended"));
+    set.controller = set.variant == "printed" ? "Alg. 2 as printed" : fmt::format("pose, variant \"{}\"", set.variant);
+  } else {
+    throw Error(fmt::format("{}: field 'controller.type': \"{}\" is not a pose controller (pose or pose-naive)", where,
+                            set.type));
   }
-  throw Error(
-      fmt::format("{}: field 'controller.type': \"{}\" is not a pose controller (pose or pose-naive)", where, type));
 }
 
-PoseBenchmarkSet set_from_scenario(const Scenario& s, std::string controller, std::string source) {
+PoseBenchmarkSet set_from_scenario(const Scenario& s, const std::string& toml, const std::string& where,
+                                   std::string source) {
   PoseBenchmarkSet set;
-  set.controller = std::move(controller);
+  name_controller(toml, where, set);
   set.source = std::move(source);
   set.preset_start = {s.object.x_m, s.object.y_m, s.object.theta_rad};
   set.width_m = s.workspace.width_m;
@@ -200,7 +203,7 @@ PoseBenchmarkSet read_pose_benchmark_sweep(const std::string& dir) {
   // Written with every key of every table (a sweep's base), so its unread settings are no news.
   ScenarioWarnings unread;
   const Scenario base = load_scenario_text(base_toml, base_path, {}, &unread);
-  PoseBenchmarkSet set = set_from_scenario(base, controller_label(base_toml, base_path), dir);
+  PoseBenchmarkSet set = set_from_scenario(base, base_toml, base_path, dir);
   const std::optional<Pose> base_goal = goal_pose(base.controller);
 
   CsvReader csv(dir + "/runs.csv");
@@ -281,8 +284,7 @@ std::vector<ClaimRun> pose_subset_runs(int goals, double duration_s) {
 PoseBenchmarkSet read_pose_subset(const std::string& runs_dir, const std::vector<ClaimRun>& runs) {
   if (runs.empty()) throw Error("pose benchmark: no runs");
   const Scenario& s0 = runs.front().scenario;
-  PoseBenchmarkSet set =
-      set_from_scenario(s0, controller_label(to_toml(s0), runs.front().name + "/scenario.toml"), "runs/pose_goal_*");
+  PoseBenchmarkSet set = set_from_scenario(s0, to_toml(s0), runs.front().name + "/scenario.toml", "runs/pose_goal_*");
   for (const ClaimRun& c : runs) {
     const std::string d = runs_dir + "/" + c.name, where = d + "/summary.json";
     const nlohmann::json sum = detail::read_summary(d);
@@ -348,20 +350,17 @@ nlohmann::json pose_benchmark_table(const std::vector<PoseBenchmarkSet>& sets, d
 
 std::string pose_benchmark_runs_csv(const std::vector<PoseBenchmarkSet>& sets) {
   std::string out =
-      "controller,start_x_m,start_y_m,start_theta_rad,noise_N,goal_x_m,goal_y_m,goal_theta_rad,status,held,"
+      "controller_type,variant,start_x_m,start_y_m,start_theta_rad,noise_N,goal_x_m,goal_y_m,goal_theta_rad,status,"
+      "held,"
       "time_to_goal_s,final_dx_m,final_dy_m,final_angle_error_deg,failure,simulated_s\n";
   auto num = [](double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); };
   for (const PoseBenchmarkSet& set : sets)
     for (const PoseBenchmarkRun& r : set.runs) {
-      std::string name = set.controller;
-      std::string quoted = "\"";
-      for (char c : name) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-      quoted += "\"";
-      out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", quoted, r.start.x_m, r.start.y_m,
-                         r.start.theta_rad, r.noise_N, r.goal.x_m, r.goal.y_m, r.goal.theta_rad, r.ok ? "ok" : "error",
-                         r.ok ? (r.held ? "1" : "0") : "", num(r.time_to_goal_s), r.ok ? num(r.final_dx_m) : "",
-                         r.ok ? num(r.final_dy_m) : "", r.ok ? num(r.final_angle_error_deg) : "", r.failure,
-                         num(r.simulated_s));
+      out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", set.type, set.variant, r.start.x_m,
+                         r.start.y_m, r.start.theta_rad, r.noise_N, r.goal.x_m, r.goal.y_m, r.goal.theta_rad,
+                         r.ok ? "ok" : "error", r.ok ? (r.held ? "1" : "0") : "", num(r.time_to_goal_s),
+                         r.ok ? num(r.final_dx_m) : "", r.ok ? num(r.final_dy_m) : "",
+                         r.ok ? num(r.final_angle_error_deg) : "", r.failure, num(r.simulated_s));
     }
   return out;
 }

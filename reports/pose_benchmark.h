@@ -52,6 +52,8 @@ struct PoseBenchmarkRun {
 /// One controller's runs: a sweep folder, or the report's subset.
 struct PoseBenchmarkSet {
   std::string controller;            ///< "Alg. 1 (pose-naive)", "Alg. 2 as printed", "pose, variant \"extended\""
+  std::string type;                  ///< controller.type: "pose" or "pose-naive"
+  std::string variant;               ///< controller.pose.variant for "pose"; empty for "pose-naive"
   std::string source;                ///< the sweep folder read, or "runs/pose_goal_*" (the report's subset)
   Pose preset_start;                 ///< the base scenario's start pose
   double width_m = 0, height_m = 0;  ///< the workspace
@@ -102,7 +104,8 @@ nlohmann::json pose_benchmark_table(const std::vector<PoseBenchmarkSet>& sets, d
 /// or marked by its failure's cause; the start pose's object outline and the walls.
 plot::Figure pose_success_map(const std::vector<PoseBenchmarkSet>& sets);
 
-/// Every run of the sets as CSV (one row per run: controller, start, noise, goal, outcome).
+/// Every run of the sets as CSV (one row per run: controller_type, variant, start, noise, goal,
+/// outcome; no cell needs quoting).
 std::string pose_benchmark_runs_csv(const std::vector<PoseBenchmarkSet>& sets);
 
 /// core/sweep/examples/pose_benchmark.toml, embedded at build time.

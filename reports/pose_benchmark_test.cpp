@@ -180,6 +180,8 @@ TEST(PoseBenchmark, TableFromAHandWrittenSweep) {
                        "7,32,20,0.5" + b + "8,ok,,1,50,0.1,0.1,0.5,0,0,0,80\n");
   const PoseBenchmarkSet set = read_pose_benchmark_sweep(d);
   EXPECT_EQ(set.controller, "Alg. 1 (pose-naive)");
+  EXPECT_EQ(set.type, "pose-naive");
+  EXPECT_EQ(set.variant, "");
   ASSERT_EQ(set.runs.size(), 8u);
   EXPECT_FALSE(set.runs[4].ok);
   EXPECT_EQ(set.runs[3].failure, "wall");
@@ -243,8 +245,7 @@ TEST(PoseBenchmark, TableFromAHandWrittenSweep) {
   // The runs as CSV: a header and one line per run.
   const std::string csv = pose_benchmark_runs_csv({set});
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 9);
-  EXPECT_NE(csv.find("\"Alg. 1 (pose-naive)\",10,22,1.5707963267948966,0,33,20,0.5,ok,0,,5,-7,40,wall,600\n"),
-            std::string::npos)
+  EXPECT_NE(csv.find("\npose-naive,,10,22,1.5707963267948966,0,33,20,0.5,ok,0,,5,-7,40,wall,600\n"), std::string::npos)
       << csv;
 }
 

@@ -238,9 +238,10 @@ std::string pose_benchmark_section(const nlohmann::json& pb) {
         "(core/sweep/examples/pose_benchmark.toml), from the preset's start without noise, with that file's "
         "controller and settings ({}), each run at most {:.0f} s{}, in <a href=\"runs/\">runs/pose_goal_*</a>. The "
         "whole benchmark (its controller over 48 goals × 2 starts × 2 noise levels, and Alg. 2 as printed and Alg. 1 "
-        "over the 48 goals) is three sweeps: <code>globalswarm sweep core/sweep/examples/pose_benchmark.toml --out "
-        "pb --jobs 2</code> (and <code>pose_benchmark_printed.toml</code>, <code>pose_benchmark_naive.toml</code>), "
-        "then <code>globalswarm report --pose-benchmark pb,pbp,pbn</code>.",
+        "over the 48 goals) is three sweeps, <code>globalswarm sweep core/sweep/examples/pose_benchmark.toml --out "
+        "pb/pose --jobs 2</code>, the same of <code>pose_benchmark_printed.toml</code> into <code>pb/printed</code> "
+        "and of <code>pose_benchmark_naive.toml</code> into <code>pb/naive</code>, then <code>globalswarm report "
+        "--pose-benchmark pb</code>.",
         s["runs"].get<std::size_t>(), html_escape(s["controller"].get<std::string>()), s["duration_s"].get<double>(),
         pb["quick"].get<bool>() ? " (quick mode: shortened, so that few goals can be held)" : "");
   }

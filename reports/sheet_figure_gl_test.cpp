@@ -50,13 +50,16 @@ TEST_P(EverySheet, RendersOnePngOfItsTilesAndLeavesNoRuns) {
   const render::Image img = render::read_png(files[0]);
   const int tw = spec.sheet.tile_width_px, th = spec.sheet.tile_height_px, gap = 8;
   // One line of tiles per row, one column per time: at least the explicit times and fractions
-  // that differ in a 3 s run, at most all of them.
+  // that differ in a 3 s run (with frames = "mode-switches": the first frame and the end), at
+  // most all of them (max_frames).
   EXPECT_EQ(img.height, static_cast<int>(spec.sheet.rows.size()) * (th + gap) + gap);
   ASSERT_EQ((img.width - gap) % (tw + gap), 0) << img.width;
   const int columns = (img.width - gap) / (tw + gap);
   EXPECT_GE(columns, 2);
-  EXPECT_LE(columns,
-            static_cast<int>(spec.sheet.times_s.size() + spec.sheet.fractions.size()) + spec.sheet.target_switches);
+  EXPECT_LE(columns, spec.sheet.mode_switches
+                         ? spec.sheet.max_frames
+                         : static_cast<int>(spec.sheet.times_s.size() + spec.sheet.fractions.size()) +
+                               spec.sheet.target_switches);
   // Every tile has a drawn scene (not the white background): count non-white pixels per tile.
   for (std::size_t r = 0; r < spec.sheet.rows.size(); ++r)
     for (int c = 0; c < columns; ++c) {
