@@ -26,6 +26,8 @@ endfunction()
 # simulations and globalswarm.
 gs_embed_text(reference_values.toml reference_values_toml reference_values.h GS_REFERENCE_VALUES_CPP)
 gs_embed_text(discrepancies.toml discrepancies_toml discrepancies.h GS_DISCREPANCIES_CPP)
+# The pose benchmark's sweep file: the report runs the first of its goals itself (pose_benchmark.h).
+gs_embed_text(../core/sweep/examples/pose_benchmark.toml pose_benchmark_toml pose_benchmark.h GS_POSE_BENCHMARK_CPP)
 
 add_library(gs_reports STATIC
   figure_def.cpp
@@ -59,7 +61,10 @@ add_library(gs_report STATIC
   report_media.cpp
   report_mpi.cpp
   report_html.cpp
+  pose_benchmark.cpp
+  pose_benchmark_map.cpp
   sheet_figure.cpp
+  ${GS_POSE_BENCHMARK_CPP}
 )
 target_link_libraries(gs_report PUBLIC gs_reports gs_render PRIVATE PkgConfig::GS_CAIRO Boost::headers)
 
@@ -96,6 +101,12 @@ add_custom_target(discrepancies_md
   COMMENT "Writing docs/discrepancies.md from reports/discrepancies.toml" VERBATIM)
 add_dependencies(discrepancies_md globalswarm)
 
+# The pose benchmark's table and map from a small sweep the test runs (4 short runs) and from
+# hand-written runs.csv files; the report's subset of the benchmark's goals.
+gs_add_test(reports_pose_benchmark_test
+  SOURCES pose_benchmark_test.cpp
+  LIBS gs_report)
+
 # Contact-sheet definitions (kind = "sheet"): their times from made-up runs (CPU).
 gs_add_test(reports_sheet_test
   SOURCES sheet_figure_test.cpp
@@ -118,6 +129,12 @@ gs_add_test(reports_figure_bad_input_test
 gs_add_command_test(reports_figure_cli
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/figure_cli_test.sh $<TARGET_FILE:globalswarm>
           ${CMAKE_CURRENT_BINARY_DIR}/figure_cli_test)
+
+# `report --pose-benchmark` with folders that are not finished benchmark sweeps: exit code 2, a
+# message naming the folder or file, nothing written.
+gs_add_command_test(reports_report_cli
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_cli_test.sh $<TARGET_FILE:globalswarm>
+          ${CMAKE_CURRENT_BINARY_DIR}/report_cli_test)
 
 # The report, once, in quick mode (a fixture); the tests below check that one output: the HTML
 # refers only to files that exist, the claims equal those recomputed from the written runs and
