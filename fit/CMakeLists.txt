@@ -1,7 +1,7 @@
 # fit: calibrating the kilobot model to recordings with Ceres (see fit/README.md).
 find_package(Ceres 2.1 REQUIRED)
 
-add_library(gs_fit STATIC check.cpp fit.cpp fitted_value.cpp friction_bracket.cpp object_stage.cpp push_windows.cpp replay_cache.cpp
+add_library(gs_fit STATIC check.cpp fit.cpp fitted_value.cpp friction_bracket.cpp innovations.cpp object_stage.cpp push_windows.cpp replay_cache.cpp
                    report.cpp robot_stage.cpp tracks.cpp)
 target_link_libraries(gs_fit PUBLIC gs_core PRIVATE Ceres::ceres)
 

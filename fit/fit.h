@@ -12,9 +12,11 @@
 // h by exp(-L / tau) and the transient's amplitude is dt / (exp(dt / tau) - 1) (about tau - dt / 2).
 // The segment's unknown start position and start velocity are projected out (the dynamics are
 // linear in the velocity), leaving speed s and response time tau for Ceres (autodiff, Huber loss,
-// bounds). sd: the larger of the DENSE_SVD covariance scaled by 2 final_cost / (N - P) (P counts
-// the projected offsets) and a cluster-robust (sandwich) covariance with the segments as clusters
-// (the heading noise makes a segment's residuals a correlated random walk).
+// bounds). On free stretches that positions' fit only starts the final one, on the segments'
+// innovations (fit/innovations.h: a Kalman filter's one-step prediction errors, unbiased in a
+// closed loop whose lights react to the robots' noise). sd: the larger of the DENSE_SVD covariance
+// scaled by the residual variance and a cluster-robust (sandwich) covariance with the segments
+// as clusters.
 //
 // Stage 2 (object, non-smooth): pushing segments are replayed in the Box2D simulator from the
 // recorded robot and object states with the recorded lights, robot parameters fixed; the

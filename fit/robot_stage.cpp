@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/kilobot.h"
 #include "fit/fitted_value.h"
+#include "fit/innovations.h"
 #include "fit/parallel_for.h"
 
 namespace gs::fit::detail {
@@ -399,53 +400,6 @@ struct Stage1Fit {
   double jtj_s = 0, jtj_tau = 0;
 };
 
-// Cluster-robust (sandwich) sds of (s, tau) with the segments as clusters: A^-1 B A^-1 C / (C - 1),
-// A = sum_c w_c J_c^T J_c, B = sum_c w_c^2 g_c g_c^T, g_c = J_c^T r_c, w_c the Huber weight of the
-// segment (1 inside, a / |r_c| beyond; none when huber_a_per_res = 0). Within a segment the
-// residuals are far from independent: the heading noise makes the position a random walk about
-// the model, and the projected start velocity ties them together.
-std::pair<double, double> sandwich_sd(const std::vector<const ceres::CostFunction*>& fns, double s, double tau,
-                                      double huber_a_per_res) {
-  double a00 = 0, a01 = 0, a11 = 0, b00 = 0, b01 = 0, b11 = 0;
-  const double p[2] = {s, tau};
-  const double* pp[2] = {&p[0], &p[1]};
-  std::vector<double> r, j0, j1;
-  for (const auto* cf : fns) {
-    const std::size_t n = std::size_t(cf->num_residuals());
-    r.assign(n, 0);
-    j0.assign(n, 0);
-    j1.assign(n, 0);
-    double* jac[2] = {j0.data(), j1.data()};
-    if (!cf->Evaluate(pp, r.data(), jac)) return {NAN, NAN};
-    double rr = 0, g0 = 0, g1 = 0, q00 = 0, q01 = 0, q11 = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      rr += r[k] * r[k];
-      g0 += j0[k] * r[k];
-      g1 += j1[k] * r[k];
-      q00 += j0[k] * j0[k];
-      q01 += j0[k] * j1[k];
-      q11 += j1[k] * j1[k];
-    }
-    const double a = huber_a_per_res * std::sqrt(double(n));
-    const double w = huber_a_per_res > 0 && rr > a * a ? a / std::sqrt(rr) : 1.0;
-    a00 += w * q00;
-    a01 += w * q01;
-    a11 += w * q11;
-    b00 += w * w * g0 * g0;
-    b01 += w * w * g0 * g1;
-    b11 += w * w * g1 * g1;
-  }
-  const double C = double(fns.size()), det = a00 * a11 - a01 * a01;
-  if (C < 2 || !(det > 0)) return {NAN, NAN};
-  // A^-1 = [a11 -a01; -a01 a00] / det; V = A^-1 B A^-1.
-  const double i00 = a11 / det, i01 = -a01 / det, i11 = a00 / det;
-  const double m00 = i00 * b00 + i01 * b01, m01 = i00 * b01 + i01 * b11;  // row 0 of A^-1 B
-  const double m10 = i01 * b00 + i11 * b01, m11 = i01 * b01 + i11 * b11;  // row 1
-  const double v00 = m00 * i00 + m01 * i01, v11 = m10 * i01 + m11 * i11;
-  const double f = C / (C - 1);
-  return {std::sqrt(v00 * f), std::sqrt(v11 * f)};
-}
-
 Stage1Fit solve_stage1(const Stage1Data& d, double s0, double tau0, double huber_a_per_res, bool covariance) {
   Stage1Fit f;
   f.s = s0;
@@ -533,7 +487,30 @@ void fit_robots(const Recording& rec, const Scenario& base, const std::map<int, 
   }
   const double N = 2.0 * double(d.samples), P = 2.0 + d.projected;
   const double sigma = std::sqrt(2 * best.cost / std::max(1.0, N - P));
-  Stage1Fit f = solve_stage1(d, best.s, best.tau, opt.huber_k * sigma, true);
+  const bool free_stretches = !d.costs.front().steady_start;
+  Stage1Fit f = solve_stage1(d, best.s, best.tau, opt.huber_k * sigma, !free_stretches);
+  if (free_stretches) {
+    // Free stretches: the positions' fit above is biased in a closed loop and its sds too small;
+    // it is the start of the innovations' fit (fit/innovations.h), twice: the noise sds estimated
+    // and the gains computed at the last estimate.
+    std::vector<FilterSegment> fs;
+    for (const auto& c : d.costs) fs.push_back({c.L, c.h, c.sample, c.ox, c.oy});
+    const double dt = d.costs.front().dt;
+    double s1 = f.s, tau1 = f.tau;
+    for (int it = 0; it < 2; ++it) {
+      const NoiseModel nm = estimate_noise(fs, s1, tau1, dt);
+      const InnovationFit g = fit_innovations(fs, s1, tau1, dt, nm, opt.huber_k);
+      s1 = g.s;
+      tau1 = g.tau;
+      f.s = g.s;
+      f.tau = g.tau;
+      f.sd_s = g.sd_s;
+      f.sd_tau = g.sd_tau;
+      f.cov_ok = g.cov_ok;
+      f.jtj_s = g.jtj_s;
+      f.jtj_tau = g.jtj_tau;
+    }
+  }
   const double jmax = std::max(f.jtj_s, f.jtj_tau);
   set_status(cal.speed_mps, f.s, f.sd_s, f.cov_ok, f.jtj_s, jmax, 1e-5, 1.0, opt.max_rel_sd, "speed_mps", res.messages);
   set_status(cal.response_time_s, f.tau, f.sd_tau, f.cov_ok, f.jtj_tau, jmax, 0.01, 30.0, opt.max_rel_sd,
