@@ -100,6 +100,7 @@ std::vector<LightChange> read_light_changes(const std::string& path) {
         input_error(csv.path(), csv.line(), "mask",
                     fmt::format("{} has unknown light bits: a mask is 0..255 (bit 0 = N ... bit 7 = NW)", m));
       l.mask = unsigned(m);
+      l.line = long(csv.line());
       last_t = l.t_s;
       lights.push_back(l);
     }

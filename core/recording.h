@@ -45,6 +45,7 @@ struct Detection {
 struct LightChange {
   double t_s = 0;
   unsigned mask = 0;
+  long line = 0;  ///< the lights.csv line it was read from, for error messages (0: not read from a file)
 };
 struct ObjectSample {
   double t_s = 0, x_m = 0, y_m = 0, theta_rad = 0;

@@ -90,7 +90,7 @@ TEST(FitCheck, ALightLogPastTheTrackersLastFrameIsAnError) {
     check_prediction(rec, load_scenario("kilobot"), calibration(0.01, 0.5));
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("lights.csv: the change at t_s=17"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(": the change at t_s=17"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("after the tracker's last frame"), std::string::npos) << e.what();
   }
   EXPECT_THROW(fit_recording(rec, load_scenario("kilobot")), Error);

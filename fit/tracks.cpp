@@ -116,11 +116,13 @@ void check_light_log(const Recording& rec) {
   const double t_last = rec.robots.back().t_s;
   const double slack = 1.5 / (rec.rig.camera_hz > 0 ? rec.rig.camera_hz : 10.0);
   for (std::size_t i = 0; i < rec.lights.size(); ++i)
-    if (rec.lights[i].t_s > t_last + slack)
+    if (rec.lights[i].t_s > t_last + slack) {
+      const auto& l = rec.lights[i];
       throw Error(fmt::format(
-          "lights.csv: the change at t_s={} (row {}) is after the tracker's last frame (robots.csv, t_s={}): the "
-          "light log and the tracker do not cover the same run",
-          rec.lights[i].t_s, i + 1, t_last));
+          "{}: the change at t_s={} is after the tracker's last frame (robots.csv, t_s={}): the light log and the "
+          "tracker do not cover the same run",
+          l.line > 0 ? fmt::format("lights.csv:{}", l.line) : fmt::format("lights.csv, row {}", i + 1), l.t_s, t_last));
+    }
 }
 
 unsigned mask_at(const std::vector<LightChange>& l, double t) {

@@ -83,7 +83,7 @@ const Case kCases[] = {
      kRobots,
      kLights,
      kObject,
-     {"lights.csv: the change at t_s=5 (row 2) is after the tracker's last frame"}},
+     {"lights.csv:3: the change at t_s=5 is after the tracker's last frame"}},
 };
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }

@@ -98,8 +98,8 @@ double last_frame_received_s(const std::string& loop_csv) {
 TEST(Validate, FullRunOfRigDoorAgainstTheVirtualRigRotatesTheDoor) {
   TempDir d;
   const std::string rec_dir = d.path + "/rec";
-  Proc rig(
-      {"virtual-rig", "rig-door", "--duration", "90", "--speed", "30", "--set", "controller.torque.C=0.5", "--wait", "60"});
+  Proc rig({"virtual-rig", "rig-door", "--duration", "90", "--speed", "30", "--set", "controller.torque.C=0.5",
+            "--wait", "60"});
   ASSERT_TRUE(rig.wait_lines(2, 60)) << rig.output();
   const std::string port = after(rig.line(0), "serial ");
   const std::string tracker = after(rig.line(1), "tracker ");
@@ -136,15 +136,16 @@ TEST(Validate, RunsAgainstTheVirtualRigThroughAFifo) {
   TempDir d;
   const std::string fifo = d.path + "/camera.fifo";
   const std::string rec_dir = d.path + "/rec";
-  Proc rig({"virtual-rig", "rig-door", "--duration", "20", "--speed", "20", "--set", "controller.torque.C=0.5", "--wait", "60",
-            "--tracker-fifo", fifo});
+  Proc rig({"virtual-rig", "rig-door", "--duration", "20", "--speed", "20", "--set", "controller.torque.C=0.5",
+            "--wait", "60", "--tracker-fifo", fifo});
   ASSERT_TRUE(rig.wait_lines(2, 60)) << rig.output();
   const std::string port = after(rig.line(0), "serial ");
   ASSERT_FALSE(port.empty()) << rig.output();
   ASSERT_EQ(rig.line(1), "tracker " + fifo) << rig.output();
   EXPECT_TRUE(std::filesystem::is_fifo(fifo));
 
-  Proc v({"validate", "rig-door", "--port", port, "--tracker", fifo, "--out", rec_dir, "--set", "controller.torque.C=0.5"});
+  Proc v({"validate", "rig-door", "--port", port, "--tracker", fifo, "--out", rec_dir, "--set",
+          "controller.torque.C=0.5"});
   ASSERT_EQ(v.wait(120), 0) << v.output();  // nominally 1 s: 20 simulated seconds at 20x
   EXPECT_EQ(rig.wait(60), 0) << rig.output();
   // The rig closed its end after 20 simulated seconds: the validate run ended with the stream.
@@ -285,6 +286,44 @@ TEST(Validate, MalformedTrackerLinesAreSkippedAndCounted) {
   EXPECT_EQ(r.robots.size(), 20u * 97u);
   EXPECT_EQ(r.object.size(), 20u);
   EXPECT_EQ(fw.mask(), 0);
+}
+
+// A swarm the loop sees frozen (every frame the same positions, as from a frozen tracker) keeps
+// the first light (NE) lit for 100 s, while the scenario simulated for as long switches between NE
+// and E from about 70 s on: the summary ends with the warning. A moving swarm gives none.
+TEST(Validate, LightsThatNeverChangeWhileTheControllerShouldSwitchThemEndWithAWarning) {
+  TempDir d;
+  FakeFirmwareOptions fo;
+  fo.link_path = d.path + "/rig";
+  FakeFirmware fw(fo);
+  auto run = [&](bool frozen, const std::string& name, std::string& out) {
+    VirtualTable table(load_scenario("kilobot"));
+    const TrackerFrame first = table.frame();
+    std::string text = "t_s,id,x_m,y_m\n";
+    for (int f = 0; f < 1000; ++f) {  // 100 s at 10 Hz
+      for (int k = 0; k < 6; ++k) table.step(0x04);
+      TrackerFrame fr = frozen ? first : table.frame();
+      fr.t_s = table.time_s();
+      text += format_tracker_frame(fr);
+    }
+    const std::string file = d.path + "/" + name + ".csv";
+    std::ofstream(file) << text;
+    Proc v({"validate", "kilobot", "--port", fw.path(), "--tracker", file, "--out", d.path + "/" + name, "--duration",
+            "200"});
+    const int code = v.wait(60);
+    out = v.output();
+    return code;
+  };
+  std::string frozen, moving;
+  ASSERT_EQ(run(true, "frozen", frozen), 0) << frozen;
+  EXPECT_NE(frozen.find("stopped end-of-stream"), std::string::npos) << frozen;
+  EXPECT_NE(frozen.find("light_changes=1 "), std::string::npos) << frozen;  // switched on once
+  const auto w = frozen.find("warning: the lights never changed in 99.9 s of tracker time (1000 frames, 0 missing)");
+  ASSERT_NE(w, std::string::npos) << frozen;
+  EXPECT_NE(frozen.find("switches them", w), std::string::npos) << frozen;
+  EXPECT_EQ(fw.mask(), 0);
+  ASSERT_EQ(run(false, "moving", moving), 0) << moving;
+  EXPECT_EQ(moving.find("warning:"), std::string::npos) << moving;
 }
 
 TEST(Validate, UsageErrorsExit2WithAMessage) {
