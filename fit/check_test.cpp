@@ -83,6 +83,42 @@ TEST(FitCheck, AnotherSpeedMakesTheErrorGrowWithTheHorizon) {
   EXPECT_GT(max_within(c, 40), 2 * max_within(c, 1));
 }
 
+// fit with a held-out part: the fit sees only the first 45 s (its span says so), and the check
+// replays the last 30 s in two windows of 15 s, each within a centimetre; a held-out part that
+// leaves nothing to fit is an error.
+TEST(FitCheck, HeldOutWindowsAreLeftOutOfTheFitAndPredicted) {
+  const Recording rec = program_recording("holdout", 75);
+  FitOptions opt;
+  opt.holdout_s = 30;
+  opt.holdout_window_s = 15;
+  opt.fit_object = false;
+  const FitResult r = fit_recording(rec, load_scenario("kilobot"), opt);
+  const double span = rec.robots.back().t_s - rec.robots.front().t_s;
+  EXPECT_NEAR(r.calibration.time_span_s, span - 30, 1e-6);
+  ASSERT_TRUE(r.calibration.speed_mps.value && r.calibration.response_time_s.value);
+  EXPECT_NEAR(*r.calibration.speed_mps.value, 0.01, 0.03 * 0.01);
+  std::printf("fitted on 45 s: speed %.6f tau %.4f\n", *r.calibration.speed_mps.value,
+              *r.calibration.response_time_s.value);
+  ASSERT_EQ(r.holdout.size(), 2u);
+  EXPECT_NEAR(r.holdout_t0_s[0], rec.robots.back().t_s - 30, 1e-6);
+  EXPECT_NEAR(r.holdout_t0_s[1], rec.robots.back().t_s - 15, 1e-6);
+  for (const auto& c : r.holdout) {
+    std::printf("held out: %s\n", check_summary(c).c_str());
+    EXPECT_NEAR(c.t_s.back(), 15.0, 0.11);
+    EXPECT_EQ(c.replay.ids.size(), 8u);
+    // Measured 7.2 and 7.6 mm: later in the program the legs take robots near the walls.
+    EXPECT_LT(max_within(c, 15), 0.01);
+  }
+  EXPECT_TRUE(r.holdout_notes.empty());
+  opt.holdout_s = span - 0.5;
+  try {
+    fit_recording(rec, load_scenario("kilobot"), opt);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--holdout 74.5 s leaves less than 1 s"), std::string::npos) << e.what();
+  }
+}
+
 TEST(FitCheck, ALightLogPastTheTrackersLastFrameIsAnError) {
   Recording rec = program_recording("late", 12);
   rec.lights.push_back({rec.robots.back().t_s + 5.0, 4u});

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "core/error.h"
 #include "core/world.h"
 #include "fit/object_stage.h"
@@ -44,14 +46,16 @@ Replay replay_tracks(const Recording& rec, const Scenario& base, const std::map<
       t0 = d.t_s;
       break;
     }
-  const bool with_object = !rec.object.empty() && base.object.kind == ObjectKind::rectangle;
+  const bool with_object = !rec.object.empty() && base.object.kind != ObjectKind::none;
   if (with_object) {
     Pose o;
     object_at(rec.object, t0, o);
-    s.object.x_m = o.x_m;
+    s.object.x_m = o.x_m;  // a door's centre follows from its pivot (the scenario's) and angle
     s.object.y_m = o.y_m;
     s.object.theta_rad = o.theta_rad;
-    s.physics.object_contact = ObjectContact::coulomb;
+    // The fitted friction when there is one; a door without it keeps the scenario's contact.
+    if (s.object.kind == ObjectKind::rectangle || cal.ground_friction.value)
+      s.physics.object_contact = ObjectContact::coulomb;
     out.has_object = true;
   } else {
     s.object.kind = ObjectKind::none;
@@ -155,8 +159,18 @@ FitResult fit_recording(const Recording& recorded, const Scenario& base, const F
     delayed = recorded;
     for (auto& l : delayed.lights) l.t_s += opt.light_delay_s;
   }
-  const Recording& rec = opt.light_delay_s != 0 ? delayed : recorded;
+  const Recording& full = opt.light_delay_s != 0 ? delayed : recorded;
   detail::check_light_log(recorded);
+  // The held-out part: left out of both stages, replayed by the predictive check below.
+  Recording head;
+  const double t_first = full.robots.empty() ? 0 : full.robots.front().t_s;
+  const double t_last = full.robots.empty() ? 0 : full.robots.back().t_s;
+  const double t_cut = t_last - opt.holdout_s;
+  if (opt.holdout_s < 0 || (opt.holdout_s > 0 && !(t_cut - t_first >= 1.0)))
+    throw Error(fmt::format("fit: --holdout {} s leaves less than 1 s of the {:.1f} s recording to fit", opt.holdout_s,
+                            t_last - t_first));
+  if (opt.holdout_s > 0) head = detail::cut_recording(full, t_first, t_cut);
+  const Recording& rec = opt.holdout_s > 0 ? head : full;
   FitResult res;
   auto& cal = res.calibration;
   const auto tracks = detail::clean_tracks(rec, opt.outlier_m);
@@ -169,6 +183,17 @@ FitResult fit_recording(const Recording& recorded, const Scenario& base, const F
   if (opt.replay_s > 0)
     res.replay = replay_tracks(rec, base, tracks, res.calibration, rec.robots.empty() ? 0 : rec.robots.front().t_s,
                                opt.replay_s);
+  if (opt.holdout_s > 0 && cal.speed_mps.value && cal.response_time_s.value) {
+    const double w = opt.holdout_window_s > 0 ? opt.holdout_window_s : opt.holdout_s;
+    for (double ta = t_cut; ta < t_last - 1.0; ta += w) {
+      try {
+        res.holdout.push_back(check_prediction(detail::cut_recording(full, ta, std::min(t_last, ta + w)), base, cal));
+        res.holdout_t0_s.push_back(ta);
+      } catch (const Error& e) {
+        res.holdout_notes.push_back(fmt::format("the held-out window from {:.1f} s was not checked: {}", ta, e.what()));
+      }
+    }
+  }
   return res;
 }
 

@@ -42,9 +42,10 @@ struct FitOptions {
   double pre_s = 1.0;             ///< steady motion before the change included in the segment
   double min_prev_phase_s = 2.5;  ///< the previous light phase must last this long (steady state)
   // free stretches through any light history (otherwise)
-  double free_window_s = 10.0;  ///< a free stretch is cut into segments of at most this long, s
-  double min_free_s = 1.5;      ///< shorter free stretches are left out, s
-  double max_gap_s = 0.5;       ///< a robot undetected for longer ends its free stretch, s
+  bool free_stretches_only = false;  ///< free stretches even when there are enough light-change segments
+  double free_window_s = 10.0;       ///< a free stretch is cut into segments of at most this long, s
+  double min_free_s = 1.5;           ///< shorter free stretches are left out, s
+  double max_gap_s = 0.5;            ///< a robot undetected for longer ends its free stretch, s
   /// Least gap to the walls and between robots' rims in a free stretch, m: checked at every
   /// sample, and at 1 cm/s two robots 1 cm apart cannot touch between two frames (the closed
   /// loop gathers the swarm, so 3 cm leaves few free stretches).
@@ -78,6 +79,11 @@ struct FitOptions {
   int jobs = 0;
   // report
   double replay_s = 0;  ///< replay this much of the recording with the fit (0 = none)
+  /// The last holdout_s seconds of the recording are left out of the fit and replayed by the
+  /// predictive check (check_prediction), in windows of holdout_window_s (0 = one window), each
+  /// from the recorded state at its start: how far ahead the calibration predicts data it did not see.
+  double holdout_s = 0;
+  double holdout_window_s = 0;
 };
 
 /// The whole recording replayed in the simulator with the fitted parameters: the recorded start
@@ -103,31 +109,6 @@ struct Segment {
   std::vector<double> model_x_m, model_y_m;  ///< fitted model, offset projected
 };
 
-struct FitResult {
-  Calibration calibration;
-  std::vector<Segment> segments;
-  std::vector<double> residuals_m;  ///< stage 1 per-axis residuals
-  // stage 2: recorded and replayed object positions of the pushing windows
-  std::vector<double> object_t_s, object_x_m, object_y_m, sim_x_m, sim_y_m;
-  std::vector<double> object_residuals_m;
-  long object_windows = 0;            ///< stage 2 pushing windows
-  long object_replays = 0;            ///< window replays simulated (each (window, mu) once)
-  std::vector<std::string> messages;  ///< what could not be identified, and why
-  Replay replay;                      ///< when FitOptions::replay_s > 0
-};
-
-/// Fits a recording. `base` supplies what a recording does not hold: robot and object masses,
-/// contact coefficients and the object's kind (the built-in "kilobot" scenario by default).
-/// Throws gs::Error when stage 1 has too few free-motion samples.
-FitResult fit_recording(const Recording& rec, const Scenario& base, const FitOptions& opt = {});
-
-/// Replays a recording with a calibration: the simulator set up as the recording's rig with the
-/// calibrated values and no heading noise, from the recorded positions (and object pose) at the
-/// first frame at or after t_start_s, under the recorded lights, for replay_s seconds. The object
-/// is replayed when the recording has one and `base`'s object is a free rectangle.
-Replay replay_recording(const Recording& rec, const Scenario& base, const Calibration& cal, double t_start_s,
-                        double replay_s);
-
 /// A predictive check (`globalswarm fit-check`): a replay compared with the recording over time.
 struct PredictionCheck {
   Replay replay;
@@ -140,9 +121,42 @@ struct PredictionCheck {
   std::vector<double> horizons_s, max_mean_error_m;
 };
 
+struct FitResult {
+  Calibration calibration;
+  std::vector<Segment> segments;
+  std::vector<double> residuals_m;  ///< stage 1 per-axis residuals
+  // stage 2: recorded and replayed object positions of the pushing windows
+  std::vector<double> object_t_s, object_x_m, object_y_m, sim_x_m, sim_y_m;
+  std::vector<double> object_residuals_m;
+  long object_windows = 0;            ///< stage 2 pushing windows
+  long object_replays = 0;            ///< window replays simulated (each (window, mu) once)
+  std::vector<std::string> messages;  ///< what could not be identified, and why
+  Replay replay;                      ///< when FitOptions::replay_s > 0
+  /// The predictive check on each held-out window (FitOptions::holdout_s), from its first frame.
+  std::vector<PredictionCheck> holdout;
+  std::vector<double> holdout_t0_s;        ///< each held-out window's start, recording time
+  std::vector<std::string> holdout_notes;  ///< held-out windows that could not be checked, and why
+};
+
+/// Fits a recording. `base` supplies what a recording does not hold: robot and object masses,
+/// contact coefficients and the object's kind (the built-in "kilobot" scenario by default).
+/// Throws gs::Error when stage 1 has too few free-motion samples.
+FitResult fit_recording(const Recording& rec, const Scenario& base, const FitOptions& opt = {});
+
+/// Replays a recording with a calibration: the simulator set up as the recording's rig with the
+/// calibrated values and no heading noise, from the recorded positions (and object pose) at the
+/// first frame at or after t_start_s, under the recorded lights, for replay_s seconds. The object
+/// is replayed when the recording has one and `base` has an object (a free rectangle or a door on its pivot).
+Replay replay_recording(const Recording& rec, const Scenario& base, const Calibration& cal, double t_start_s,
+                        double replay_s);
+
 /// Replays `rec` with `cal` from its first frame for its whole length and measures the prediction
 /// errors; throws gs::Error for a recording the replay cannot use (no robots, no lights).
 PredictionCheck check_prediction(const Recording& rec, const Scenario& base, const Calibration& cal);
+
+/// The check's one-line summary: robots, span, the largest swarm mean error within each horizon,
+/// the errors at the end (and the object's), and why the replay stopped if it did.
+std::string check_summary(const PredictionCheck& c);
 
 /// Writes check.csv (t_s and the errors) and index.html (their plots) into dir.
 void write_check_report(const std::string& dir, const PredictionCheck& c, const std::string& recording_name);

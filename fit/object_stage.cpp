@@ -231,8 +231,17 @@ void fit_object(const Recording& rec, const Scenario& base, const std::map<int, 
     res.messages.push_back("ground_friction not identifiable: " + why);
   };
   if (!cal.speed_mps.value || !cal.response_time_s.value) return fail("the robot parameters were not identified");
-  if (base.object.kind != ObjectKind::rectangle)
-    return fail("stage 2 replays a free rectangle; the base scenario's object is not one (pass --scenario)");
+  if (base.object.kind == ObjectKind::none)
+    return fail("the base scenario has no object to replay (pass --scenario with the recording's object)");
+  // A hinged door is replayed on its pivot (fit/README.md, "The fit", 2), but its pushes do not
+  // pin a friction: a pack pressed against a door turns it through many contacts at once, and how
+  // far it turns depends on the heading noise the deterministic replays leave out (on the virtual
+  // rig's closed-loop rig-door with a Coulomb friction of 0.2: 0.475 (sd 0.025) without it, 0.32
+  // (sd 0.075) with one draw of it).
+  if (base.object.kind == ObjectKind::door)
+    return fail(
+        "a hinged door's pushes do not tell frictions apart: how far the pack turns it depends on the robots' "
+        "heading noise, which the replays leave out");
   const WindowReplay rp = window_replay(rec, base, cal, opt.settle_s);
   const std::vector<PushWindow> wins = pushing_windows(rec, tracks, rp, opt);
   if (wins.empty())

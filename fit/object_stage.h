@@ -16,7 +16,7 @@ namespace gs::fit::detail {
 /// opt.jobs threads) and fits object.ground_friction with Ceres (numeric differences, Huber per
 /// window, bounds) from a bracket of the cost (fit/friction_bracket.h); writes the value, its sd
 /// or "not identifiable: ..." into res.calibration, and the replayed object displacements and
-/// residuals into res. Needs the robot values of stage 1 and a rectangle object in `base`.
+/// residuals into res. Needs the robot values of stage 1 and an object in `base` (a rectangle, or a door on its pivot).
 void fit_object(const Recording& rec, const Scenario& base, const std::map<int, Track>& tracks, const FitOptions& opt,
                 FitResult& res);
 

@@ -91,6 +91,43 @@ std::string histogram(const std::vector<double>& v, const std::string& title) {
 
 }  // namespace
 
+// The predictive check on the held-out windows (FitOptions::holdout_s): holdout.csv, and the
+// errors against the time since each window's start (the prediction's horizon), one line per window.
+std::string holdout_section(const std::string& dir, const FitResult& r) {
+  static const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
+  AtomicFile f(dir + "/holdout.csv");
+  f.write("window,t0_s,t_s,mean_error_m,spread_error_m,object_error_m,object_angle_error_rad\n");
+  std::vector<Series> mean, spread, object;
+  double span = 0;
+  for (const auto& c : r.holdout) span += c.t_s.empty() ? 0 : c.t_s.back();
+  std::string h = fmt::format(
+      "<h2>Held-out windows: the calibration's prediction of data the fit did not use</h2>\n<p>The last {:.1f} s "
+      "of the recording were left out of the fit. Each window is replayed from its recorded first frame under its "
+      "recorded lights with the fitted parameters and no heading noise, as <code>globalswarm fit-check</code> "
+      "does.</p>\n<ul>",
+      span);
+  for (std::size_t w = 0; w < r.holdout.size(); ++w) {
+    const auto& c = r.holdout[w];
+    for (std::size_t k = 0; k < c.t_s.size(); ++k)
+      fmt::print(f.stream(), "{},{},{},{},{},{},{}\n", w, num(r.holdout_t0_s[w]), num(c.t_s[k]), num(c.mean_error_m[k]),
+                 num(c.spread_error_m[k]), k < c.object_error_m.size() ? num(c.object_error_m[k]) : "",
+                 k < c.object_angle_error_rad.size() ? num(c.object_angle_error_rad[k]) : "");
+    const char* col = kColours[w % 6];
+    mean.push_back({c.t_s, c.mean_error_m, col});
+    spread.push_back({c.t_s, c.spread_error_m, col});
+    if (!c.object_error_m.empty()) object.push_back({c.t_s, c.object_error_m, col});
+    h += fmt::format("<li>from {:.1f} s: {}</li>\n", r.holdout_t0_s[w], html_escape(check_summary(c)));
+  }
+  f.commit();
+  h += "</ul>\n";
+  h += svg_plot(mean, "swarm mean: |simulated - recorded|, per window", "time since the window's start (s)",
+                "error (m)");
+  h += svg_plot(spread, "swarm spread: simulated - recorded", "time since the window's start (s)", "error (m)");
+  if (!object.empty())
+    h += svg_plot(object, "object position: |simulated - recorded|", "time since the window's start (s)", "error (m)");
+  return h;
+}
+
 void write_report(const std::string& dir, const FitResult& r, const std::string& recording_name) {
   make_dirs(dir);
   const auto& c = r.calibration;
@@ -190,7 +227,10 @@ void write_report(const std::string& dir, const FitResult& r, const std::string&
     h += svg_plot({{rp.t_s, rp.rms_m, "#1f77b4"}}, "RMS distance simulated - recorded, over the robots", "t (s)",
                   "RMS (m)");
   }
-  h += "<p>Data: segments.csv, residuals.csv, object.csv, replay.csv in this folder.</p></body></html>\n";
+  if (!r.holdout.empty()) h += holdout_section(dir, r);
+  h += "<p>Data: segments.csv, residuals.csv, object.csv, replay.csv";
+  h += r.holdout.empty() ? "" : ", holdout.csv";
+  h += " in this folder.</p></body></html>\n";
   write_file_atomic(dir + "/index.html", h);
 }
 

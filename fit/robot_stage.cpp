@@ -465,7 +465,7 @@ void fit_robots(const Recording& rec, const Scenario& base, const std::map<int, 
   auto& cal = res.calibration;
   // Light-change segments when the recording has enough of them (a slow calibration program: the
   // steady motion before each change pins the start velocity), free stretches otherwise.
-  Stage1Data d = select_change_segments(rec, base, tracks, opt);
+  Stage1Data d = opt.free_stretches_only ? Stage1Data{} : select_change_segments(rec, base, tracks, opt);
   if (d.samples < opt.min_samples || long(d.costs.size()) < opt.min_segments)
     d = select_free_segments(rec, base, tracks, opt);
   cal.samples = d.samples;

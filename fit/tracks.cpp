@@ -125,6 +125,21 @@ void check_light_log(const Recording& rec) {
     }
 }
 
+Recording cut_recording(const Recording& rec, double t0_s, double t1_s) {
+  Recording out;
+  out.rig = rec.rig;
+  out.has_theta = rec.has_theta;
+  out.has_frame = rec.has_frame;
+  for (const auto& d : rec.robots)
+    if (d.t_s >= t0_s - 1e-9 && d.t_s <= t1_s + 1e-9) out.robots.push_back(d);
+  for (const auto& o : rec.object)
+    if (o.t_s >= t0_s - 1e-9 && o.t_s <= t1_s + 1e-9) out.object.push_back(o);
+  if (!rec.lights.empty()) out.lights.push_back({t0_s, mask_at(rec.lights, t0_s)});
+  for (const auto& l : rec.lights)
+    if (l.t_s > t0_s && l.t_s <= t1_s + 1e-9) out.lights.push_back(l);
+  return out;
+}
+
 unsigned mask_at(const std::vector<LightChange>& l, double t) {
   unsigned m = 0;
   for (const auto& c : l) {

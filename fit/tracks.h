@@ -45,6 +45,10 @@ double rect_distance(Pose o, double half_l, double half_w, Vec2 p);
 /// Times that go backwards are refused by read_recording().
 void check_light_log(const Recording& rec);
 
+/// The part of a recording in [t0_s, t1_s]: its robot and object rows, the lights in force at t0_s
+/// as the first change (at t0_s) and the changes after it up to t1_s; the same rig.
+Recording cut_recording(const Recording& rec, double t0_s, double t1_s);
+
 /// The light mask in force at time t (0 before the first change).
 unsigned mask_at(const std::vector<LightChange>& l, double t);
 

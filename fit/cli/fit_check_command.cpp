@@ -30,19 +30,7 @@ void run_check(const CheckArgs& a) {
   const Scenario base = load_scenario(a.scenario);
   const PredictionCheck c = check_prediction(rec, base, cal);
   if (!a.report.empty()) write_check_report(a.report, c, a.recording);
-  std::string line = fmt::format("fit-check {}: {} robots, {:.1f} s; swarm mean error max", a.recording,
-                                 c.replay.ids.size(), c.t_s.empty() ? 0.0 : c.t_s.back());
-  for (std::size_t i = 0; i < c.horizons_s.size(); ++i)
-    line += fmt::format(" {:.4f} m within {:g} s{}", c.max_mean_error_m[i], c.horizons_s[i],
-                        i + 1 < c.horizons_s.size() ? "," : "");
-  if (!c.mean_error_m.empty())
-    line +=
-        fmt::format("; at the end: mean {:.4f} m, spread {:+.4f} m", c.mean_error_m.back(), c.spread_error_m.back());
-  if (!c.object_error_m.empty())
-    line += fmt::format(", object {:.4f} m {:+.2f} deg", c.object_error_m.back(),
-                        c.object_angle_error_rad.back() * 180 / M_PI);
-  if (!c.replay.error.empty()) line += "; the replay stopped: " + c.replay.error;
-  fmt::print("{}\n", line);
+  fmt::print("fit-check {}: {}\n", a.recording, check_summary(c));
 }
 
 void setup_fit_check(CLI::App& app) {

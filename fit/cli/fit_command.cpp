@@ -40,6 +40,17 @@ void setup_fit(CLI::App& app) {
                   "Threads for stage 1's segment selection and stage 2's window replays (default 0 = one per "
                   "core); the result does not depend on it")
       ->check(CLI::Range(0, 1024));
+  cmd->add_option("--holdout", a->opt.holdout_s,
+                  "Leave the recording's last S seconds out of the fit and check the calibration's prediction of "
+                  "them (summary lines; plots with --report), s (default 0: none)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--holdout-window", a->opt.holdout_window_s,
+                  "Check the held-out part in windows of this length, each from its recorded state, s (default 0: "
+                  "one window)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--free-stretches", a->opt.free_stretches_only,
+                "Stage 1 on free stretches (the innovations' fit) even when a slow light program gives enough "
+                "light-change segments");
   cmd->add_flag("--no-object", a->no_object, "Skip stage 2 (object friction)");
   cmd->add_flag("--quiet", a->quiet, "Print nothing but errors");
   cmd->callback([a] {
@@ -51,8 +62,8 @@ void setup_fit(CLI::App& app) {
     Recording rec = read_recording(a->recording);
     Scenario base = load_scenario(a->scenario);
     a->opt.fit_object = !a->no_object;
-    if (!a->report.empty() && !rec.robots.empty())  // the report replays the whole recording
-      a->opt.replay_s = rec.robots.back().t_s - rec.robots.front().t_s;
+    if (!a->report.empty() && !rec.robots.empty())  // the report replays the whole part it fitted
+      a->opt.replay_s = rec.robots.back().t_s - rec.robots.front().t_s - a->opt.holdout_s;
     FitResult r = fit_recording(rec, base, a->opt);
     r.calibration.recording = a->recording;
     write_file_atomic(a->out, to_toml(r.calibration));
@@ -69,6 +80,9 @@ void setup_fit(CLI::App& app) {
       fmt::print("{} samples in {} segments, residual RMS {:.3g} mm -> {}\n", c.samples, c.segments,
                  1e3 * c.residual_rms_m, a->out);
     }
+    for (std::size_t i = 0; i < r.holdout.size(); ++i)
+      if (!a->quiet) fmt::print("held out from {:.1f} s: {}\n", r.holdout_t0_s[i], check_summary(r.holdout[i]));
+    for (const auto& m : r.holdout_notes) fmt::print(stderr, "globalswarm fit: warning: {}\n", m);
     for (const auto& m : r.messages) fmt::print(stderr, "globalswarm fit: warning: {}\n", m);
     // Exit 3: written, but a parameter could not be identified (never silently kept).
     if (!r.messages.empty()) gs::cli::set_exit_code(3);
