@@ -155,5 +155,27 @@ TEST(Lockstep, TheFitRecoversTheVirtualRigsRobotsFromAClosedLoopRecording) {
   EXPECT_GT(c.segments, 20);
 }
 
+// A closed-loop rig-door run: stage 1 recovers the robots from the free stretches, and stage 2,
+// which replays the hinged door on its pivot, says the friction is not identifiable and why
+// (exit 3, the calibration written without a friction value).
+TEST(Lockstep, OnAClosedLoopDoorRunStage2SaysTheFrictionIsNotIdentifiable) {
+  TempDir d;
+  std::string out;
+  ASSERT_EQ(lockstep_run("rig-door", "60", "1", d.path + "/door", {"--set", "controller.torque.C=0.5"}, out), 0) << out;
+  Proc fit(
+      {"fit", d.path + "/door", "--out", d.path + "/cal.toml", "--scenario", "rig-door", "--light-delay", "0.0166667"});
+  ASSERT_EQ(fit.wait(120), 3) << fit.output();
+  EXPECT_NE(fit.output().find("ground_friction not identifiable: a hinged door's pushes do not tell frictions apart"),
+            std::string::npos)
+      << fit.output();
+  const Calibration c = read_calibration(d.path + "/cal.toml");
+  ASSERT_TRUE(c.speed_mps.value && c.response_time_s.value) << fit.output();
+  EXPECT_NEAR(*c.speed_mps.value, 0.01, 0.05 * 0.01);
+  EXPECT_NEAR(*c.response_time_s.value, 0.5, 0.15 * 0.5);
+  EXPECT_TRUE(c.has_object);
+  EXPECT_FALSE(c.ground_friction.value);
+  EXPECT_NE(c.ground_friction.status.find("not identifiable"), std::string::npos) << c.ground_friction.status;
+}
+
 }  // namespace
 }  // namespace gs::hardware
