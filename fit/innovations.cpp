@@ -18,8 +18,17 @@ using Mat2 = Eigen::Matrix2d;
 // The filter's covariance over one interval of L with heading h: per simulator step
 // P' = F P F^T + G Q G^T, F = [I, dt a I; 0, a I], the heading noise (1 - a) s e h_perp entering
 // the velocity and dt times it the position. The covariances do not depend on the data.
+// At most 64 steps per interval: with a tiny dt (a continuous model) the steps are merged, k of
+// them into one of k dt, the noise's variance per merged step k times a step's.
 void propagate(Mat4& P, double L, Vec2 h, double dt, double a, double g_sigma) {
-  const int m = std::max(1, int(std::lround(L / dt)));
+  const double steps = std::max(1.0, std::round(L / dt));
+  const int m = int(std::min(64.0, steps));
+  if (steps > m) {
+    const double k = steps / m;
+    a = std::pow(a, k);
+    g_sigma *= std::sqrt(k);
+    dt *= k;
+  }
   Mat4 F = Mat4::Identity();
   F(0, 2) = F(1, 3) = dt * a;
   F(2, 2) = F(3, 3) = a;
