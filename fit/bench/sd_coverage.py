@@ -6,7 +6,7 @@ seeds (`virtual-rig SCENARIO --lockstep --seed K` and `validate` against it), fi
 
     python3 fit/bench/sd_coverage.py --globalswarm build/globalswarm [--scenario kilobot]
         [--duration 120] [--seeds 10] [--light-delay 0.0166667] [--speed 0.01] [--tau 0.5]
-        [--keep DIR] [-- VALIDATE_ARGS...]
+        [--keep DIR] [--free-stretches] [-- VALIDATE_ARGS...]
 
 The truth is the scenario's kilobot.speed_mps and kilobot.response_time_s (--speed, --tau: the
 built-in scenarios' 0.01 m/s and 0.5 s). Arguments after `--` go to validate (e.g. --program ...).
@@ -43,6 +43,7 @@ def main():
     ap.add_argument("--speed", type=float, default=0.01, help="true speed_mps")
     ap.add_argument("--tau", type=float, default=0.5, help="true response_time_s")
     ap.add_argument("--keep", help="keep the recordings in this folder")
+    ap.add_argument("--free-stretches", action="store_true", help="fit --free-stretches")
     ap.add_argument("validate_args", nargs="*", help="after --: passed to validate")
     a = ap.parse_args()
     truth = {"speed_mps": a.speed, "response_time_s": a.tau}
@@ -56,7 +57,8 @@ def main():
         record(a.globalswarm, a.scenario, a.duration, seed, rec, a.validate_args)
         cal = os.path.join(work, f"seed{seed}.toml")
         f = subprocess.run([a.globalswarm, "fit", rec, "--out", cal, "--no-object", "--quiet", "--light-delay",
-                            a.light_delay], capture_output=True, text=True)
+                            a.light_delay] + (["--free-stretches"] if a.free_stretches else []),
+                           capture_output=True, text=True)
         if f.returncode not in (0, 3):
             sys.exit(f"fit (seed {seed}) exited {f.returncode}:\n{f.stdout}{f.stderr}")
         with open(cal, "rb") as fh:
