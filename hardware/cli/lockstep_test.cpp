@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -153,6 +154,27 @@ TEST(Lockstep, TheFitRecoversTheVirtualRigsRobotsFromAClosedLoopRecording) {
   EXPECT_NEAR(*c.speed_mps.value, 0.01, 0.05 * 0.01);
   EXPECT_NEAR(*c.response_time_s.value, 0.5, 0.15 * 0.5);
   EXPECT_GT(c.segments, 20);
+
+  // The last 40 s held out: fitted on 80 s, and predicted within 3 cm over the first 30 s of them
+  // (measured: 4.6 mm; the swarm gathers at its goal then), with the check in the report.
+  Proc held({"fit", d.path + "/k", "--out", d.path + "/held.toml", "--light-delay", "0.0166667", "--holdout", "40",
+             "--report", d.path + "/report"});
+  ASSERT_EQ(held.wait(120), 0) << held.output();
+  const std::string line = "held out from 80.0 s: 24 robots, 40.0 s; swarm mean error max ";
+  const auto at = held.output().find(line);
+  ASSERT_NE(at, std::string::npos) << held.output();
+  const double within10 = std::stod(held.output().substr(at + line.size()));
+  const auto w30 = held.output().find(" m within 30 s", at);
+  ASSERT_NE(w30, std::string::npos) << held.output();
+  const double within30 = std::stod(held.output().substr(held.output().rfind(", ", w30) + 2));
+  std::printf("held out 40 s: swarm mean within %.4f m over 10 s, %.4f m over 30 s\n", within10, within30);
+  EXPECT_LT(within30, 0.03);
+  EXPECT_LE(within10, within30);
+  EXPECT_NEAR(read_calibration(d.path + "/held.toml").time_span_s, 80.0, 1e-6);
+  const std::string csv = slurp(d.path + "/report/holdout.csv");
+  EXPECT_EQ(csv.rfind("window,t0_s,t_s,mean_error_m,spread_error_m", 0), 0u) << csv.substr(0, 200);
+  EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 400);  // 401 frames of the window
+  EXPECT_NE(slurp(d.path + "/report/index.html").find("Held-out windows"), std::string::npos);
 }
 
 // A closed-loop rig-door run: stage 1 recovers the robots from the free stretches, and stage 2,
