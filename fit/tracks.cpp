@@ -116,11 +116,28 @@ void check_light_log(const Recording& rec) {
   const double t_last = rec.robots.back().t_s;
   const double slack = 1.5 / (rec.rig.camera_hz > 0 ? rec.rig.camera_hz : 10.0);
   for (std::size_t i = 0; i < rec.lights.size(); ++i)
-    if (rec.lights[i].t_s > t_last + slack)
+    if (rec.lights[i].t_s > t_last + slack) {
+      const auto& l = rec.lights[i];
       throw Error(fmt::format(
-          "lights.csv: the change at t_s={} (row {}) is after the tracker's last frame (robots.csv, t_s={}): the "
-          "light log and the tracker do not cover the same run",
-          rec.lights[i].t_s, i + 1, t_last));
+          "{}: the change at t_s={} is after the tracker's last frame (robots.csv, t_s={}): the light log and the "
+          "tracker do not cover the same run",
+          l.line > 0 ? fmt::format("lights.csv:{}", l.line) : fmt::format("lights.csv, row {}", i + 1), l.t_s, t_last));
+    }
+}
+
+Recording cut_recording(const Recording& rec, double t0_s, double t1_s) {
+  Recording out;
+  out.rig = rec.rig;
+  out.has_theta = rec.has_theta;
+  out.has_frame = rec.has_frame;
+  for (const auto& d : rec.robots)
+    if (d.t_s >= t0_s - 1e-9 && d.t_s <= t1_s + 1e-9) out.robots.push_back(d);
+  for (const auto& o : rec.object)
+    if (o.t_s >= t0_s - 1e-9 && o.t_s <= t1_s + 1e-9) out.object.push_back(o);
+  if (!rec.lights.empty()) out.lights.push_back({t0_s, mask_at(rec.lights, t0_s)});
+  for (const auto& l : rec.lights)
+    if (l.t_s > t0_s && l.t_s <= t1_s + 1e-9) out.lights.push_back(l);
+  return out;
 }
 
 unsigned mask_at(const std::vector<LightChange>& l, double t) {
