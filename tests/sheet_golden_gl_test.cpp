@@ -75,15 +75,15 @@ TEST(SheetGolden, Fig7NaiveVersusPerpendicular) {
   check_sheet("fig7", t, 3, "rows: globalswarm render RUN(pose-naive) and RUN(pose) --sheet 5,15,30 --columns 3");
 }
 
-// Fig. 9: the stages of pose control (Alg. 2): approach, regather, following the final line.
+// Fig. 9: the stages of pose control (Alg. 2, the preset's steered variant) in the preset's run:
+// the start (the swarm going round to the face it pushes), phase 1 (toward P on the final line),
+// a regather, phase 2 (along the final line), the trim of the axis on the goal, and done (held).
 TEST(SheetGolden, Fig9PoseStages) {
   std::vector<std::string> modes;
-  // The stages of Alg. 2 in the preset's run: start, phase 1 (push to the final line), the quarter
-  // turn at the switch, phase 2 (along the final line), done.
-  const auto t = tiles("pose", {0, 12, 22, 52, 90}, "", &modes);
-  for (const char* stage : {"approach", "orient", "follow", "done"})
+  const auto t = tiles("pose", {0, 10, 20, 45, 170, 230}, "", &modes);
+  for (const char* stage : {"approach", "regather", "follow", "orient", "done"})
     EXPECT_NE(std::find(modes.begin(), modes.end(), stage), modes.end()) << "no tile shows the " << stage << " stage";
-  check_sheet("fig9", t, 0, "globalswarm render RUN(pose) --sheet 0,12,22,52,90");
+  check_sheet("fig9", t, 0, "globalswarm render RUN(pose) --sheet 0,10,20,45,170,230");
 }
 
 }  // namespace
