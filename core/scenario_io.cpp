@@ -248,9 +248,10 @@ Scenario load_scenario_text(const std::string& text, const std::string& source,
   Origins origins;
   std::vector<std::string> sources = {source};
   apply(parse_toml_text(text, source), source, s, origins);
-  // A file in the old flat [controller] format predates the steered Alg. 2: unless it names a
-  // variant, it meant the default of its time, "extended", and runs as it did then.
-  if (!origins.old_keys.empty() && !origins.find("controller.pose.variant"))
+  // A pose file in the old flat [controller] format predates the steered Alg. 2: unless it names
+  // a variant, it meant the default of its time, "extended", and runs as it did then.
+  if (s.controller.type == ControllerType::pose && !origins.old_keys.empty() &&
+      !origins.find("controller.pose.variant"))
     s.controller.pose.variant = PoseVariant::extended;
   for (const auto& o : overrides) {
     auto eq = o.find('=');
