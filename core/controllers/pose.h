@@ -29,8 +29,9 @@
 // gives no end test; ours is alg2_done.
 //
 // That much is alg2_printed (variant "printed"): the paper's phases, lines and switch, nothing
-// added. alg2_pose (variant "extended", the default) adds, each switchable in PoseDef and
-// measured against the benchmark's goals (BENCHMARKS.md):
+// added. alg2_pose (variant "extended", the default before the steered variant of
+// pose_steered.h, which is the default now) adds, each switchable in PoseDef and measured against
+// the benchmark's goals (BENCHMARKS.md):
 //   quarter turn   Eq. (7) holds the axis only near its target, and each phase starts with a
 //                  quarter turn, so while the axis error exceeds orient_enter_rad the object is
 //                  first turned in place by eq. (6), from the side the swarm is on, until the
