@@ -157,21 +157,19 @@ NoiseModel estimate_noise(const std::vector<FilterSegment>& segs, double s, doub
     }
     return 0.5 * (a + b);
   };
+  // The maximum-likelihood value of one noise sd, the other held, searched on a log scale.
+  auto best_sd = [&](double NoiseModel::*sd, double lo, double hi) {
+    return std::exp(golden(
+        [&](double log_sd) {
+          NoiseModel q = nm;
+          q.*sd = std::exp(log_sd);
+          return innovation_loglik(sub, s, tau, dt_s, q);
+        },
+        std::log(lo), std::log(hi)));
+  };
   for (int round = 0; round < 2; ++round) {
-    nm.tracking_sd_m = std::exp(golden(
-        [&](double lr) {
-          NoiseModel q = nm;
-          q.tracking_sd_m = std::exp(lr);
-          return innovation_loglik(sub, s, tau, dt_s, q);
-        },
-        std::log(1e-6), std::log(0.02)));
-    nm.heading_sd_rad = std::exp(golden(
-        [&](double ls) {
-          NoiseModel q = nm;
-          q.heading_sd_rad = std::exp(ls);
-          return innovation_loglik(sub, s, tau, dt_s, q);
-        },
-        std::log(1e-4), std::log(1.0)));
+    nm.tracking_sd_m = best_sd(&NoiseModel::tracking_sd_m, 1e-6, 0.02);
+    nm.heading_sd_rad = best_sd(&NoiseModel::heading_sd_rad, 1e-4, 1.0);
   }
   return nm;
 }
@@ -218,6 +216,21 @@ std::pair<double, double> sandwich_sd(const std::vector<const ceres::CostFunctio
   return {std::sqrt(v00 * f), std::sqrt(v11 * f)};
 }
 
+SpeedResponseSolve solve_speed_response(ceres::Problem& problem, double& s, double& tau) {
+  problem.SetParameterLowerBound(&s, 0, 1e-5);
+  problem.SetParameterUpperBound(&s, 0, 1.0);
+  problem.SetParameterLowerBound(&tau, 0, 0.01);
+  problem.SetParameterUpperBound(&tau, 0, 30.0);
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = 100;
+  so.num_threads = 1;  // bit-identical results: Ceres sums the blocks in order
+  so.logging_type = ceres::SILENT;
+  ceres::Solver::Summary sum;
+  ceres::Solve(so, &problem, &sum);
+  return {sum.final_cost, sum.num_residuals};
+}
+
 InnovationFit fit_innovations(const std::vector<FilterSegment>& segs, double s0, double tau0, double dt_s,
                               const NoiseModel& noise, double huber_k) {
   InnovationFit f;
@@ -237,17 +250,7 @@ InnovationFit fit_innovations(const std::vector<FilterSegment>& segs, double s0,
     fns.push_back(cf);
   }
   if (fns.empty()) return f;
-  problem.SetParameterLowerBound(&f.s, 0, 1e-5);
-  problem.SetParameterUpperBound(&f.s, 0, 1.0);
-  problem.SetParameterLowerBound(&f.tau, 0, 0.01);
-  problem.SetParameterUpperBound(&f.tau, 0, 30.0);
-  ceres::Solver::Options so;
-  so.linear_solver_type = ceres::DENSE_QR;
-  so.max_num_iterations = 100;
-  so.num_threads = 1;  // bit-identical results: Ceres sums the blocks in order
-  so.logging_type = ceres::SILENT;
-  ceres::Solver::Summary sum;
-  ceres::Solve(so, &problem, &sum);
+  const SpeedResponseSolve sum = solve_speed_response(problem, f.s, f.tau);
   ceres::CRSMatrix J;
   problem.Evaluate(ceres::Problem::EvaluateOptions(), nullptr, nullptr, nullptr, &J);
   for (int i = 0; i < J.num_rows; ++i)

@@ -29,7 +29,8 @@
 
 namespace ceres {
 class CostFunction;
-}
+class Problem;
+}  // namespace ceres
 
 namespace gs::fit::detail {
 
@@ -78,5 +79,14 @@ InnovationFit fit_innovations(const std::vector<FilterSegment>& segs, double s0,
 /// g_c = J_c^T r_c, w_c the Huber weight of the cluster (none when huber_a_per_res = 0).
 std::pair<double, double> sandwich_sd(const std::vector<const ceres::CostFunction*>& fns, double s, double tau,
                                       double huber_a_per_res);
+
+/// Stage 1's solve of speed s (bounded to [1e-5, 1] m/s) and response time tau ([0.01, 30] s),
+/// shared by both of its residuals (light-change segments and innovations): dense QR, one thread
+/// so that the blocks are summed in order and the result is bit-identical.
+struct SpeedResponseSolve {
+  double final_cost = 0.0;  ///< Ceres' cost, half the sum of squared residuals
+  int num_residuals = 0;
+};
+SpeedResponseSolve solve_speed_response(ceres::Problem& problem, double& s, double& tau);
 
 }  // namespace gs::fit::detail

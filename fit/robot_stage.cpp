@@ -416,17 +416,7 @@ Stage1Fit solve_stage1(const Stage1Data& d, double s0, double tau0, double huber
     problem.AddResidualBlock(cf, loss, &f.s, &f.tau);
     fns.push_back(cf);
   }
-  problem.SetParameterLowerBound(&f.s, 0, 1e-5);
-  problem.SetParameterUpperBound(&f.s, 0, 1.0);
-  problem.SetParameterLowerBound(&f.tau, 0, 0.01);
-  problem.SetParameterUpperBound(&f.tau, 0, 30.0);
-  ceres::Solver::Options so;
-  so.linear_solver_type = ceres::DENSE_QR;
-  so.max_num_iterations = 100;
-  so.num_threads = 1;  // bit-identical results: Ceres sums the blocks in order
-  so.logging_type = ceres::SILENT;
-  ceres::Solver::Summary sum;
-  ceres::Solve(so, &problem, &sum);
+  const SpeedResponseSolve sum = solve_speed_response(problem, f.s, f.tau);
   f.cost = sum.final_cost;
   if (!covariance) return f;
   // Diagonal of J^T J: a zero column means that parameter has no effect on the residuals.
