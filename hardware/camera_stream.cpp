@@ -104,6 +104,7 @@ CameraStream::CameraStream(const Scenario& sc, const CameraStreamOptions& o) {
   vo.fps = o.camera_hz;
   vo.low_latency = true;
   vo.crf = 20;
+  vo.mjpeg = o.lockstep;
   pipe_ = std::make_unique<render::VideoPipe>(url_ + "?listen=1", view_->width(), view_->height(), vo);
   thread_ = std::thread([this] { run(); });
 }

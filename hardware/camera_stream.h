@@ -11,7 +11,7 @@
 // video lying about time). The first frame is held by ffmpeg until a reader connects.
 // llvmpipe is not involved (CameraView draws on the CPU), but rendering, encoding and tracking
 // 1080p at 30 frames/s on two cores is out of reach, so the default is 1280x720 at the rig's
-// camera rate.
+// camera rate. In lock-step the stream is Motion JPEG instead (CameraStreamOptions::lockstep).
 #pragma once
 
 #include <condition_variable>
@@ -37,6 +37,13 @@ struct CameraStreamOptions {
   std::string rig_toml;  ///< read when it exists (its [camera]); else the default camera is written there
   int width_px = 1280, height_px = 720;
   double camera_hz = 10;
+  /// Lock-step (virtual-rig --lockstep): every frame must reach the reader's decoder, decoded,
+  /// before the rig goes on. H.264 in MPEG-TS cannot do that: the reader's H.264 parser ends a
+  /// frame only when the next one starts, and OpenCV's FFmpeg decoder (one thread per core, no
+  /// way to set it in OpenCV 4.6) holds one frame per extra thread. So the stream is Motion JPEG
+  /// as multipart parts with their lengths (render/video_pipe.h), which decodes each frame as it
+  /// arrives; its frames carry no timestamps, and the reader times them by rig.toml's camera_hz.
+  bool lockstep = false;
 };
 
 class CameraStream {

@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <string>
 
 #include "core/error.h"
 #include "hardware/firmware/protocol.h"
@@ -180,7 +181,10 @@ void FakeFirmware::run() {
     }
     if (ready_pending && t >= boot_at) {
       ready_pending = false;
-      write_locked(out, gsl_format_ready(out, sizeof out));
+      std::string ready(out, gsl_format_ready(out, sizeof out));
+      if (!opt_.ready_note.empty() && !ready.empty() && ready.back() == '\n')
+        ready.insert(ready.size() - 1, " " + opt_.ready_note);
+      write_locked(ready.data(), ready.size());
     }
     if ((p.revents & POLLIN) && !mute_.load()) {
       char buf[256];

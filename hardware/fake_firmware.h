@@ -31,6 +31,9 @@ struct FakeFirmwareOptions {
   double boot_delay_s = 0.02;       // open -> READY (a real Uno's bootloader takes ~1.5 s)
   double timeout_s = 1.0;           // silence -> lights off + TIMEOUT (GSL_TIMEOUT_MS)
   double reply_delay_s = 0;         // added before every reply
+  /// Appended to the READY line after a space ("" = none): the virtual rig's "lockstep" tells the
+  /// host's driver that this board's time stands still until the host answers (light_rig.h).
+  std::string ready_note;
   std::function<double()> clock_s;  // for mask_history and on_mask; default steady since start
   std::function<void(double t_s, std::uint8_t mask)> on_mask;  // called from the fake's thread
 };

@@ -105,6 +105,7 @@ void LightRig::open_and_sync(double ready_wait_s) {
     if (starts_with(line, GSL_READY_PREFIX)) {
       ready_line_ = line;
       synced = true;
+      lockstep_ = line.size() > 9 && line.compare(line.size() - 9, 9, " lockstep") == 0;
     } else {
       last_stray_ = line;
     }
@@ -139,7 +140,8 @@ LightRig::Result LightRig::transact_once(const std::string& cmd, std::uint32_t s
   emit(RigEvent::Kind::kSent, cmd);
   const auto t_sent = Clock::now();
   for (;;) {
-    const double left = opt_.ack_timeout_s - seconds_since(t_sent);
+    const double ack_s = lockstep_ ? std::max(opt_.ack_timeout_s, kLockstepAckTimeout_s) : opt_.ack_timeout_s;
+    const double left = ack_s - seconds_since(t_sent);
     std::string line;
     auto st = left > 0 ? port_->read_line(line, left) : SerialPort::ReadStatus::kTimeout;
     if (st == SerialPort::ReadStatus::kClosed) return Result::kLost;
@@ -327,6 +329,8 @@ void LightRig::keepalive_loop() {
     if (refuses_l_) {
       // The board answers pings but refuses L (see command()): re-sending would only hold the
       // callers off the port. The next set_mask() tries again and reports it.
+    } else if (lockstep_ && port_) {
+      // A lock-step board has no silence timeout to feed, and would take this for an answer.
     } else if (!port_) {
       // Lost earlier and not back yet: one attempt per period, without blocking callers long.
       reconnect(0);
@@ -349,7 +353,7 @@ void LightRig::keepalive_loop() {
         reconnect(0);
       }
     }
-    due = port_ && !refuses_l_ ? last_ack_ + period : Clock::now() + period;
+    due = port_ && !refuses_l_ && !lockstep_ ? last_ack_ + period : Clock::now() + period;
   }
 }
 

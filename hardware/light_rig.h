@@ -18,6 +18,11 @@
 //    firmware) is not a lost port: re-opening would not help, so set_mask() throws at once (after
 //    its retries, one ping and one more `L`: about 0.6 s at the defaults) naming the port, and the
 //    keep-alive stops sending until an `L` is acknowledged again;
+//  * a board whose READY line ends in the token `lockstep` (the virtual rig's, virtual-rig
+//    --lockstep: hardware/lockstep.h) holds its time until the host answers its camera frame,
+//    and takes any command as that answer. Its driver sends no keep-alive there (a keep-alive
+//    would answer a frame the host is still tracking, with the old mask) and waits up to
+//    kLockstepAckTimeout_s for each acknowledgement (a retry would answer the next frame too);
 //  * the destructor switches the lights off (best effort) - so do exceptions that unwind past
 //    it; SignalGuard (signal_guard.h) turns SIGINT/SIGTERM into an orderly stop.
 // Every line sent and received is reported, timestamped by options.clock_s, through
@@ -96,6 +101,11 @@ class LightRig {
   /// Round trip `P <seq>` -> `PONG <seq>`.
   void ping();
 
+  /// True when the firmware's READY line said `lockstep` (no keep-alive; see the header comment).
+  bool lockstep() const { return lockstep_.load(); }
+  /// The acknowledgement timeout per attempt on a lock-step board, s.
+  static constexpr double kLockstepAckTimeout_s = 2.0;
+
   /// Last mask asked for (what is restored after a reconnect).
   std::uint8_t mask() const { return mask_.load(); }
   bool connected() const { return connected_.load(); }
@@ -143,6 +153,7 @@ class LightRig {
   std::atomic<std::uint8_t> mask_{0};
   std::atomic<bool> connected_{false};
   std::atomic<bool> closed_{false};
+  std::atomic<bool> lockstep_{false};
 
   std::mutex wake_mu_;
   std::condition_variable wake_;

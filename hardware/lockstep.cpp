@@ -20,22 +20,19 @@ LockstepGate::Wait LockstepGate::wait_beyond(long count, const SignalGuard& guar
   using Clock = std::chrono::steady_clock;
   const auto until =
       Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s_));
-  // Spin briefly first (an answer usually comes within a millisecond), then sleep in short slices.
+  // Spin briefly first (an answer to tracker lines usually comes within a millisecond), then
+  // sleep in short slices.
   for (int spin = 0; spin < 2000; ++spin)
     if (firmware_.valid_commands() > count) return Wait::kAnswered;
   while (firmware_.valid_commands() <= count) {
     if (guard.stop_requested()) return Wait::kStopped;
-    if (host_seen_ && !firmware_.host_open()) return Wait::kHostLeft;
+    const bool open = firmware_.host_open();
+    if (open) host_seen_ = true;
+    else if (host_seen_) return Wait::kHostLeft;
     if (Clock::now() >= until) return Wait::kTimeout;
     if (guard.wait_for(std::chrono::microseconds(200))) return Wait::kStopped;
   }
   return Wait::kAnswered;
-}
-
-LockstepGate::Wait LockstepGate::wait_for_host(const SignalGuard& guard) {
-  const Wait w = wait_beyond(0, guard);
-  host_seen_ = w == Wait::kAnswered;
-  return w;
 }
 
 void LockstepGate::published() { published_at_ = firmware_.valid_commands(); }
@@ -43,7 +40,7 @@ void LockstepGate::published() { published_at_ = firmware_.valid_commands(); }
 LockstepGate::Wait LockstepGate::wait_for_answer(const SignalGuard& guard) { return wait_beyond(published_at_, guard); }
 
 std::string LockstepGate::timeout_message(double frame_t_s) const {
-  if (!host_seen_)
+  if (firmware_.valid_commands() == 0)
     return fmt::format(
         "virtual-rig: lock-step: no command from the host on the serial port within {} s (--lockstep-timeout): "
         "is validate running against this rig?",

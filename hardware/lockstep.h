@@ -5,13 +5,17 @@
 // a closed loop's light changes land wherever the host's latency puts them, and the recording
 // depends on the machine's load and on --speed. In lock-step the rig advances one camera frame
 // only once the host has answered the frame it published last: with any valid firmware command
-// received after it (its light command, or the driver's keep-alive). A host that answers every
-// frame gets the same recording for the same seed, as fast as the CPUs allow. The gate counts the
-// fake firmware's valid commands (FakeFirmware applies a command's mask before it counts it), so
-// it works with whatever frame source the rig publishes to.
+// received after it (its light command). A host that answers every frame gets the same
+// recording for the same seed, as fast as the CPUs allow. The gate counts the fake firmware's
+// valid commands (FakeFirmware applies a command's mask before it counts it), so it works with
+// whatever frame source the rig publishes to: tracker lines, or the camera's video.
 //
-// Determinism holds while the host answers each frame before its driver's keep-alive fires (an
-// idle 0.1 s with LightRig's defaults): a keep-alive answers the frame with the previous mask.
+// The first frame is published as soon as the reader is there, before the host may have opened
+// the serial port; its answer is the host's first command. That needs a host that sends nothing
+// but answers: the rig's firmware says `lockstep` in its READY line, and LightRig then sends no
+// keep-alive (which would answer a frame the host is still tracking, with the previous mask) and
+// waits long for acknowledgements (a retry would answer the next frame too). A host that answers
+// each frame, however late (up to the timeout), then gets the same recording.
 #pragma once
 
 #include <string>
@@ -23,15 +27,12 @@ class SignalGuard;
 
 class LockstepGate {
  public:
-  /// `timeout_s`: how long to wait for an answer (and for the host's first command) before giving up.
+  /// `timeout_s`: how long to wait for each frame's answer (the first one included) before giving up.
   LockstepGate(const FakeFirmware& firmware, double timeout_s);
 
-  /// kHostLeft: the host closed the serial port after it had answered (its run ended first).
+  /// kHostLeft: the host closed the serial port after it had opened it (its run ended first).
   enum class Wait { kAnswered, kStopped, kTimeout, kHostLeft };
 
-  /// Waits for the host's first valid command: its port is open and in sync, so the first frame's
-  /// answer cannot be taken for its start-up traffic.
-  Wait wait_for_host(const SignalGuard& guard);
   /// Marks a frame as published: the next wait_for_answer() needs a command received after it.
   void published();
   /// Waits for a valid command received since the last published().
@@ -45,7 +46,7 @@ class LockstepGate {
   const FakeFirmware& firmware_;
   double timeout_s_;
   long published_at_ = 0;  // valid commands counted when the last frame was published
-  bool host_seen_ = false;
+  bool host_seen_ = false;  // the host has opened the serial port
 };
 
 }  // namespace gs::hardware

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -83,24 +84,28 @@ VideoPipe::VideoPipe(const std::string& out, int w, int h, const VideoPipeOption
                                    "-i",
                                    "pipe:0",
                                    "-vf",
-                                   "pad=ceil(iw/2)*2:ceil(ih/2)*2",
-                                   "-c:v",
-                                   "libx264",
-                                   "-preset",
-                                   o.preset,
-                                   "-crf",
-                                   std::to_string(o.crf),
-                                   "-pix_fmt",
-                                   "yuv420p"};
-  if (o.low_latency || stream_) {
-    for (const char* a : {"-tune", "zerolatency", "-g"}) args.push_back(a);
-    args.push_back(std::to_string(std::max(1L, std::lround(o.fps))));
+                                   "pad=ceil(iw/2)*2:ceil(ih/2)*2"};
+  if (o.mjpeg) {
+    // One thread: a threaded encoder holds a frame back until the next one arrives.
+    for (const char* a : {"-c:v", "mjpeg", "-threads", "1", "-pix_fmt", "yuvj420p", "-q:v"}) args.push_back(a);
+    args.push_back(std::to_string(std::clamp(o.mjpeg_q, 2, 31)));
+  } else {
+    for (const char* a : {"-c:v", "libx264", "-preset"}) args.push_back(a);
+    args.push_back(o.preset);
+    args.push_back("-crf");
+    args.push_back(std::to_string(o.crf));
+    for (const char* a : {"-pix_fmt", "yuv420p"}) args.push_back(a);
+    if (o.low_latency || stream_) {
+      for (const char* a : {"-tune", "zerolatency", "-g"}) args.push_back(a);
+      args.push_back(std::to_string(std::max(1L, std::lround(o.fps))));
+    }
   }
   if (stream_) {
-    for (const char* a : {"-f", "mpegts"}) args.push_back(a);
+    for (const char* a : {"-f", o.mjpeg ? "mpjpeg" : "mpegts"}) args.push_back(a);
     args.push_back(out);
   } else {
-    for (const char* a : {"-movflags", "+faststart"}) args.push_back(a);
+    if (!o.mjpeg)
+      for (const char* a : {"-movflags", "+faststart"}) args.push_back(a);
     args.push_back(tmp_);
   }
   std::vector<char*> argv;

@@ -23,6 +23,13 @@ struct VideoPipeOptions {
   int crf = 18;                     ///< x264 quality (lower = better, larger)
   std::string preset = "veryfast";  ///< x264 preset
   bool low_latency = false;         ///< x264 zerolatency tuning, a key frame every second (streams)
+  /// Motion JPEG instead of H.264: every frame a JPEG of its own (quality `mjpeg_q`, 2 = best ..
+  /// 31), encoded on one thread; a stream is multipart JPEG (mpjpeg), each part with its length.
+  /// A reader can then decode each frame as soon as its bytes arrived, where H.264 in MPEG-TS
+  /// is held back by the reader's parser (which ends a frame only when the next one begins) and
+  /// its decoder threads (one frame each): what a lock-step loop, one frame then its answer, needs.
+  bool mjpeg = false;
+  int mjpeg_q = 3;
 };
 
 class VideoPipe {

@@ -16,6 +16,7 @@
 // (at most --linger s) for the host to switch the lights off and go quiet, and prints `done t_s=.. door_theta_rad=..`.
 // With --lockstep it advances one camera frame only once the host answered the last one
 // (hardware/lockstep.h): deterministic, unpaced; exit 3 when no answer came for --lockstep-timeout.
+// Its camera then streams Motion JPEG (hardware/camera_stream.h).
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
@@ -82,6 +83,12 @@ void run(const Args& a) {
   gs::hardware::FakeFirmwareOptions fo;
   fo.link_path = a.link;
   fo.on_mask = [&lit](double, std::uint8_t m) { lit.store(m); };
+  if (a.lockstep) {
+    // The host's driver learns from READY that it must only answer (hardware/lockstep.h); the
+    // board's time stands still while it waits, so its silence timeout is the gate's.
+    fo.ready_note = "lockstep";
+    fo.timeout_s = a.lockstep_timeout_s + 1;
+  }
   gs::hardware::FakeFirmware firmware(fo);
 
   std::unique_ptr<gs::hardware::CameraStream> camera;
@@ -90,6 +97,7 @@ void run(const Args& a) {
     co.url = a.camera_url;
     co.rig_toml = a.camera_rig;
     co.camera_hz = a.camera_hz;
+    co.lockstep = a.lockstep;  // Motion JPEG: each frame decodable as it arrives
     const auto x = a.camera_size.find('x');
     if (x == std::string::npos || !(co.width_px = std::atoi(a.camera_size.c_str())) ||
         !(co.height_px = std::atoi(a.camera_size.c_str() + x + 1)))
@@ -117,11 +125,8 @@ void run(const Args& a) {
   long lit_steps = 0;
   gs::hardware::LockstepGate gate(firmware, a.lockstep_timeout_s);
   bool timed_out = false;
-  if (a.lockstep && gate.wait_for_host(guard) == gs::hardware::LockstepGate::Wait::kTimeout) {
-    fmt::print(stderr, "globalswarm: {}\n", gate.timeout_message(0));
-    timed_out = true;
-  }
-  if (!timed_out) server.publish(table.frame());
+  // Frame 0 (the camera's was queued above): in lock-step its answer is the host's first command.
+  server.publish(table.frame());
   gate.published();
   for (long k = 1; k <= steps && !guard.stop_requested() && !timed_out; ++k) {
     if (a.lockstep && (k - 1) % frame_every == 0) {  // a frame was published: its answer first

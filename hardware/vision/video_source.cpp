@@ -76,6 +76,9 @@ VideoSource::VideoSource(const std::string& spec, const VideoSourceOptions& o) :
   if (first_.type() != CV_8UC3) throw Error(spec + ": frames are not 8-bit colour images");
   t0_ms_ = cap_.get(cv::CAP_PROP_POS_MSEC);
   if (!std::isfinite(t0_ms_) || t0_ms_ < 0) stream_times_ = false;
+  // A stream without timestamps (multipart JPEG, as HTTP cameras and the lock-step virtual rig
+  // send): its rate is FFmpeg's guess (25 frames/s), so the caller's rate times it.
+  if (!stream_times_ && kind_ == "stream") fps_ = o.fps_fallback;
   thread_ = std::thread([this] { run(); });
 }
 
