@@ -26,11 +26,11 @@
 namespace gs::hardware {
 
 struct FakeFirmwareOptions {
-  std::string link_path;            // symlink to the slave; "" = use the /dev/pts/N name itself
-  bool reset_on_open = true;        // an Uno's auto-reset on open
-  double boot_delay_s = 0.02;       // open -> READY (a real Uno's bootloader takes ~1.5 s)
-  double timeout_s = 1.0;           // silence -> lights off + TIMEOUT (GSL_TIMEOUT_MS)
-  double reply_delay_s = 0;         // added before every reply
+  std::string link_path;       // symlink to the slave; "" = use the /dev/pts/N name itself
+  bool reset_on_open = true;   // an Uno's auto-reset on open
+  double boot_delay_s = 0.02;  // open -> READY (a real Uno's bootloader takes ~1.5 s)
+  double timeout_s = 1.0;      // silence -> lights off + TIMEOUT (GSL_TIMEOUT_MS)
+  double reply_delay_s = 0;    // added before every reply
   /// Appended to the READY line after a space ("" = none): the virtual rig's "lockstep" tells the
   /// host's driver that this board's time stands still until the host answers (light_rig.h).
   std::string ready_note;

@@ -45,7 +45,7 @@ class LockstepGate {
 
   const FakeFirmware& firmware_;
   double timeout_s_;
-  long published_at_ = 0;  // valid commands counted when the last frame was published
+  long published_at_ = 0;   // valid commands counted when the last frame was published
   bool host_seen_ = false;  // the host has opened the serial port
 };
 

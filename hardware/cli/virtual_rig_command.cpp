@@ -125,9 +125,9 @@ void run(const Args& a) {
   long lit_steps = 0;
   gs::hardware::LockstepGate gate(firmware, a.lockstep_timeout_s);
   bool timed_out = false;
-  // Frame 0 (the camera's was queued above): in lock-step its answer is the host's first command.
+  // Frame 0 (the camera's was queued above): in lock-step its answer is the host's first
+  // command, so the gate counts from 0.
   server.publish(table.frame());
-  gate.published();
   for (long k = 1; k <= steps && !guard.stop_requested() && !timed_out; ++k) {
     if (a.lockstep && (k - 1) % frame_every == 0) {  // a frame was published: its answer first
       const auto w = gate.wait_for_answer(guard);
@@ -151,9 +151,9 @@ void run(const Args& a) {
     if (m != 0) ++lit_steps;
     table.step(m);
     if (k % frame_every == 0) {
+      gate.published();  // first: the host may answer before publish() returns
       server.publish(table.frame());
       if (camera) camera->submit(table);
-      gate.published();
     }
   }
   const long camera_frames = camera ? camera->finish() : 0;

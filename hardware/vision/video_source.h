@@ -13,9 +13,9 @@
 //   * a frame whose size differs from the first's: an error (the calibration no longer holds).
 // Times: the stream's own (CAP_PROP_POS_MSEC) when it has them, increasing from the first
 // frame; otherwise frame number / fps: image sequences and streams without timestamps
-// (multipart JPEG) at `fps_fallback`, others at the source's rate. A background thread decodes ahead (a bounded queue), so
-// decoding and tracking use two cores; `live` keeps only the newest frames, dropping older
-// ones the tracker had no time for (a camera in the loop), and counts them.
+// (multipart JPEG) at `fps_fallback`, others at the source's rate. A background thread decodes ahead (a bounded queue),
+// so decoding and tracking use two cores; `live` keeps only the newest frames, dropping older ones the tracker had no
+// time for (a camera in the loop), and counts them.
 #pragma once
 
 #include <chrono>
