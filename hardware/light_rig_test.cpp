@@ -163,6 +163,31 @@ TEST(LightRig, KeepAliveHoldsTheLightsPastTheFirmwareTimeout) {
   std::printf("[ figure ] longest gap between commands: %.3f s\n", worst);
 }
 
+// The virtual rig in lock-step says so in its READY line: the driver then sends nothing but the
+// caller's commands (each one answers a camera frame), and none for the keep-alive.
+TEST(LightRig, ALockstepBoardGetsNoKeepAlive) {
+  TempDir dir;
+  auto fo = fake_at(dir.path + "/rig");
+  fo.ready_note = "lockstep";
+  fo.timeout_s = 30;  // the lock-step rig's board waits for its host
+  FakeFirmware fw(fo);
+  LightRig rig(fw.path(), fast_options());
+  EXPECT_EQ(rig.ready_line(), "READY globalswarm-lights 1.0.0 lockstep");
+  EXPECT_TRUE(rig.lockstep());
+  rig.set_mask(0x10);
+  rig.set_mask(0x10);
+  std::this_thread::sleep_for(600ms);  // six keep-alive periods
+  EXPECT_EQ(fw.valid_commands(), 2);
+  EXPECT_EQ(rig.stats().keepalives, 0);
+  EXPECT_EQ(fw.mask(), 0x10);
+  // An ordinary board gets them.
+  FakeFirmware plain(fake_at(dir.path + "/plain"));
+  LightRig other(plain.path(), fast_options());
+  EXPECT_FALSE(other.lockstep());
+  other.set_mask(0x10);
+  EXPECT_GE(wait_until([&] { return plain.valid_commands() >= 3; }, 30), 0.0);
+}
+
 TEST(LightRig, ReconnectsAfterThePortVanishesAndRestoresTheMask) {
   TempDir dir;
   FakeFirmware fw(fake_at(dir.path + "/rig"));
