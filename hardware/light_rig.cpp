@@ -88,6 +88,7 @@ void LightRig::open_and_sync(double ready_wait_s) {
   port_ = std::make_unique<SerialPort>(path_, opt_.baud);
   ready_line_.clear();
   last_stray_.clear();
+  lockstep_ = false;  // until a READY line says so
   // An Uno resets when the port opens and says READY once its bootloader is done.
   const auto t_open = Clock::now();
   bool synced = false;
