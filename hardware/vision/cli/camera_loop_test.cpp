@@ -71,6 +71,19 @@ bool rig_lines(Proc& rig, RigLines& out) {
   return !out.serial.empty();
 }
 
+// loop.csv's frame times, masks, modes and robot counts, one line per frame (its other columns
+// are host clock times).
+std::string loop_decisions(const std::string& path) {
+  CsvReader in(path);
+  const int ct = in.require("frame_t_s"), cm = in.require("mask"), cmo = in.require("mode"),
+            cn = in.require("n_robots");
+  std::string out;
+  while (in.next())
+    out += std::string(in.cell(ct)) + "," + std::string(in.cell(cm)) + "," + std::string(in.cell(cmo)) + "," +
+           std::string(in.cell(cn)) + "\n";
+  return out;
+}
+
 constexpr double kDurationS = 6, kCameraHz = 10;
 constexpr long kFrames = 61;  // duration x camera_hz, and the frame at t = 0
 
@@ -141,9 +154,10 @@ TEST(CameraLoop, LockstepRecordsEveryFrameAndTheSameSeedGivesTheSameRecording) {
   }
   EXPECT_EQ(rows, kFrames);
 
-  // The same seed, the same recording.
-  for (const char* f : {"robots.csv", "lights.csv", "object.csv"})
+  // The same seed, the same recording; in loop.csv all but the host clock's columns.
+  for (const char* f : {"robots.csv", "lights.csv", "object.csv", "rig.toml"})
     EXPECT_EQ(slurp(d.path + "/a/" + f), slurp(d.path + "/b/" + f)) << f;
+  EXPECT_EQ(loop_decisions(d.path + "/a/loop.csv"), loop_decisions(d.path + "/b/loop.csv"));
 }
 
 // A host that answered the first frame and then nothing (`lights --set N` holds its light, and
