@@ -203,14 +203,16 @@ void setup(CLI::App& app) {
   cmd->add_option("--link", args->link, "Also reach the pty through this symlink (like /dev/serial/by-id/...)");
   cmd->add_option("--seed", args->seed, "Random seed (overrides run.seed)");
   cmd->add_option("--camera-url", args->camera_url,
-                  "Also stream the overhead camera's view as H.264 (MPEG-TS) at tcp://127.0.0.1:PORT, for validate "
-                  "--tracker camera:URL; the run starts when its reader connects");
+                  "Also stream the overhead camera's view as H.264 (MPEG-TS; with --lockstep multipart Motion JPEG, "
+                  "decodable frame by frame) at tcp://127.0.0.1:PORT, for validate --tracker camera:URL; the run "
+                  "starts when its reader connects");
   cmd->add_option("--camera-rig", args->camera_rig,
                   "The camera's rig.toml ([camera]): read if it exists, else the default camera is written there");
   cmd->add_option("--camera-size", args->camera_size, "The camera's image size WxH (default 1280x720)");
   cmd->add_option("--set", args->sets, "Override a scenario field: KEY=VALUE (repeatable)");
   cmd->add_flag("--lockstep", args->lockstep,
-                "Advance one camera frame only once the host answered the last one (deterministic; ignores --speed)");
+                "Advance one camera frame only once the host answered the last one (deterministic; ignores --speed; "
+                "the firmware's READY ends in 'lockstep', and LightRig then sends no keep-alive)");
   cmd->add_option("--lockstep-timeout", args->lockstep_timeout_s,
                   "With --lockstep: seconds to wait for the host's answer before stopping with exit 3 (default 10)");
   cmd->callback([args] { run(*args); });
