@@ -101,6 +101,15 @@ bool run_and_kill(const std::vector<std::string>& args, int after_ms) {
   return running;
 }
 
+// run_and_kill, with the moment halved until the kill lands while the process still works (a
+// moment drawn from one timed run can fall after the end when the machine's load drops); returns
+// the moment used, or -1 when even 10 ms was too late.
+int kill_while_running(const std::vector<std::string>& args, int after_ms) {
+  for (int ms = after_ms; ms >= 10; ms /= 2)
+    if (run_and_kill(args, ms)) return ms;
+  return -1;
+}
+
 bool is_temporary(const std::string& name) { return name.find(".tmp.") != std::string::npos; }
 // The sweep's journal is append-only with a checksum per line; a torn last line is expected
 // after a kill and `sweep --resume` cuts it off (core/sweep/README.md), so it is not checked here.
@@ -121,8 +130,8 @@ std::string incomplete(const fs::path& p) {
       return "";
     }
     if (ext == ".json") {
-      (void)nlohmann::json::parse(file_text(p));
-      return "";
+      const auto parsed = nlohmann::json::parse(file_text(p));  // throws when cut short
+      return parsed.is_discarded() ? "is not JSON" : "";
     }
     if (ext == ".toml") {  // every TOML globalswarm writes ends with a line feed
       const std::string t = file_text(p);
@@ -238,17 +247,17 @@ TEST(KillTest, RunNeverLeavesAHalfWrittenFile) {
   std::fprintf(stderr, "[ run: %.2f s uninterrupted ]\n", full_s);
   for (const char* f : {"trajectory.csv", "robots.csv", "scenario.toml", "summary.json"})
     ASSERT_TRUE(fs::exists(dir + "/" + f)) << f;
-  int during = 0;
+  int k = 0;
   for (int ms : kill_moments_ms(full_s, 20261213, 4)) {
     // Alternate between a fresh folder and one holding a finished run.
-    const std::string d = (during % 2) ? dir : scratch("run_fresh_" + std::to_string(ms));
+    const std::string d = (k++ % 2) ? dir : scratch("run_fresh_" + std::to_string(ms));
     const auto a = std::vector<std::string>{kBinary,      "run", "door",           "--out", d,
                                             "--duration", "15",  "--robots-every", "1",     "--quiet"};
-    during += run_and_kill(a, ms);
-    expect_no_half_written(d, "run killed after " + std::to_string(ms) + " ms");
+    const int used = kill_while_running(a, ms);
+    EXPECT_GT(used, 0) << "a 15 s door run ended within 10 ms";
+    expect_no_half_written(d, "run killed after " + std::to_string(used) + " ms");
     // A summary.json says the run is complete: if present, it must be this run's and the CSVs complete.
   }
-  EXPECT_GE(during, 5) << "most kills must land while the run is still working";
   // The next run into the same folder succeeds with full outputs.
   ASSERT_EQ(run_to_end({kBinary, "run", "door", "--out", dir, "--duration", "5", "--quiet"}, 60), 0);
   EXPECT_EQ(expect_no_half_written(dir, "after the recovery run") >= 4, true);
