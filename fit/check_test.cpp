@@ -106,7 +106,7 @@ TEST(FitCheck, HeldOutWindowsAreLeftOutOfTheFitAndPredicted) {
     std::printf("held out: %s\n", check_summary(c).c_str());
     EXPECT_NEAR(c.t_s.back(), 15.0, 0.11);
     EXPECT_EQ(c.replay.ids.size(), 8u);
-    // Measured 7.2 and 7.6 mm: later in the program the legs take robots near the walls.
+    // Measured 7.4 and 7.0 mm: later in the program the legs take robots near the walls.
     EXPECT_LT(max_within(c, 15), 0.01);
   }
   EXPECT_TRUE(r.holdout_notes.empty());

@@ -3,7 +3,7 @@
 // non-smooth in every parameter that acts through them, so the robots' own parameters come first
 // from free motion (a smooth problem), and the object's friction second, alone, with them fixed.
 //
-// Stage 1 (robots, smooth): free-motion segments, i.e. stretches (at most window_s long) in which
+// Stage 1 (robots, smooth): free-motion segments, i.e. stretches (at most free_window_s long) in which
 // a robot stays away from the walls, the other robots and the object, whatever the lights do in
 // them: a closed loop's lights switch every second or so. Within a segment the model is the
 // simulator's discrete response (core/kilobot.h; Box2D steps of dt, semi-implicit Euler), in
@@ -37,15 +37,19 @@ namespace gs::fit {
 
 struct FitOptions {
   // stage 1: segment selection
-  // light-change segments (used when the recording has enough of them)
-  double window_s = 4.0;          ///< after each light change
-  double pre_s = 1.0;             ///< steady motion before the change included in the segment
-  double min_prev_phase_s = 2.5;  ///< the previous light phase must last this long (steady state)
-  // free stretches through any light history (otherwise)
-  bool free_stretches_only = false;  ///< free stretches even when there are enough light-change segments
-  double free_window_s = 10.0;       ///< a free stretch is cut into segments of at most this long, s
-  double min_free_s = 1.5;           ///< shorter free stretches are left out, s
-  double max_gap_s = 0.5;            ///< a robot undetected for longer ends its free stretch, s
+  // Light-change segments instead of free stretches (`fit --change-segments`): each light change
+  // after a steady phase, fitted on positions. Only for a slow light program, when the recording
+  // has enough of them (else free stretches). Their sd has no cluster-robust part and is too small
+  // (truth within 2 sd in 3-4 of 10 slow-program recordings of the virtual rig, against 10 of 10
+  // for free stretches: fit/README.md), so free stretches are the default for every recording.
+  bool change_segments = false;
+  double window_s = 4.0;          ///< light-change segments: after each light change, s
+  double pre_s = 1.0;             ///< light-change segments: steady motion before the change included, s
+  double min_prev_phase_s = 2.5;  ///< light-change segments: the previous light phase must last this long, s
+  // free stretches through any light history (the default; the innovations' fit, fit/innovations.h)
+  double free_window_s = 10.0;  ///< a free stretch is cut into segments of at most this long, s
+  double min_free_s = 1.5;      ///< shorter free stretches are left out, s
+  double max_gap_s = 0.5;       ///< a robot undetected for longer ends its free stretch, s
   /// Least gap to the walls and between robots' rims in a free stretch, m: checked at every
   /// sample, and at 1 cm/s two robots 1 cm apart cannot touch between two frames (the closed
   /// loop gathers the swarm, so 3 cm leaves few free stretches).

@@ -19,7 +19,7 @@ namespace {
 
 // One segment's residuals (its start position and start velocity projected out), templated for
 // autodiff. A segment is a stretch of one robot's free motion (away from walls, robots and the
-// object), at most FitOptions::window_s long, through any number of light changes.
+// object), at most FitOptions::free_window_s long, through any number of light changes.
 //
 // The model is the simulator's own discrete dynamics (core/kilobot.h, Box2D's semi-implicit Euler
 // with the kilobot damping): per step of dt, v_{k+1} = a v_k + (1 - a) s h_k with a = exp(-dt/tau)
@@ -371,7 +371,7 @@ Stage1Data select_free_segments(const Recording& rec, const Scenario& base, cons
       }
       std::size_t e = k + 1;
       while (e < n && tr.t[e] - tr.t[e - 1] <= opt.max_gap_s && is_free(id, tr.t[e], {tr.x[e], tr.y[e]})) ++e;
-      // [k, e) is free: cut into segments of at most window_s, of about equal length.
+      // [k, e) is free: cut into segments of at most free_window_s, of about equal length.
       const double len = tr.t[e - 1] - tr.t[k];
       const int pieces = std::max(1, int(std::ceil(len / opt.free_window_s - 1e-9)));
       const double piece_s = len / pieces;
@@ -453,9 +453,10 @@ Stage1Fit solve_stage1(const Stage1Data& d, double s0, double tau0, double huber
 void fit_robots(const Recording& rec, const Scenario& base, const std::map<int, Track>& tracks, const FitOptions& opt,
                 FitResult& res) {
   auto& cal = res.calibration;
-  // Light-change segments when the recording has enough of them (a slow calibration program: the
-  // steady motion before each change pins the start velocity), free stretches otherwise.
-  Stage1Data d = opt.free_stretches_only ? Stage1Data{} : select_change_segments(rec, base, tracks, opt);
+  // Free stretches (the innovations' fit, honest sds on any light history); light-change segments
+  // only when asked for (a slow calibration program: the steady motion before each change pins the
+  // start velocity) and the recording has enough of them.
+  Stage1Data d = opt.change_segments ? select_change_segments(rec, base, tracks, opt) : Stage1Data{};
   if (d.samples < opt.min_samples || long(d.costs.size()) < opt.min_segments)
     d = select_free_segments(rec, base, tracks, opt);
   cal.samples = d.samples;

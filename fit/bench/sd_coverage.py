@@ -6,10 +6,12 @@ seeds (`virtual-rig SCENARIO --lockstep --seed K` and `validate` against it), fi
 
     python3 fit/bench/sd_coverage.py --globalswarm build/globalswarm [--scenario kilobot]
         [--duration 120] [--seeds 10] [--light-delay 0.0166667] [--speed 0.01] [--tau 0.5]
-        [--keep DIR] [--free-stretches] [-- VALIDATE_ARGS...]
+        [--keep DIR] [--change-segments] [-- VALIDATE_ARGS...]
 
 The truth is the scenario's kilobot.speed_mps and kilobot.response_time_s (--speed, --tau: the
 built-in scenarios' 0.01 m/s and 0.5 s). Arguments after `--` go to validate (e.g. --program ...).
+--change-segments fits with `fit --change-segments` (stage 1 on light-change segments, for a slow
+light program) instead of the default free stretches.
 A bench, not a test: 10 seeds of 120 s take about two minutes on two cores.
 """
 import argparse
@@ -43,21 +45,22 @@ def main():
     ap.add_argument("--speed", type=float, default=0.01, help="true speed_mps")
     ap.add_argument("--tau", type=float, default=0.5, help="true response_time_s")
     ap.add_argument("--keep", help="keep the recordings in this folder")
-    ap.add_argument("--free-stretches", action="store_true", help="fit --free-stretches")
+    ap.add_argument("--change-segments", action="store_true", help="fit --change-segments")
     ap.add_argument("validate_args", nargs="*", help="after --: passed to validate")
     a = ap.parse_args()
     truth = {"speed_mps": a.speed, "response_time_s": a.tau}
     within = {k: 0 for k in truth}
     work = a.keep or tempfile.mkdtemp(prefix="gs-sd-coverage-")
     os.makedirs(work, exist_ok=True)
-    print(f"{a.scenario}, {a.duration:g} s, lock-step virtual rig, fit --light-delay {a.light_delay}")
+    how = " --change-segments" if a.change_segments else ""
+    print(f"{a.scenario}, {a.duration:g} s, lock-step virtual rig, fit --light-delay {a.light_delay}{how}")
     print(f"{'seed':>4} {'speed_mps':>11} {'sd':>8} {'err/sd':>6} {'response_time_s':>15} {'sd':>8} {'err/sd':>6}")
     for seed in range(1, a.seeds + 1):
         rec = os.path.join(work, f"seed{seed}")
         record(a.globalswarm, a.scenario, a.duration, seed, rec, a.validate_args)
         cal = os.path.join(work, f"seed{seed}.toml")
         f = subprocess.run([a.globalswarm, "fit", rec, "--out", cal, "--no-object", "--quiet", "--light-delay",
-                            a.light_delay] + (["--free-stretches"] if a.free_stretches else []),
+                            a.light_delay] + (["--change-segments"] if a.change_segments else []),
                            capture_output=True, text=True)
         if f.returncode not in (0, 3):
             sys.exit(f"fit (seed {seed}) exited {f.returncode}:\n{f.stdout}{f.stderr}")

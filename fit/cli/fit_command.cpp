@@ -14,7 +14,7 @@ namespace {
 
 struct FitArgs {
   std::string recording, out, report, scenario = "kilobot";
-  bool quiet = false, no_object = false;
+  bool quiet = false, no_object = false, free_stretches = false;
   FitOptions opt;
 };
 
@@ -28,10 +28,10 @@ void setup_fit(CLI::App& app) {
   cmd->add_option("--report", a->report, "Also write plots, residual histograms and an HTML page into DIR");
   cmd->add_option("--scenario", a->scenario,
                   "Scenario giving robot and object masses and contacts for stage 2 (default: kilobot)");
-  cmd->add_option("--window", a->opt.window_s, "Free-motion window after each light change, s (default 4)");
+  cmd->add_option("--window", a->opt.window_s,
+                  "With --change-segments: free-motion window after each light change, s (default 4)");
   cmd->add_option("--free-window", a->opt.free_window_s,
-                  "Longest free-motion stretch of one robot, when there are too few light-change windows, s (default "
-                  "10)");
+                  "Longest free-motion segment of one robot (free stretches are cut into pieces), s (default 10)");
   cmd->add_option("--light-delay", a->opt.light_delay_s,
                   "Time from a lights.csv row to the robots feeling it, s (default 0; the virtual rig: 1/60)");
   cmd->add_option("--free-clearance", a->opt.free_clearance_m,
@@ -48,9 +48,15 @@ void setup_fit(CLI::App& app) {
                   "Check the held-out part in windows of this length, each from its recorded state, s (default 0: "
                   "one window)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_flag("--free-stretches", a->opt.free_stretches_only,
-                "Stage 1 on free stretches (the innovations' fit) even when a slow light program gives enough "
-                "light-change segments");
+  auto* change = cmd->add_flag(
+      "--change-segments", a->opt.change_segments,
+      "Stage 1 on light-change segments (positions from 1 s before to 4 s after each change that follows a light "
+      "phase of at least 2.5 s), when a slow light program gives enough of them, else free stretches. Their sds are "
+      "too small (truth within 2 sd in 3-4 of 10 recordings on the virtual rig): for comparison only");
+  cmd->add_flag("--free-stretches", a->free_stretches,
+                "Stage 1 on free stretches (the innovations' fit) for every recording: the default, accepted for "
+                "existing command lines")
+      ->excludes(change);
   cmd->add_flag("--no-object", a->no_object, "Skip stage 2 (object friction)");
   cmd->add_flag("--quiet", a->quiet, "Print nothing but errors");
   cmd->callback([a] {
