@@ -56,6 +56,11 @@ void BM_Fit100Robots10Minutes(benchmark::State& state) {
     auto r = gs::fit::fit_recording(rec, base, opt);
     benchmark::DoNotOptimize(r.calibration.speed_mps.value);
     state.counters["samples"] = double(r.calibration.samples);
+    state.counters["segments"] = double(r.calibration.segments);
+    state.counters["speed_mps"] = r.calibration.speed_mps.value.value_or(-1);
+    state.counters["speed_sd"] = r.calibration.speed_mps.sd.value_or(-1);
+    state.counters["tau_s"] = r.calibration.response_time_s.value.value_or(-1);
+    state.counters["tau_sd"] = r.calibration.response_time_s.sd.value_or(-1);
   }
   state.counters["detections"] = double(rec.robots.size());
 }
