@@ -48,10 +48,13 @@ const gs::Recording& big_recording() {
   return rec;
 }
 
+// Stage 1 alone on the 100 robots' recording: on free stretches (the default), or with
+// state.range(0) = 1 on light-change segments (`fit --change-segments`, for comparison).
 void BM_Fit100Robots10Minutes(benchmark::State& state) {
   const auto& rec = big_recording();
   const gs::Scenario base = gs::load_scenario("kilobot");
   gs::fit::FitOptions opt;
+  opt.change_segments = state.range(0) == 1;
   for (auto _ : state) {
     auto r = gs::fit::fit_recording(rec, base, opt);
     benchmark::DoNotOptimize(r.calibration.speed_mps.value);
@@ -64,7 +67,14 @@ void BM_Fit100Robots10Minutes(benchmark::State& state) {
   }
   state.counters["detections"] = double(rec.robots.size());
 }
-BENCHMARK(BM_Fit100Robots10Minutes)->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_Fit100Robots10Minutes)
+    ->ArgName("change_segments")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 // Both stages: 94 robots in a 10-column pack (4 cm pitch) start 1.4 cm west of a 50 x 4 cm slat
 // (0.3 friction, 1 g) and push it east under a program of E 10 s, N 5 s, W 5 s, S 5 s: each E
@@ -146,6 +156,8 @@ void BM_Fit100Robots10MinutesWithObject(benchmark::State& state) {
     state.counters["mu_sd"] = r.calibration.ground_friction.sd.value_or(-1);
     state.counters["speed_mps"] = r.calibration.speed_mps.value.value_or(-1);
     state.counters["tau_s"] = r.calibration.response_time_s.value.value_or(-1);
+    state.counters["speed_sd"] = r.calibration.speed_mps.sd.value_or(-1);
+    state.counters["tau_sd"] = r.calibration.response_time_s.sd.value_or(-1);
     state.counters["windows"] = double(r.object_windows);
     state.counters["replays"] = double(r.object_replays);
     state.SetLabel(r.calibration.ground_friction.status);

@@ -6,16 +6,19 @@ seeds (`virtual-rig SCENARIO --lockstep --seed K` and `validate` against it), fi
 
     python3 fit/bench/sd_coverage.py --globalswarm build/globalswarm [--scenario kilobot]
         [--duration 120] [--seeds 10] [--light-delay 0.0166667] [--speed 0.01] [--tau 0.5]
-        [--keep DIR] [--change-segments] [-- VALIDATE_ARGS...]
+        [--keep DIR] [--change-segments] [--tracking-noise M] [-- VALIDATE_ARGS...]
 
 The truth is the scenario's kilobot.speed_mps and kilobot.response_time_s (--speed, --tau: the
 built-in scenarios' 0.01 m/s and 0.5 s). Arguments after `--` go to validate (e.g. --program ...).
 --change-segments fits with `fit --change-segments` (stage 1 on light-change segments, for a slow
-light program) instead of the default free stretches.
+light program) instead of the default free stretches. --tracking-noise adds Gaussian noise of that sd
+(m, per axis, seeded by the seed) to the recorded positions before the fit: the virtual rig writes
+them to 10 um, a camera on a real rig is off by millimetres.
 A bench, not a test: 10 seeds of 120 s take about two minutes on two cores.
 """
 import argparse
 import os
+import random
 import subprocess
 import sys
 import tempfile
@@ -35,6 +38,29 @@ def record(gs, scenario, duration, seed, out, extra):
         sys.exit(f"validate (seed {seed}) exited {v.returncode}:\n{v.stdout}{v.stderr}")
 
 
+def add_tracking_noise(rec, sd, seed):
+    """Rewrites rec/robots.csv with Gaussian noise of sd (m) added to x_m and y_m."""
+    path = os.path.join(rec, "robots.csv")
+    rng = random.Random(seed)
+    out, cols = [], None
+    with open(path) as fh:
+        for line in fh:
+            if line.startswith("#") or not line.strip():
+                out.append(line)
+                continue
+            f = line.rstrip("\n").split(",")
+            if cols is None:
+                cols = {name: i for i, name in enumerate(f)}
+                out.append(line)
+                continue
+            for c in ("x_m", "y_m"):
+                f[cols[c]] = f"{float(f[cols[c]]) + rng.gauss(0.0, sd):.6f}"
+            out.append(",".join(f) + "\n")
+    with open(path + ".tmp", "w") as fh:
+        fh.writelines(out)
+    os.replace(path + ".tmp", path)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--globalswarm", default="build/globalswarm")
@@ -46,6 +72,7 @@ def main():
     ap.add_argument("--tau", type=float, default=0.5, help="true response_time_s")
     ap.add_argument("--keep", help="keep the recordings in this folder")
     ap.add_argument("--change-segments", action="store_true", help="fit --change-segments")
+    ap.add_argument("--tracking-noise", type=float, default=0.0, help="sd added to the recorded positions, m")
     ap.add_argument("validate_args", nargs="*", help="after --: passed to validate")
     a = ap.parse_args()
     truth = {"speed_mps": a.speed, "response_time_s": a.tau}
@@ -53,11 +80,14 @@ def main():
     work = a.keep or tempfile.mkdtemp(prefix="gs-sd-coverage-")
     os.makedirs(work, exist_ok=True)
     how = " --change-segments" if a.change_segments else ""
-    print(f"{a.scenario}, {a.duration:g} s, lock-step virtual rig, fit --light-delay {a.light_delay}{how}")
+    noise = f", tracking noise {1e3 * a.tracking_noise:g} mm added" if a.tracking_noise > 0 else ""
+    print(f"{a.scenario}, {a.duration:g} s, lock-step virtual rig{noise}, fit --light-delay {a.light_delay}{how}")
     print(f"{'seed':>4} {'speed_mps':>11} {'sd':>8} {'err/sd':>6} {'response_time_s':>15} {'sd':>8} {'err/sd':>6}")
     for seed in range(1, a.seeds + 1):
         rec = os.path.join(work, f"seed{seed}")
         record(a.globalswarm, a.scenario, a.duration, seed, rec, a.validate_args)
+        if a.tracking_noise > 0:
+            add_tracking_noise(rec, a.tracking_noise, seed)
         cal = os.path.join(work, f"seed{seed}.toml")
         f = subprocess.run([a.globalswarm, "fit", rec, "--out", cal, "--no-object", "--quiet", "--light-delay",
                             a.light_delay] + (["--change-segments"] if a.change_segments else []),
