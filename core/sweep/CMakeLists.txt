@@ -66,5 +66,11 @@ endif()
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sweep_bench.cpp)
 set_property(GLOBAL APPEND PROPERTY GS_BENCH_LIBS gs_sweep)
 
+# pose_benchmark.py's table and diagnosis of a small finished pose sweep.
+gs_add_command_test(pose_benchmark_script
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/examples/pose_benchmark_test.sh $<TARGET_FILE:globalswarm>
+          ${CMAKE_CURRENT_SOURCE_DIR}/examples ${CMAKE_CURRENT_BINARY_DIR}/pose_benchmark_test
+  PROPERTIES TIMEOUT 300)
+
 # The bad-input catalogue of sweep files.
 gs_add_test(sweep_bad_input_test SOURCES sweep_bad_input_test.cpp LIBS gs_sweep gs_test_support)

@@ -4,6 +4,8 @@
 
   pose_benchmark.py files [--goals N] [--seed S]   write pose_benchmark*.toml beside this script
   pose_benchmark.py table DIR [DIR ...]            one row per controller (and start, noise) of runs.csv
+  pose_benchmark.py diagnose BIN DIR [--runs I,J] [--set K=V ...] [--jobs N]
+                                                   re-run runs of a finished sweep and say where their time went
 
 The goals: N goal poses (48) drawn uniformly with Python's random.Random(S) (S = 2016): the
 centre in [8, W - 8] x [8, H - 8] m (at least 8 m from every wall of the 74.67 x 42 m workspace
@@ -21,14 +23,25 @@ preset's start grid. Each run lasts at most 600 s and stops once its goal is hel
 The table: per group, the success rate (goal held) with its Wilson 95 % interval, the time to goal
 (median and 90th percentile, nearest-rank, over the successes), the final errors (median and
 maximum of the per-axis position error, median of the angle error) and the failure causes.
+The diagnosis re-runs the chosen runs (all by default) with the globalswarm binary BIN, from the
+sweep's base_scenario.toml with each run's swept values and seed (so the same binary gives the same
+runs), optionally with extra --set overrides, and prints per run and in total: the share of time in
+each controller mode; the regathers, by the mode they interrupted; the time lost to regather loops
+(a regather entered while repositioning right after a regather, to the start of the next one); and
+the robots more than 5 m from the mean when a regather ends (the swarm's stragglers).
 Standard library only.
 """
 import argparse
 import csv
+import json
 import math
 import os
 import random
+import shutil
+import subprocess
 import sys
+import tempfile
+from concurrent.futures import ThreadPoolExecutor
 
 W, H = 74.66666666666667, 42.0
 MARGIN = 8.0
@@ -191,6 +204,91 @@ def table(args):
                   f"| {cause['timeout']} | {n - len(ok)} | {sim:.0f} |")
 
 
+def diagnose_one(bin_path, base, row, swept, extra, out):
+    cmd = [bin_path, "run", base, "--quiet", "--out", out, "--set", "run.robots_every=30"]
+    for k in swept:
+        cmd += ["--set", f"{'run.seed' if k == 'seed' else k}={row[k]}"]
+    for e in extra:
+        cmd += ["--set", e]
+    done = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if done.returncode != 0:
+        raise SystemExit(f"pose_benchmark.py diagnose: run {row['run']} failed ({done.returncode}): {done.stderr}")
+    with open(os.path.join(out, "trajectory.csv")) as f:
+        tr = list(csv.DictReader(f))
+    dt = num(tr[1]["t_s"]) - num(tr[0]["t_s"]) if len(tr) > 1 else 0.0
+    modes, entered_from, segments = {}, {}, []
+    for prev, r in zip([None] + tr[:-1], tr):
+        modes[r["mode"]] = modes.get(r["mode"], 0.0) + dt
+        if prev is None or prev["mode"] != r["mode"]:
+            segments.append((r["mode"], num(r["t_s"])))
+            if r["mode"] == "regather" and prev is not None:
+                entered_from[prev["mode"]] = entered_from.get(prev["mode"], 0) + 1
+    loops = sum(segments[i][1] - segments[i - 2][1] for i in range(2, len(segments))
+                if segments[i][0] == "regather" and segments[i - 1][0] == "reposition" and segments[i - 2][0] == "regather")
+    ends = [t for (m, _), (_, t) in zip(segments, segments[1:]) if m == "regather"]
+    frames = {}
+    with open(os.path.join(out, "robots.csv")) as f:
+        for r in csv.DictReader(f):
+            frames.setdefault(num(r["t_s"]), []).append((num(r["x_m"]), num(r["y_m"])))
+    times = sorted(frames)
+    stragglers = []
+    for t_end in ends:
+        p = frames[min(times, key=lambda t: abs(t - t_end))]
+        mx, my = sum(x for x, _ in p) / len(p), sum(y for _, y in p) / len(p)
+        stragglers.append(sum(math.hypot(x - mx, y - my) > 5.0 for x, y in p))
+    with open(os.path.join(out, "summary.json")) as f:
+        held = '"held": true' in f.read().replace("\n", "")
+    return held, num(tr[-1]["t_s"]), modes, entered_from, loops, stragglers
+
+
+def diagnose(args):
+    with open(os.path.join(args.dir, "runs.csv")) as f:
+        rows = list(csv.DictReader(f))
+    cols = list(rows[0].keys())
+    swept = cols[cols.index("run") + 1:cols.index("status")]
+    picked = rows
+    if args.runs:
+        wanted = [i.strip() for i in args.runs.split(",")]
+        if all(i.isdigit() and int(i) < len(rows) for i in wanted):
+            picked = [rows[int(i)] for i in wanted]
+        else:
+            raise SystemExit(f"pose_benchmark.py diagnose: --runs {args.runs}: not run indices of "
+                             f"{os.path.join(args.dir, 'runs.csv')} (0 to {len(rows) - 1}, comma separated)")
+    base = os.path.join(args.dir, "base_scenario.toml")
+    tmp = tempfile.mkdtemp(prefix="pose_diagnose_")
+    total = {"runs": 0, "held": 0, "was_held": 0, "sim_s": 0.0, "loops_s": 0.0}
+    modes_all, from_all, strag_all = {}, {}, []
+    try:
+        def job(r):
+            return r, diagnose_one(args.bin, base, r, swept, args.set, os.path.join(tmp, "r" + r["run"]))
+        with ThreadPoolExecutor(args.jobs) as ex:
+            for r, (held, sim, modes, entered, loops, strag) in ex.map(job, picked):
+                total["runs"] += 1
+                total["held"] += held
+                total["was_held"] += num(r["outcome.held"]) == 1
+                total["sim_s"] += sim
+                total["loops_s"] += loops
+                for k, v in modes.items():
+                    modes_all[k] = modes_all.get(k, 0.0) + v
+                for k, v in entered.items():
+                    from_all[k] = from_all.get(k, 0) + v
+                strag_all += strag
+                share = ", ".join(f"{k} {v / sim:.0%}" for k, v in sorted(modes.items(), key=lambda kv: -kv[1]))
+                print(f"run {r['run']}: held {int(held)} (sweep: {r['outcome.held']}), {sim:.0f} s; {share}; "
+                      f"regathers {sum(entered.values())}, loops {loops:.0f} s, stragglers at regather ends "
+                      f"{strag}", flush=True)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    sim = total["sim_s"] or 1.0
+    print(f"total: {total['runs']} runs, held {total['held']} (sweep: {total['was_held']}), {total['sim_s']:.0f} s "
+          f"simulated; " + ", ".join(f"{k} {v / sim:.1%}" for k, v in sorted(modes_all.items(), key=lambda kv: -kv[1])))
+    print("regathers entered from: " + ", ".join(f"{k} {v}" for k, v in sorted(from_all.items(), key=lambda kv: -kv[1])))
+    print(f"regather loops: {total['loops_s']:.0f} s ({total['loops_s'] / sim:.1%} of the time)")
+    if strag_all:
+        print(f"stragglers (> 5 m from the mean) at regather ends: median {median(strag_all):.0f}, "
+              f"90th percentile {nearest_rank(strag_all, 0.9):.0f}, of {len(strag_all)} regathers")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -199,8 +297,14 @@ def main():
     f.add_argument("--seed", type=int, default=2016)
     t = sub.add_parser("table")
     t.add_argument("dirs", nargs="+")
+    d = sub.add_parser("diagnose")
+    d.add_argument("bin", help="the globalswarm binary")
+    d.add_argument("dir", help="a finished sweep folder (runs.csv, base_scenario.toml)")
+    d.add_argument("--runs", default="", help="run indices, comma separated (default: all)")
+    d.add_argument("--set", action="append", default=[], help="an extra override KEY=VALUE (repeatable)")
+    d.add_argument("--jobs", type=int, default=2)
     args = ap.parse_args()
-    files(args) if args.cmd == "files" else table(args)
+    {"files": files, "table": table, "diagnose": diagnose}[args.cmd](args)
 
 
 if __name__ == "__main__":
