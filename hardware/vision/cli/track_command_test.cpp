@@ -100,13 +100,6 @@ std::string light_log(const std::string& run, const std::string& path) {
   return path;
 }
 
-long rows_of(const std::string& csv_path) {
-  std::ifstream f(csv_path);
-  long n = -1;
-  for (std::string l; std::getline(f, l);) ++n;
-  return n;
-}
-
 // A run of `scenario`, filmed at w x h and `fps` into d/foot (video v.mp4, rig.toml).
 struct Filmed {
   std::string run, foot, video, rig;
