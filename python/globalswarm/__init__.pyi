@@ -239,5 +239,5 @@ class Calibration:
         """Writes calibration.toml atomically."""
 
 def fit(recording: PathLike, scenario: ScenarioLike = ..., fit_object: bool = ..., window_s: float = ...,
-        jobs: int = ...) -> Calibration:
+        jobs: int = ..., change_segments: bool = ...) -> Calibration:
     """`globalswarm fit RECORDING` as a function (the GIL released)."""

@@ -48,15 +48,18 @@ class Calibration:
                 f"samples={self.samples}, segments={self.segments})")
 
 
-def fit(recording, scenario="kilobot", fit_object=True, window_s=4.0, jobs=0):
+def fit(recording, scenario="kilobot", fit_object=True, window_s=4.0, jobs=0, change_segments=False):
     """Fits the kilobot model to a recording folder (robots.csv, lights.csv, [object.csv],
     [rig.toml]), as `globalswarm fit RECORDING --scenario SCENARIO` does: stage 1 the robots'
     speed (m/s) and response time (s) from free motion, stage 2 (fit_object) the object's ground
     friction by replaying the pushes. scenario (a Scenario, name or path) gives the masses and
-    contacts. window_s: free-motion window after each light change, s. jobs: threads (0 = one
-    per core; the result does not depend on it). The GIL is released while it runs.
+    contacts. Stage 1 fits the free stretches of every robot (the default, as the CLI's), or with
+    change_segments=True the light-change segments (`fit --change-segments`), each window_s
+    seconds of free motion after a light change. jobs: threads (0 = one per core; the result does
+    not depend on it). The GIL is released while it runs.
 
     Returns a Calibration. Raises Error naming the file, line and column for a bad recording, or
     when stage 1 has too few free-motion samples."""
     sc = _as_scenario(scenario)
-    return Calibration(_core.fit(os.fspath(recording), sc._handle, bool(fit_object), float(window_s), int(jobs)))
+    return Calibration(_core.fit(os.fspath(recording), sc._handle, bool(fit_object), float(window_s), int(jobs),
+                                   bool(change_segments)))

@@ -24,11 +24,13 @@ py::dict value(const CalibratedValue& v) {
   return d;
 }
 
-py::dict fit(const std::string& recording, const ScenarioHandle& base, bool fit_object, double window_s, int jobs) {
+py::dict fit(const std::string& recording, const ScenarioHandle& base, bool fit_object, double window_s, int jobs,
+             bool change_segments) {
   if (!google::IsGoogleLoggingInitialized()) google::InitGoogleLogging("globalswarm");
   fit::FitOptions o;
   o.fit_object = fit_object;
   o.window_s = window_s;
+  o.change_segments = change_segments;
   if (jobs < 0) throw py::value_error("jobs must be >= 0 (0 = one per core)");
   o.jobs = jobs;
   fit::FitResult r;
@@ -60,7 +62,7 @@ py::dict fit(const std::string& recording, const ScenarioHandle& base, bool fit_
 
 void bind_fit(py::module_& m) {
   m.def("fit", &fit, py::arg("recording"), py::arg("scenario"), py::arg("fit_object") = true, py::arg("window_s") = 4.0,
-        py::arg("jobs") = 0);
+        py::arg("jobs") = 0, py::arg("change_segments") = false);
   m.def(
       "write_text_atomic", [](const std::string& path, const std::string& text) { write_file_atomic(path, text); },
       py::arg("path"), py::arg("text"), "Writes text to path through a temporary file and a rename.");

@@ -36,6 +36,21 @@ def test_fit_recovers_the_speed_as_the_cli_does(cli, scratch):
     assert sc.get("kilobot.response_time_s") == cal.response_time_s
 
 
+def test_fit_change_segments_as_the_cli_does(cli, scratch):
+    rec = scratch / "rec"
+    args = ["run", "kilobot", "--duration", 60, "--quiet", "--out", scratch / "run", "--record", rec]
+    for s in RECORDING_SETS:
+        args += ["--set", s]
+    cli(*args)
+    cli("fit", rec, "--no-object", "--change-segments", "--quiet", "--out", scratch / "cli.toml")
+    cal = gs.fit(rec, fit_object=False, change_segments=True)
+    assert cal.to_toml() == (scratch / "cli.toml").read_text()
+    assert cal.speed_mps == pytest.approx(0.008, rel=0.03)
+    assert cal.segments >= 4
+    # The two stage-1 paths are different fits of the same data.
+    assert cal.speed_mps != gs.fit(rec, fit_object=False).speed_mps
+
+
 def test_fit_errors(scratch):
     with pytest.raises(gs.Error, match="robots.csv"):
         gs.fit(scratch)  # an empty folder
