@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/controllers/controller_testing.h"
 #include "core/controllers/hysteresis.h"
 #include "core/controllers/line.h"
 #include "core/controllers/orientation.h"
@@ -169,15 +170,7 @@ TEST(Line, OriginalLawMatchesTheScreenFrameForm) {
 }
 
 // The task state machines, driven by hand-built measurements.
-Measurement meas(Pose object, Vec2 mean, double vx = 1.0, double vy = 1.0) {
-  Measurement m;
-  m.has_object = true;
-  m.object = object;
-  m.swarm.mean_m = mean;
-  m.swarm.var_x_m2 = vx;
-  m.swarm.var_y_m2 = vy;
-  return m;
-}
+using controller_testing::meas;
 
 TEST(Task, DoorRegathersWhenTheMeanReachesItsGoal) {
   Scenario s;  // defaults: the door task, C = 5/8, hysteresis 9 / 2, reach trigger 0.5 m

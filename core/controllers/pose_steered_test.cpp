@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/controllers/controller_testing.h"
 #include "core/controllers/task.h"
 
 namespace gs {
@@ -17,23 +18,10 @@ using std::numbers::pi;
 const PoseWorkspace kWs;    // 74.67 x 42 m, 12 m object, 60 Hz
 constexpr double kB = 2.0;  // the preset object's half-width
 
-PoseDef goal(double x, double y, double theta) {
-  PoseDef c;
-  c.variant = PoseVariant::steered;
-  c.x_m = x;
-  c.y_m = y;
-  c.theta_rad = theta;
-  return c;
-}
+using controller_testing::meas;
 
-Measurement meas(Pose object, Vec2 mean, double var = 1.0) {
-  Measurement m;
-  m.has_object = true;
-  m.object = object;
-  m.swarm.mean_m = mean;
-  m.swarm.var_x_m2 = var;
-  m.swarm.var_y_m2 = var;
-  return m;
+PoseDef goal(double x, double y, double theta) {
+  return controller_testing::pose_goal(PoseVariant::steered, x, y, theta);
 }
 
 TEST(Alg2Steered, FinalLineRunsAcrossTheGoalAxisAndStopsShortOfTheWalls) {
@@ -179,12 +167,12 @@ TEST(Alg2Steered, SpreadSwarmRegathersInACornerUntilCompact) {
   h.var_max_m2 = 9.0;
   h.var_min_m2 = 4.0;
   ControllerState st;
-  Command cmd = alg2_steered(c, kWs, kB, meas({40, 14, 0}, {20, 10}, 12.0), st, h);
+  Command cmd = alg2_steered(c, kWs, kB, meas({40, 14, 0}, {20, 10}, 12.0, 12.0), st, h);
   EXPECT_EQ(cmd.mode, Mode::regather);
   EXPECT_EQ(st.corner, 0);
-  cmd = alg2_steered(c, kWs, kB, meas({40, 14, 0}, {3, 3}, 6.0), st, h);
+  cmd = alg2_steered(c, kWs, kB, meas({40, 14, 0}, {3, 3}, 6.0, 6.0), st, h);
   EXPECT_EQ(cmd.mode, Mode::regather);  // hysteresis: still above var_min
-  cmd = alg2_steered(c, kWs, kB, meas({40, 14, 0}, {2, 2}, 3.0), st, h);
+  cmd = alg2_steered(c, kWs, kB, meas({40, 14, 0}, {2, 2}, 3.0, 3.0), st, h);
   EXPECT_EQ(st.corner, -1);
   EXPECT_NE(cmd.mode, Mode::regather);
 }

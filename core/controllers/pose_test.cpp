@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/controllers/controller_testing.h"
 #include "core/controllers/line.h"
 #include "core/controllers/orientation.h"
 #include "core/controllers/task.h"
@@ -18,15 +19,7 @@ namespace {
 
 using std::numbers::pi;
 
-Measurement meas(Pose object, Vec2 mean, double vx = 1.0, double vy = 1.0) {
-  Measurement m;
-  m.has_object = true;
-  m.object = object;
-  m.swarm.mean_m = mean;
-  m.swarm.var_x_m2 = vx;
-  m.swarm.var_y_m2 = vy;
-  return m;
-}
+using controller_testing::meas;
 
 PoseNaiveDef naive_at(double x, double y, double theta) {
   PoseNaiveDef c;
@@ -38,12 +31,7 @@ PoseNaiveDef naive_at(double x, double y, double theta) {
 
 // Alg. 2 as printed and extended (variant "extended"; the steered default has pose_steered_test.cpp).
 PoseDef alg2_at(double x, double y, double theta) {
-  PoseDef c;
-  c.variant = PoseVariant::extended;
-  c.x_m = x;
-  c.y_m = y;
-  c.theta_rad = theta;
-  return c;
+  return controller_testing::pose_goal(PoseVariant::extended, x, y, theta);
 }
 
 // The extended variant with only the quarter turn (the additions are tested one by one below).

@@ -12,12 +12,18 @@ RECORDING_SETS = ["robots.count=8", "robots.layout=grid", "robots.grid_x0_m=0.3"
                   "kilobot.program_period_s=5.0", "kilobot.speed_mps=0.008"]
 
 
-def test_fit_recovers_the_speed_as_the_cli_does(cli, scratch):
+def record(cli, scratch):
+    """The recording of RECORDING_SETS (60 s) in scratch/rec, made by the CLI."""
     rec = scratch / "rec"
     args = ["run", "kilobot", "--duration", 60, "--quiet", "--out", scratch / "run", "--record", rec]
     for s in RECORDING_SETS:
         args += ["--set", s]
     cli(*args)
+    return rec
+
+
+def test_fit_recovers_the_speed_as_the_cli_does(cli, scratch):
+    rec = record(cli, scratch)
     cli("fit", rec, "--no-object", "--quiet", "--out", scratch / "cli.toml")
     cal = gs.fit(rec, fit_object=False)
     assert cal.to_toml() == (scratch / "cli.toml").read_text()
@@ -37,11 +43,7 @@ def test_fit_recovers_the_speed_as_the_cli_does(cli, scratch):
 
 
 def test_fit_change_segments_as_the_cli_does(cli, scratch):
-    rec = scratch / "rec"
-    args = ["run", "kilobot", "--duration", 60, "--quiet", "--out", scratch / "run", "--record", rec]
-    for s in RECORDING_SETS:
-        args += ["--set", s]
-    cli(*args)
+    rec = record(cli, scratch)
     cli("fit", rec, "--no-object", "--change-segments", "--quiet", "--out", scratch / "cli.toml")
     cal = gs.fit(rec, fit_object=False, change_segments=True)
     assert cal.to_toml() == (scratch / "cli.toml").read_text()
